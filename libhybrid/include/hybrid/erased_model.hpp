@@ -1,0 +1,25 @@
+#pragma once
+// A hybrid model seen through function pointers: what the (non-template)
+// simulation loop needs. `simulate_with` builds one from a model struct; the
+// loop itself is compiled once, in simulate_engine.cpp, which keeps every
+// model's instantiation down to two small thunks.
+#include <string>
+#include <vector>
+
+#include "hybrid/state_set.hpp"
+
+namespace hybrid {
+
+struct ErasedModel {
+  int dim = 0;
+  std::vector<std::string> component_names;
+  StateSet flow_set;   // C
+  StateSet jump_set;   // D
+  const void* context = nullptr;
+  // f(x) into dxdt[0..dim).
+  void (*flow)(const void* context, const double* x, double* dxdt) = nullptr;
+  // All successors G(x), appended to `successors` (dim values each).
+  void (*jump)(const void* context, const double* x, std::vector<double>& successors) = nullptr;
+};
+
+}  // namespace hybrid

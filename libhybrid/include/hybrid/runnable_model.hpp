@@ -1,0 +1,103 @@
+#pragma once
+// Type erasure at the program boundary: a named model with parameters that a
+// command line or a report can configure and run without knowing its type.
+// The flow integrator is passed in, so models/ (the catalogue) needs no
+// solver and the program chooses the back end.
+#include <cmath>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hybrid/errors.hpp"
+#include "hybrid/simulate_with.hpp"
+
+namespace hybrid {
+
+struct ParameterInfo {
+  std::string name;
+  double value = 0.0;
+  std::string description;
+};
+
+class RunnableModel {
+ public:
+  virtual ~RunnableModel() = default;
+  virtual const std::string& name() const = 0;
+  virtual const std::string& summary() const = 0;
+  virtual int dim() const = 0;
+  virtual std::vector<std::string> component_names() const = 0;
+  virtual std::vector<ParameterInfo> parameters() const = 0;
+  // Throws InvalidArgument for an unknown name, a non-finite value, or a value
+  // the model rejects (its validate()).
+  virtual void set_parameter(const std::string& name, double value) = 0;
+  virtual std::vector<double> default_initial_state() const = 0;
+  virtual SimulationResult simulate(std::span<const double> x0, const Horizon& horizon,
+                                    const SimulationOptions& options, FlowIntegrator& integrator) const = 0;
+};
+
+// A parameter of model M: a double data member.
+template <class M>
+struct ParamSpec {
+  const char* name;
+  double M::*member;
+  const char* description;
+};
+
+template <class M>
+concept SelfValidating = requires(const M& m) { m.validate(); };
+
+template <HybridModel M>
+class RunnableModelT final : public RunnableModel {
+ public:
+  RunnableModelT(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
+                 std::vector<double> default_x0, M model = {})
+      : name_(std::move(name)), summary_(std::move(summary)), params_(std::move(params)),
+        x0_(std::move(default_x0)), model_(model) {}
+
+  const std::string& name() const override { return name_; }
+  const std::string& summary() const override { return summary_; }
+  int dim() const override { return M::dim; }
+  std::vector<std::string> component_names() const override { return hybrid::component_names<M>(); }
+  std::vector<ParameterInfo> parameters() const override {
+    std::vector<ParameterInfo> out;
+    for (const auto& p : params_) out.push_back({p.name, model_.*(p.member), p.description});
+    return out;
+  }
+  void set_parameter(const std::string& pname, double value) override {
+    for (const auto& p : params_) {
+      if (pname != p.name) continue;
+      if (!std::isfinite(value)) {
+        throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
+      }
+      M candidate = model_;
+      candidate.*(p.member) = value;
+      if constexpr (SelfValidating<M>) candidate.validate();
+      model_ = candidate;
+      return;
+    }
+    std::string known;
+    for (const auto& p : params_) known += (known.empty() ? "" : ", ") + std::string(p.name);
+    throw InvalidArgument("model " + name_ + " has no parameter '" + pname + "'" +
+                          (known.empty() ? " (it has none)" : " (known: " + known + ")"));
+  }
+  std::vector<double> default_initial_state() const override { return x0_; }
+  SimulationResult simulate(std::span<const double> x0, const Horizon& horizon, const SimulationOptions& options,
+                            FlowIntegrator& integrator) const override {
+    if (static_cast<int>(x0.size()) != M::dim) {
+      throw InvalidArgument("model " + name_ + " has " + std::to_string(M::dim) + " state components, x0 has " +
+                            std::to_string(x0.size()));
+    }
+    return simulate_erased(erase(model_), x0, horizon, options, integrator);
+  }
+  const M& model() const { return model_; }
+
+ private:
+  std::string name_, summary_;
+  std::vector<ParamSpec<M>> params_;
+  std::vector<double> x0_;
+  M model_;
+};
+
+}  // namespace hybrid

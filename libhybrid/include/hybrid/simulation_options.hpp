@@ -1,0 +1,50 @@
+#pragma once
+// Options of the event-driven simulator: a plain aggregate with defaults,
+// usable with designated initializers, and a validate() that throws
+// hybrid::InvalidArgument naming the field and the bad value.
+#include <limits>
+
+namespace hybrid {
+
+// Rule on C ∩ D. `jump`: jump whenever x ∈ D (HyEQ rule = 1).
+// `flow`: flow while x ∈ C and flow is possible; jump only from D \ C or when
+// no flow is possible (HyEQ rule = 2).
+enum class Priority { jump, flow };
+
+enum class FlowMethod { bdf, adams };
+
+struct SimulationOptions {
+  Priority priority = Priority::jump;
+  // CVODE: BDF with a dense direct linear solver (stiff-safe default), or
+  // Adams with a fixed-point nonlinear solver (non-stiff).
+  FlowMethod method = FlowMethod::bdf;
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  // Largest internal step (∞: no limit). A finite value bounds how long a
+  // guard can stay unobserved between two step ends.
+  double max_step = std::numeric_limits<double>::infinity();
+  // Internal steps allowed in one flow segment before it is a solver_failure
+  // (CV_TOO_MUCH_WORK); CVODE's own default of 500 per call is too small.
+  long max_internal_steps = 1'000'000;
+  // Evaluate every guard at k interior points of each accepted step (on the
+  // integrator's dense output) to catch a guard that crosses zero twice
+  // inside one step. 0: only step ends are checked, and such a pair of
+  // crossings is missed.
+  int interior_samples = 0;
+  // Membership tolerance: an atom g ≥ 0 holds when g(x) ≥ -set_tolerance.
+  double set_tolerance = 1e-9;
+  // Zeno suspicion: this many consecutive jumps whose flow time in between
+  // adds up to at most zeno_flow_time end the solution with zeno_suspected.
+  long zeno_jumps = 1000;
+  double zeno_flow_time = 1e-12;
+  // A state with a component larger than this in magnitude is treated as an
+  // escape to infinity (finite-time blow-up): state_not_finite.
+  double max_state_magnitude = 1e100;
+  // Store every accepted integrator step as a sample (true), or only the
+  // segment ends and events (false).
+  bool store_steps = true;
+
+  void validate() const;
+};
+
+}  // namespace hybrid

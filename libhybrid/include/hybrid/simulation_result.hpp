@@ -1,0 +1,59 @@
+#pragma once
+// What a simulation returns: the arc, how and why it ended, solver statistics
+// accumulated over all flow segments, and an event log.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hybrid/hybrid_arc.hpp"
+
+namespace hybrid {
+
+// The HyEQ termination causes, plus the ones a careful simulator needs.
+enum class TerminationCause {
+  t_reached,         // t hit the end of TSPAN
+  j_reached,         // a jump was due but j is at the end of JSPAN
+  left_C_and_D,      // x can neither flow (not in C, or flow leaves C at once) nor jump
+  state_not_finite,  // a non-finite (or escaping) state: finite-time blow-up
+  solver_failure,    // the flow integrator failed; the message names its flag
+  zeno_suspected,    // many jumps with (almost) no flow time between them
+};
+
+std::string_view to_string(TerminationCause cause);
+// Inverse of to_string; throws InvalidArgument for an unknown name.
+TerminationCause termination_cause_from_string(std::string_view name);
+
+struct SolverStats {
+  long steps = 0;               // accepted internal steps
+  long rhs_evaluations = 0;
+  long guard_evaluations = 0;   // by the integrator's own root finder
+  long error_test_failures = 0;
+  long nonlinear_iterations = 0;
+  long segments = 0;            // flow segments (integrator restarts + 1)
+  long located_events = 0;      // membership changes located by the engine
+  long integrator_roots = 0;    // roots reported by the integrator's own root finder
+  long ignored_redetections = 0;  // roots of a guard re-reported right after a restart
+};
+
+// One jump, as the simulator decided it.
+struct EventRecord {
+  double t = 0.0;
+  long j = 0;              // j before the jump
+  int guard = -1;          // index in the model's guard list; -1: x was in D at a segment start
+  double bracket_lo = 0.0; // time bracket of the located crossing (equal if none)
+  double bracket_hi = 0.0;
+  std::vector<double> x_before;
+  std::vector<double> x_after;
+};
+
+struct SimulationResult {
+  HybridArc arc;
+  TerminationCause cause = TerminationCause::t_reached;
+  std::string message;
+  SolverStats stats;
+  std::vector<EventRecord> events;
+  // Names of the guard atoms (C's atoms first, then D's), for the event log.
+  std::vector<std::string> guard_names;
+};
+
+}  // namespace hybrid

@@ -1,0 +1,127 @@
+#pragma once
+// Sets as boolean formulas over atoms {x : g(x) >= 0}.
+//
+//   S ::= ℝⁿ | ∅ | {g(x) ≥ 0} | S ∧ S | S ∨ S | ¬S
+//
+// The same description answers "is x in S?" (with a tolerance) and supplies
+// the event functions of the simulator: every atom g is a guard whose zero
+// crossings are located, so nothing is ever located on a boolean indicator.
+//
+// Sets of hybrid systems are closed (the hybrid basic conditions), so the
+// negation of an atom is its closed complement: ¬{g ≥ 0} = {−g ≥ 0}. Negations
+// are pushed to the atoms when a formula is built (negation normal form),
+// which keeps "within tolerance" meaningful: x ∈_tol S replaces every atom
+// g ≥ 0 by g ≥ −tol, i.e. it is membership in an inflated set.
+//
+// An equality g(x) = 0 (a thin set such as v = 0) is the pair g ≥ 0 ∧ −g ≥ 0;
+// a located crossing of either atom lands within tolerance of it.
+//
+// `Set<N>` is an alias: the dimension documents the model, the set itself
+// reads states through a pointer (one compiled copy for every dimension).
+#include <functional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "hybrid/vec.hpp"
+
+namespace hybrid {
+
+class StateSet {
+ public:
+  using AtomFunction = std::function<double(const double* x)>;
+
+  StateSet();  // ℝⁿ
+
+  static StateSet everything();
+  static StateSet nothing();
+  // {x : g(x) >= 0}; `name` appears in event logs and descriptions.
+  static StateSet atom(std::string name, AtomFunction g);
+
+  // An atom from a callable taking `const Vec<N>&` (the dimension is deduced).
+  template <class F>
+    requires(!std::is_invocable_v<F, const double*>)
+  static StateSet atom(std::string name, F g);
+
+  friend StateSet operator&&(const StateSet& a, const StateSet& b);
+  friend StateSet operator||(const StateSet& a, const StateSet& b);
+  friend StateSet operator!(const StateSet& a);
+
+  // Membership with every atom relaxed to g(x) >= -tol.
+  bool contains(const double* x, double tol) const;
+  template <class Derived>
+  bool contains(const Eigen::MatrixBase<Derived>& x, double tol = 0.0) const {
+    const Eigen::Matrix<double, Derived::RowsAtCompileTime, 1> copy = x;
+    return contains(copy.data(), tol);
+  }
+
+  int atom_count() const { return static_cast<int>(atoms_.size()); }
+  // Value of atom i at x, with the atom's sign as it stands in the formula
+  // (a negated atom reports −g).
+  double atom_value(int i, const double* x) const;
+  const std::string& atom_name(int i) const { return atoms_[i].name; }
+  bool is_everything() const;
+  bool is_nothing() const;
+  // The formula in words, e.g. "(height >= 0) and (velocity <= 0)".
+  std::string describe() const;
+
+ private:
+  struct Atom {
+    std::string name;
+    AtomFunction g;
+    bool negated = false;
+  };
+  enum class Kind { all, none, atom, conjunction, disjunction };
+  struct Node {
+    Kind kind = Kind::all;
+    int atom = -1;
+    int lhs = -1;
+    int rhs = -1;
+  };
+
+  static StateSet combine(Kind kind, const StateSet& a, const StateSet& b);
+  bool eval(int node, const double* x, double tol) const;
+  std::string describe(int node) const;
+  int append(const StateSet& other);  // returns the root of `other` in *this
+
+  std::vector<Atom> atoms_;
+  std::vector<Node> nodes_;
+  int root_ = 0;
+};
+
+template <int N>
+using Set = StateSet;
+
+namespace detail {
+template <class T>
+struct call_argument;
+template <class C, class R, class A>
+struct call_argument<R (C::*)(A) const> {
+  using type = std::remove_cvref_t<A>;
+};
+template <class C, class R, class A>
+struct call_argument<R (C::*)(A)> {
+  using type = std::remove_cvref_t<A>;
+};
+}  // namespace detail
+
+template <class F>
+  requires(!std::is_invocable_v<F, const double*>)
+StateSet StateSet::atom(std::string name, F g) {
+  using Arg = typename detail::call_argument<decltype(&F::operator())>::type;
+  static_assert(Arg::RowsAtCompileTime > 0 && Arg::ColsAtCompileTime == 1,
+                "an atom takes the state as const Vec<N>&");
+  return atom(std::move(name), AtomFunction([g = std::move(g)](const double* x) {
+                return static_cast<double>(g(Arg(Eigen::Map<const Arg>(x))));
+              }));
+}
+
+// Component bounds, the most common atoms: x[i] >= c, x[i] <= c, x[i] = c.
+StateSet at_least(int component, double value);
+StateSet at_most(int component, double value);
+StateSet equal_to(int component, double value);
+inline StateSet everywhere() { return StateSet::everything(); }
+inline StateSet nowhere() { return StateSet::nothing(); }
+
+}  // namespace hybrid

@@ -1,0 +1,141 @@
+#include "hybrid/hybrid_arc.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "hybrid/errors.hpp"
+
+namespace hybrid {
+
+HybridArc::HybridArc(int dim, std::vector<std::string> component_names)
+    : dim_(dim), names_(std::move(component_names)) {
+  if (dim <= 0) throw InvalidArgument("HybridArc: dimension must be positive, got " + std::to_string(dim));
+  if (names_.empty()) {
+    for (int i = 0; i < dim; ++i) names_.push_back("x" + std::to_string(i + 1));
+  }
+  if (static_cast<int>(names_.size()) != dim) {
+    throw InvalidArgument("HybridArc: " + std::to_string(names_.size()) +
+                          " component names for dimension " + std::to_string(dim));
+  }
+}
+
+void HybridArc::reserve(std::size_t samples) {
+  t_.reserve(samples);
+  j_.reserve(samples);
+  x_.reserve(samples * static_cast<std::size_t>(dim_));
+}
+
+void HybridArc::push_back(double t, long j, const double* x) {
+  t_.push_back(t);
+  j_.push_back(j);
+  x_.insert(x_.end(), x, x + dim_);
+}
+
+long HybridArc::jump_count() const {
+  if (empty()) return 0;
+  return j_.back() - j_.front();
+}
+
+std::vector<std::size_t> HybridArc::jump_sample_indices() const {
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k + 1 < size(); ++k) {
+    if (is_jump(k)) idx.push_back(k);
+  }
+  return idx;
+}
+
+std::vector<double> HybridArc::jump_times() const {
+  std::vector<double> times;
+  for (std::size_t k : jump_sample_indices()) times.push_back(t_[k]);
+  return times;
+}
+
+std::vector<FlowInterval> HybridArc::flow_intervals() const {
+  std::vector<FlowInterval> out;
+  if (empty()) return out;
+  FlowInterval current{j_[0], t_[0], t_[0]};
+  for (std::size_t k = 1; k < size(); ++k) {
+    if (j_[k] != current.j) {
+      out.push_back(current);
+      current = FlowInterval{j_[k], t_[k], t_[k]};
+    } else {
+      current.t_end = t_[k];
+    }
+  }
+  out.push_back(current);
+  return out;
+}
+
+FlowInterval HybridArc::flow_interval(long j) const {
+  if (empty() || j < j_.front() || j > j_.back()) {
+    throw InvalidArgument("HybridArc::flow_interval: j = " + std::to_string(j) +
+                          " is not in the hybrid time domain");
+  }
+  for (const FlowInterval& iv : flow_intervals()) {
+    if (iv.j == j) return iv;
+  }
+  throw InvalidArgument("HybridArc::flow_interval: j = " + std::to_string(j) + " not found");
+}
+
+Eigen::VectorXd HybridArc::at(double t, long j) const {
+  // Samples of one j are contiguous and sorted by t: binary search inside them.
+  const auto first = std::lower_bound(j_.begin(), j_.end(), j);
+  const auto last = std::upper_bound(j_.begin(), j_.end(), j);
+  if (first == last) {
+    throw InvalidArgument("HybridArc::at: j = " + std::to_string(j) + " is not in the domain");
+  }
+  const std::size_t lo = static_cast<std::size_t>(first - j_.begin());
+  const std::size_t hi = static_cast<std::size_t>(last - j_.begin()) - 1;
+  if (t < t_[lo] || t > t_[hi]) {
+    std::ostringstream os;
+    os << "HybridArc::at: t = " << t << " is outside the flow interval [" << t_[lo] << ", "
+       << t_[hi] << "] of j = " << j;
+    throw InvalidArgument(os.str());
+  }
+  const auto it = std::lower_bound(t_.begin() + static_cast<long>(lo),
+                                   t_.begin() + static_cast<long>(hi) + 1, t);
+  std::size_t k = static_cast<std::size_t>(it - t_.begin());
+  if (t_[k] == t) return state(k);
+  const std::size_t k0 = k - 1;
+  const double w = (t - t_[k0]) / (t_[k] - t_[k0]);
+  return (1.0 - w) * state(k0) + w * state(k);
+}
+
+long HybridArc::J(double t) const {
+  if (empty() || t < t_.front() || t > t_.back()) {
+    throw InvalidArgument("HybridArc::J: t is outside the arc's time span");
+  }
+  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
+  return j_[static_cast<std::size_t>(it - t_.begin()) - 1];
+}
+
+std::vector<double> HybridArc::evaluate(
+    const std::function<double(std::span<const double>)>& f) const {
+  std::vector<double> out;
+  out.reserve(size());
+  for (std::size_t k = 0; k < size(); ++k) out.push_back(f(x(k)));
+  return out;
+}
+
+void HybridArc::write_csv(std::ostream& os) const {
+  os << "t,j";
+  for (const auto& n : names_) os << ',' << n;
+  os << '\n';
+  os.precision(std::numeric_limits<double>::max_digits10);
+  for (std::size_t k = 0; k < size(); ++k) {
+    os << t_[k] << ',' << j_[k];
+    for (double v : x(k)) os << ',' << v;
+    os << '\n';
+  }
+}
+
+void HybridArc::write_csv(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw InvalidArgument("cannot open output file '" + path + "' for writing");
+  write_csv(out);
+  if (!out) throw InvalidArgument("error while writing '" + path + "'");
+}
+
+}  // namespace hybrid

@@ -1,0 +1,397 @@
+// The simulation loop of simulate_with.hpp, compiled once for all models.
+//
+// Event detection tracks the truth value of every guard atom, not its sign:
+// an atom a ≥ 0 of C matters when it turns false (the flow leaves C), an atom
+// of D when it turns true (the flow reaches D). Sets are monotone formulas of
+// their atoms (negations live in the atoms), so no other change can alter
+// membership. This is the trigger rule that makes the CVODE pitfalls harmless:
+//  - a guard exactly zero at the start is "true" and is not an event until it
+//    goes negative (a ball restarted on the floor moving up triggers nothing);
+//  - a post-jump state a hair outside C (within set_tolerance) counts as on
+//    the boundary: moving inwards triggers nothing, moving outwards is "no
+//    flow possible";
+//  - a guard identically zero never changes truth.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "hybrid/simulate_with.hpp"
+
+namespace hybrid {
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// Root-time resolution, as CVODE's (NUMERICS.md): it degrades with |t|.
+double time_resolution(double t, double width) { return 100.0 * kEps * (std::abs(t) + std::abs(width)); }
+
+struct GuardContext {
+  const ErasedModel* model = nullptr;
+  int flow_atoms = 0;
+  std::vector<double> scale;  // per guard, for the integrator only
+};
+
+double guard_value(const ErasedModel& m, int flow_atoms, int i, const double* x) {
+  return i < flow_atoms ? m.flow_set.atom_value(i, x) : m.jump_set.atom_value(i - flow_atoms, x);
+}
+
+void scaled_guards(const void* ctx, const double* x, double* g) {
+  const auto& c = *static_cast<const GuardContext*>(ctx);
+  const int n = static_cast<int>(c.scale.size());
+  for (int i = 0; i < n; ++i) g[i] = c.scale[i] * guard_value(*c.model, c.flow_atoms, i, x);
+}
+
+bool finite_and_bounded(std::span<const double> x, double bound) {
+  return std::all_of(x.begin(), x.end(), [bound](double v) { return std::isfinite(v) && std::abs(v) <= bound; });
+}
+
+double max_abs(std::span<const double> x) {
+  double m = 0.0;
+  for (double v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
+std::string state_text(const std::vector<std::string>& names, std::span<const double> x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "(";
+  for (std::size_t i = 0; i < x.size(); ++i) os << (i ? ", " : "") << names[i] << " = " << x[i];
+  os << ")";
+  return os.str();
+}
+
+class Engine {
+ public:
+  Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& o, FlowIntegrator& integ)
+      : m_(m), h_(h), o_(o), integ_(integ), n_(m.dim) {
+    nc_ = m.flow_set.atom_count();
+    ng_ = nc_ + m.jump_set.atom_count();
+    guard_ctx_.model = &m_;
+    guard_ctx_.flow_atoms = nc_;
+    guard_ctx_.scale.assign(ng_, 1.0);
+    directions_.resize(ng_);
+    for (int i = 0; i < ng_; ++i) directions_[i] = i < nc_ ? -1 : +1;
+    g_.resize(ng_);
+    truth_.resize(ng_);
+    new_truth_.resize(ng_);
+    xs_.resize(n_);
+    xhi_.resize(n_);
+  }
+
+  SimulationResult run(std::span<const double> x0);
+
+ private:
+  enum class SegmentEnd { reached_t, stopped, no_flow, failure, not_finite };
+
+  SegmentEnd flow_segment();
+  // Locates the change of guard i's truth on [lo, hi] (truth `before` at lo,
+  // its negation at hi); returns the bracket with hi just past the change.
+  std::pair<double, double> locate(int i, double lo, double hi, bool before);
+  bool atom_truth(int i, double g) const { (void)i; return g >= 0.0; }
+  bool relevant_change(int i, bool before, bool after) const {
+    return i < nc_ ? (before && !after) : (!before && after);
+  }
+  void eval_guards(const double* x) {
+    for (int i = 0; i < ng_; ++i) g_[i] = guard_value(m_, nc_, i, x);
+  }
+  void end(TerminationCause c, std::string msg) {
+    r_.cause = c;
+    r_.message = std::move(msg);
+  }
+  void add_segment_stats() {
+    const SolverStats s = integ_.segment_stats();
+    r_.stats.steps += s.steps;
+    r_.stats.rhs_evaluations += s.rhs_evaluations;
+    r_.stats.guard_evaluations += s.guard_evaluations;
+    r_.stats.error_test_failures += s.error_test_failures;
+    r_.stats.nonlinear_iterations += s.nonlinear_iterations;
+    r_.stats.segments += 1;
+  }
+
+  const ErasedModel& m_;
+  const Horizon& h_;
+  const SimulationOptions& o_;
+  FlowIntegrator& integ_;
+  const int n_;
+  int nc_ = 0, ng_ = 0;
+  GuardContext guard_ctx_;
+  std::vector<int> directions_;
+  std::vector<double> g_;
+  std::vector<char> truth_, new_truth_;
+  std::vector<double> xs_, xhi_;
+
+  SimulationResult r_;
+  double t_ = 0.0;
+  long j_ = 0;
+  std::vector<double> x_;
+  // Set by the segment that stopped: guard, bracket.
+  int stop_guard_ = -1;
+  double stop_lo_ = 0.0, stop_hi_ = 0.0;
+  std::string failure_;
+};
+
+SimulationResult Engine::run(std::span<const double> x0) {
+  r_.arc = HybridArc(n_, m_.component_names);
+  for (int i = 0; i < nc_; ++i) r_.guard_names.push_back("C: " + m_.flow_set.atom_name(i));
+  for (int i = nc_; i < ng_; ++i) r_.guard_names.push_back("D: " + m_.jump_set.atom_name(i - nc_));
+  t_ = h_.t0;
+  j_ = h_.j0;
+  x_.assign(x0.begin(), x0.end());
+  r_.arc.push_back(t_, j_, x_.data());
+
+  const double tol = o_.set_tolerance;
+  bool flow_blocked = false;
+  long zeno_run = 0;
+  double last_jump_t = -std::numeric_limits<double>::infinity();
+  std::vector<double> successors;
+
+  for (;;) {
+    if (!finite_and_bounded(x_, o_.max_state_magnitude)) {
+      end(TerminationCause::state_not_finite, "state not finite at t = " + std::to_string(t_));
+      break;
+    }
+    const bool in_c = m_.flow_set.contains(x_.data(), tol);
+    const bool in_d = m_.jump_set.contains(x_.data(), tol);
+    if (in_d && (o_.priority == Priority::jump || !in_c || flow_blocked)) {
+      if (j_ >= h_.j) {
+        std::ostringstream os;
+        os << "a jump was due at t = " << t_ << " but j = " << j_ << " is the end of JSPAN";
+        end(TerminationCause::j_reached, os.str());
+        break;
+      }
+      successors.clear();
+      m_.jump(m_.context, x_.data(), successors);
+      if (successors.size() < static_cast<std::size_t>(n_)) {
+        end(TerminationCause::left_C_and_D,
+            "x is in D but the jump map returned no successor at t = " + std::to_string(t_));
+        break;
+      }
+      EventRecord ev;
+      ev.t = t_;
+      ev.j = j_;
+      ev.guard = flow_blocked ? stop_guard_ : -1;
+      ev.bracket_lo = flow_blocked ? stop_lo_ : t_;
+      ev.bracket_hi = flow_blocked ? stop_hi_ : t_;
+      ev.x_before = x_;
+      ev.x_after.assign(successors.begin(), successors.begin() + n_);
+      zeno_run = (t_ - last_jump_t <= o_.zeno_flow_time) ? zeno_run + 1 : 1;
+      last_jump_t = t_;
+      if (!finite_and_bounded(ev.x_after, o_.max_state_magnitude)) {
+        r_.events.push_back(std::move(ev));
+        end(TerminationCause::state_not_finite,
+            "the jump map returned a non-finite state at t = " + std::to_string(t_));
+        break;
+      }
+      x_ = ev.x_after;
+      r_.events.push_back(std::move(ev));
+      ++j_;
+      r_.arc.push_back(t_, j_, x_.data());
+      flow_blocked = false;
+      stop_guard_ = -1;
+      if (zeno_run >= o_.zeno_jumps) {
+        std::ostringstream os;
+        os << zeno_run << " consecutive jumps with at most " << o_.zeno_flow_time
+           << " flow time between them, at t = " << t_ << " (zeno_jumps)";
+        end(TerminationCause::zeno_suspected, os.str());
+        break;
+      }
+      continue;
+    }
+    if (!in_c || flow_blocked) {
+      end(TerminationCause::left_C_and_D,
+          (in_c ? "no flow in C is possible and x is not in D at t = " : "x is in neither C nor D at t = ") +
+              std::to_string(t_) + ", x = " + state_text(m_.component_names, x_));
+      break;
+    }
+    if (t_ >= h_.t) {
+      end(TerminationCause::t_reached, "reached the end of TSPAN");
+      break;
+    }
+    const SegmentEnd seg = flow_segment();
+    add_segment_stats();
+    if (seg == SegmentEnd::reached_t) {
+      end(TerminationCause::t_reached, "reached the end of TSPAN");
+      break;
+    }
+    if (seg == SegmentEnd::failure) {
+      end(TerminationCause::solver_failure, failure_);
+      break;
+    }
+    if (seg == SegmentEnd::not_finite) {
+      end(TerminationCause::state_not_finite, failure_);
+      break;
+    }
+    flow_blocked = true;  // stopped or no_flow: decide at the top
+  }
+  return std::move(r_);
+}
+
+Engine::SegmentEnd Engine::flow_segment() {
+  const double tol = o_.set_tolerance;
+  const double t_start = t_;
+  // Guard scaling for the integrator (NUMERICS.md: 6.4.1 tests glo*ghi < 0,
+  // which underflows for tiny guard values): bring |g(x0)| to order one.
+  eval_guards(x_.data());
+  for (int i = 0; i < ng_; ++i) {
+    const double a = std::abs(g_[i]);
+    guard_ctx_.scale[i] = (a > 0.0 && a < 1.0) ? std::min(1.0 / a, 1e100) : 1.0;
+    // Atoms of C inside the tolerance band count as true: the state is on the
+    // boundary of C (see the file comment).
+    truth_[i] = i < nc_ ? (g_[i] >= -tol) : atom_truth(i, g_[i]);
+  }
+  FlowProblem p;
+  p.dim = n_;
+  p.guard_count = ng_;
+  p.rhs_context = m_.context;
+  p.rhs = m_.flow;
+  p.guard_context = &guard_ctx_;
+  p.guards = &scaled_guards;
+  p.directions = directions_.data();
+  integ_.start(p, o_, t_, x_.data(), h_.t);
+
+  double prev_t = t_;
+  const int k = o_.interior_samples;
+  for (;;) {
+    StepReport rep = integ_.advance();
+    if (rep.kind == StepReport::Kind::failure) {
+      std::ostringstream os;
+      os.precision(10);
+      os << rep.message << " at t = " << rep.t;
+      const double mag = max_abs(x_);
+      os << " (|x| = " << mag << " at the last accepted sample";
+      if (mag > 1e6 * (1.0 + max_abs(r_.arc.x(0)))) os << "; the state is growing without bound: finite-time blow-up?";
+      os << ")";
+      failure_ = os.str();
+      return SegmentEnd::failure;
+    }
+    const std::span<const double> xr(rep.x, n_);
+    if (!finite_and_bounded(xr, o_.max_state_magnitude)) {
+      std::ostringstream os;
+      os.precision(10);
+      os << "state not finite (|x| > max_state_magnitude = " << o_.max_state_magnitude << ") at t = " << rep.t
+         << ": finite-time blow-up";
+      failure_ = os.str();
+      return SegmentEnd::not_finite;
+    }
+    if (rep.kind == StepReport::Kind::crossing) ++r_.stats.integrator_roots;
+    bool crossing_explained = false;
+    // Checkpoints: k interior points of (prev_t, rep.t) on the dense output,
+    // then rep.t itself.
+    double s_prev = prev_t;
+    for (int c = 1; c <= k + 1; ++c) {
+      const double s = c <= k ? prev_t + (rep.t - prev_t) * c / (k + 1) : rep.t;
+      const double* xs = rep.x;
+      if (c <= k) {
+        integ_.interpolate(s, xs_.data());
+        xs = xs_.data();
+      }
+      eval_guards(xs);
+      struct Change { int guard; double lo, hi; };
+      std::vector<Change> changes;
+      for (int i = 0; i < ng_; ++i) {
+        new_truth_[i] = atom_truth(i, g_[i]);
+        if (new_truth_[i] != truth_[i] && relevant_change(i, truth_[i], new_truth_[i])) {
+          auto [lo, hi] = locate(i, s_prev, s, truth_[i]);
+          changes.push_back({i, lo, hi});
+        }
+      }
+      if (!changes.empty()) crossing_explained = true;
+      std::sort(changes.begin(), changes.end(), [](const Change& a, const Change& b) { return a.hi < b.hi; });
+      for (const Change& ch : changes) {
+        ++r_.stats.located_events;
+        const double* xh = xs;
+        if (ch.hi != s) {
+          integ_.interpolate(ch.hi, xhi_.data());
+          xh = xhi_.data();
+        }
+        const bool in_d = m_.jump_set.contains(xh, tol);
+        const bool in_c0 = m_.flow_set.contains(xh, 0.0);
+        const bool jump_due = in_d && (o_.priority == Priority::jump || !in_c0);
+        if (!jump_due && in_c0) continue;  // e.g. velocity changes sign in mid-air
+        stop_guard_ = ch.guard;
+        stop_lo_ = ch.lo;
+        stop_hi_ = ch.hi;
+        if (!in_c0 && ch.hi - t_start <= 4.0 * time_resolution(ch.hi, ch.hi - t_start)) {
+          return SegmentEnd::no_flow;  // leaves C at once: no flow is possible
+        }
+        t_ = ch.hi;
+        x_.assign(xh, xh + n_);
+        r_.arc.push_back(t_, j_, x_.data());
+        return SegmentEnd::stopped;
+      }
+      std::copy(new_truth_.begin(), new_truth_.end(), truth_.begin());
+      s_prev = s;
+    }
+    if (rep.kind == StepReport::Kind::crossing && !crossing_explained) ++r_.stats.ignored_redetections;
+    t_ = rep.t;
+    x_.assign(rep.x, rep.x + n_);
+    if (rep.kind == StepReport::Kind::stop_reached || t_ >= h_.t) {
+      r_.arc.push_back(t_, j_, x_.data());
+      return SegmentEnd::reached_t;
+    }
+    if (o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
+    prev_t = rep.t;
+  }
+}
+
+std::pair<double, double> Engine::locate(int i, double lo, double hi, bool before) {
+  // Illinois (modified regula falsi) on the dense output, keeping the
+  // invariant truth(lo) == before, truth(hi) == !before; falls back to
+  // bisection when a value is exactly zero or the bracket stops shrinking.
+  // Returns hi: the after-crossing end (NUMERICS.md).
+  const double res = time_resolution(hi, hi - lo);
+  auto value_at = [&](double t) {
+    integ_.interpolate(t, xs_.data());
+    return guard_value(m_, nc_, i, xs_.data());
+  };
+  double ghi = value_at(hi);
+  double glo = value_at(lo);
+  int side = 0;
+  for (int it = 0; it < 200 && hi - lo > res; ++it) {
+    double t = 0.5 * (lo + hi);
+    const bool secant_ok = std::isfinite(glo) && std::isfinite(ghi) && glo != 0.0 && ghi != 0.0 &&
+                           (glo < 0.0) != (ghi < 0.0) && it % 4 != 3;
+    if (secant_ok) {
+      t = hi - ghi * (hi - lo) / (ghi - glo);
+      const double margin = 0.5 * res;
+      t = std::clamp(t, lo + margin, hi - margin);
+    }
+    const double gt = value_at(t);
+    if (atom_truth(i, gt) == before) {
+      lo = t;
+      glo = gt;
+      if (side == -1) ghi *= 0.5;  // Illinois: halve the retained end
+      side = -1;
+    } else {
+      hi = t;
+      ghi = gt;
+      if (side == +1) glo *= 0.5;
+      side = +1;
+    }
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+SimulationResult simulate_erased(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
+                                 const SimulationOptions& options, FlowIntegrator& integrator) {
+  options.validate();
+  horizon.validate();
+  if (static_cast<int>(x0.size()) != model.dim) {
+    throw InvalidArgument("x0 has " + std::to_string(x0.size()) + " components but the model has dimension " +
+                          std::to_string(model.dim));
+  }
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    if (!std::isfinite(x0[i])) {
+      throw InvalidArgument("x0 component " + model.component_names[i] + " = " + std::to_string(x0[i]) +
+                            " is not finite");
+    }
+  }
+  Engine engine(model, horizon, options, integrator);
+  return engine.run(x0);
+}
+
+}  // namespace hybrid

@@ -1,0 +1,78 @@
+#include "hybrid/simulation_options.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "hybrid/errors.hpp"
+#include "hybrid/horizon.hpp"
+#include "hybrid/simulation_result.hpp"
+
+namespace hybrid {
+
+namespace {
+template <class T>
+[[noreturn]] void bad(const char* field, T value, const char* requirement) {
+  std::ostringstream os;
+  os << field << " = " << value << " is invalid: " << requirement;
+  throw InvalidArgument(os.str());
+}
+}  // namespace
+
+void SimulationOptions::validate() const {
+  if (!(rtol > 0.0) || !std::isfinite(rtol)) bad("rtol", rtol, "must be a finite number > 0");
+  if (rtol >= 1.0) bad("rtol", rtol, "must be < 1");
+  if (!(atol > 0.0) || !std::isfinite(atol)) bad("atol", atol, "must be a finite number > 0");
+  if (!(max_step > 0.0)) bad("max_step", max_step, "must be > 0 (infinity for no limit)");
+  if (max_internal_steps <= 0) bad("max_internal_steps", max_internal_steps, "must be > 0");
+  if (interior_samples < 0) bad("interior_samples", interior_samples, "must be >= 0");
+  if (!(set_tolerance >= 0.0) || !std::isfinite(set_tolerance)) {
+    bad("set_tolerance", set_tolerance, "must be a finite number >= 0");
+  }
+  if (zeno_jumps <= 0) bad("zeno_jumps", zeno_jumps, "must be > 0");
+  if (!(zeno_flow_time >= 0.0)) bad("zeno_flow_time", zeno_flow_time, "must be >= 0");
+  if (!(max_state_magnitude > 0.0)) bad("max_state_magnitude", max_state_magnitude, "must be > 0");
+}
+
+void Horizon::validate() const {
+  if (!std::isfinite(t0)) bad("tspan start", t0, "must be finite");
+  if (std::isnan(t)) bad("tspan end", t, "must be a number");
+  if (!(t > t0)) {
+    std::ostringstream os;
+    os << "tspan [" << t0 << ", " << t << "] is " << (t < t0 ? "reversed" : "empty")
+       << ": the end must be greater than the start";
+    throw InvalidArgument(os.str());
+  }
+  if (j0 < 0) bad("jspan start", j0, "must be >= 0");
+  if (std::isinf(t) && j == std::numeric_limits<long>::max()) {
+    throw InvalidArgument("horizon is unbounded: give a finite tspan end or a jspan end");
+  }
+  if (j < j0) {
+    std::ostringstream os;
+    os << "jspan [" << j0 << ", " << j << "] is reversed: the end must be >= the start";
+    throw InvalidArgument(os.str());
+  }
+}
+
+std::string_view to_string(TerminationCause cause) {
+  switch (cause) {
+    case TerminationCause::t_reached: return "t_reached";
+    case TerminationCause::j_reached: return "j_reached";
+    case TerminationCause::left_C_and_D: return "left_C_and_D";
+    case TerminationCause::state_not_finite: return "state_not_finite";
+    case TerminationCause::solver_failure: return "solver_failure";
+    case TerminationCause::zeno_suspected: return "zeno_suspected";
+  }
+  return "unknown";
+}
+
+TerminationCause termination_cause_from_string(std::string_view name) {
+  for (auto c : {TerminationCause::t_reached, TerminationCause::j_reached,
+                 TerminationCause::left_C_and_D, TerminationCause::state_not_finite,
+                 TerminationCause::solver_failure, TerminationCause::zeno_suspected}) {
+    if (to_string(c) == name) return c;
+  }
+  throw InvalidArgument("unknown termination cause '" + std::string(name) + "'");
+}
+
+}  // namespace hybrid

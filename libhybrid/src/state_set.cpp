@@ -1,0 +1,145 @@
+#include "hybrid/state_set.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace hybrid {
+
+StateSet::StateSet() : nodes_{Node{Kind::all}}, root_(0) {}
+
+StateSet StateSet::everything() { return StateSet(); }
+
+StateSet StateSet::nothing() {
+  StateSet s;
+  s.nodes_[0].kind = Kind::none;
+  return s;
+}
+
+StateSet StateSet::atom(std::string name, AtomFunction g) {
+  StateSet s;
+  s.atoms_.push_back(Atom{std::move(name), std::move(g), false});
+  s.nodes_[0] = Node{Kind::atom, 0};
+  return s;
+}
+
+int StateSet::append(const StateSet& other) {
+  const int atom_offset = atom_count();
+  const int node_offset = static_cast<int>(nodes_.size());
+  atoms_.insert(atoms_.end(), other.atoms_.begin(), other.atoms_.end());
+  for (Node n : other.nodes_) {
+    if (n.atom >= 0) n.atom += atom_offset;
+    if (n.lhs >= 0) n.lhs += node_offset;
+    if (n.rhs >= 0) n.rhs += node_offset;
+    nodes_.push_back(n);
+  }
+  return other.root_ + node_offset;
+}
+
+StateSet StateSet::combine(Kind kind, const StateSet& a, const StateSet& b) {
+  // Constant folding keeps the atom list free of atoms that cannot matter
+  // (they would only cost event evaluations).
+  const bool conj = kind == Kind::conjunction;
+  if (a.is_everything()) return conj ? b : a;
+  if (b.is_everything()) return conj ? a : b;
+  if (a.is_nothing()) return conj ? a : b;
+  if (b.is_nothing()) return conj ? b : a;
+  StateSet s;
+  s.nodes_.clear();
+  s.nodes_.push_back(Node{kind});
+  const int lhs = s.append(a);
+  const int rhs = s.append(b);
+  s.nodes_[0].lhs = lhs;
+  s.nodes_[0].rhs = rhs;
+  s.root_ = 0;
+  return s;
+}
+
+StateSet operator&&(const StateSet& a, const StateSet& b) {
+  return StateSet::combine(StateSet::Kind::conjunction, a, b);
+}
+
+StateSet operator||(const StateSet& a, const StateSet& b) {
+  return StateSet::combine(StateSet::Kind::disjunction, a, b);
+}
+
+StateSet operator!(const StateSet& a) {
+  // De Morgan down to the atoms; ¬{g ≥ 0} is the closed set {−g ≥ 0}.
+  StateSet s = a;
+  for (auto& at : s.atoms_) {
+    at.negated = !at.negated;
+  }
+  for (auto& n : s.nodes_) {
+    switch (n.kind) {
+      case StateSet::Kind::all: n.kind = StateSet::Kind::none; break;
+      case StateSet::Kind::none: n.kind = StateSet::Kind::all; break;
+      case StateSet::Kind::conjunction: n.kind = StateSet::Kind::disjunction; break;
+      case StateSet::Kind::disjunction: n.kind = StateSet::Kind::conjunction; break;
+      case StateSet::Kind::atom: break;
+    }
+  }
+  return s;
+}
+
+double StateSet::atom_value(int i, const double* x) const {
+  const Atom& a = atoms_[i];
+  const double g = a.g(x);
+  return a.negated ? -g : g;
+}
+
+bool StateSet::eval(int node, const double* x, double tol) const {
+  const Node& n = nodes_[node];
+  switch (n.kind) {
+    case Kind::all: return true;
+    case Kind::none: return false;
+    case Kind::atom: return atom_value(n.atom, x) >= -tol;
+    case Kind::conjunction: return eval(n.lhs, x, tol) && eval(n.rhs, x, tol);
+    case Kind::disjunction: return eval(n.lhs, x, tol) || eval(n.rhs, x, tol);
+  }
+  return false;
+}
+
+bool StateSet::contains(const double* x, double tol) const { return eval(root_, x, tol); }
+
+bool StateSet::is_everything() const { return nodes_[root_].kind == Kind::all; }
+bool StateSet::is_nothing() const { return nodes_[root_].kind == Kind::none; }
+
+std::string StateSet::describe(int node) const {
+  const Node& n = nodes_[node];
+  switch (n.kind) {
+    case Kind::all: return "everything";
+    case Kind::none: return "nothing";
+    case Kind::atom: {
+      const Atom& a = atoms_[n.atom];
+      return a.negated ? "not(" + a.name + ")" : a.name;
+    }
+    case Kind::conjunction: return "(" + describe(n.lhs) + " and " + describe(n.rhs) + ")";
+    case Kind::disjunction: return "(" + describe(n.lhs) + " or " + describe(n.rhs) + ")";
+  }
+  return "";
+}
+
+std::string StateSet::describe() const { return describe(root_); }
+
+namespace {
+std::string bound_name(int component, const char* op, double value) {
+  std::ostringstream os;
+  os << "x[" << component << "] " << op << " " << value;
+  return os.str();
+}
+}  // namespace
+
+StateSet at_least(int component, double value) {
+  return StateSet::atom(bound_name(component, ">=", value),
+                        [component, value](const double* x) { return x[component] - value; });
+}
+
+StateSet at_most(int component, double value) {
+  return StateSet::atom(bound_name(component, "<=", value),
+                        [component, value](const double* x) { return value - x[component]; });
+}
+
+StateSet equal_to(int component, double value) {
+  return at_least(component, value) && at_most(component, value);
+}
+
+}  // namespace hybrid

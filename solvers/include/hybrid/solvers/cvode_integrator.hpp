@@ -1,0 +1,42 @@
+#pragma once
+// CVODE (SUNDIALS 6.4) as a FlowIntegrator: BDF with a dense direct linear
+// solver (stiff-safe default) or Adams with a fixed-point nonlinear solver,
+// CV_ONE_STEP stepping with a stop time, rootfinding on all guard atoms with
+// the directions the engine asks for, dense output through CVodeGetDky.
+//
+// One CVODE memory block lives as long as the integrator and is re-used with
+// CVodeReInit after every jump; CVodeReInit resets CVODE's counters, so
+// segment_stats() reports one segment and the engine accumulates.
+//
+// Pitfalls handled here (NUMERICS.md): CVODE's 500-step default (the engine's
+// per-segment limit `max_internal_steps` replaces it), Adams needs a
+// fixed-point nonlinear solver, error messages are captured instead of
+// printed, inactive-root warnings are silenced (a guard identically zero is
+// legitimate).
+#include <memory>
+#include <string>
+
+#include "hybrid/flow_integrator.hpp"
+
+namespace hybrid {
+
+class CvodeIntegrator final : public FlowIntegrator {
+ public:
+  CvodeIntegrator();
+  ~CvodeIntegrator() override;
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  void start(const FlowProblem& problem, const SimulationOptions& options, double t0, const double* x0,
+             double t_stop) override;
+  StepReport advance() override;
+  void interpolate(double t, double* x) override;
+  SolverStats segment_stats() const override;
+  std::string name() const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hybrid

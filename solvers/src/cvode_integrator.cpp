@@ -1,0 +1,225 @@
+#include "hybrid/solvers/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "hybrid/solvers/sundials_compat.hpp"
+
+namespace hybrid {
+
+struct CvodeIntegrator::Impl {
+  SUNContext ctx = nullptr;
+  void* mem = nullptr;
+  N_Vector y = nullptr;
+  N_Vector ytmp = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;
+  int dim = -1;
+  int guards = -1;
+  FlowMethod method = FlowMethod::bdf;
+
+  FlowProblem problem;
+  double t_stop = std::numeric_limits<double>::infinity();
+  double t_start = 0.0;
+  long max_steps = 0;
+  long steps_this_segment = 0;
+  std::vector<int> root_info;
+  std::vector<int> crossed;
+  std::string last_error;
+
+  ~Impl() { release(); }
+
+  void release() {
+    if (mem) CVodeFree(&mem);
+    if (NLS) SUNNonlinSolFree(NLS);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (ytmp) N_VDestroy(ytmp);
+    mem = nullptr;
+    NLS = nullptr;
+    LS = nullptr;
+    A = nullptr;
+    y = ytmp = nullptr;
+    dim = guards = -1;
+  }
+
+  static int rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user) {
+    const auto* self = static_cast<Impl*>(user);
+    self->problem.rhs(self->problem.rhs_context, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
+    for (int i = 0; i < self->dim; ++i) {
+      if (!std::isfinite(N_VGetArrayPointer(dxdt)[i])) return 1;  // recoverable: CVODE cuts the step
+    }
+    return 0;
+  }
+  static int roots(sunrealtype, N_Vector x, sunrealtype* g, void* user) {
+    const auto* self = static_cast<Impl*>(user);
+    self->problem.guards(self->problem.guard_context, N_VGetArrayPointer(x), g);
+    return 0;
+  }
+  static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    std::ostringstream os;
+    os << module << "::" << function << " (" << code << "): " << msg;
+    self->last_error = os.str();
+  }
+
+  void check(int flag, const char* call) {
+    if (flag < 0) {
+      throw std::runtime_error(std::string("CVODE set-up failed in ") + call + ": " +
+                               CVodeGetReturnFlagName(flag) + (last_error.empty() ? "" : " — " + last_error));
+    }
+  }
+
+  void build(const FlowProblem& p, FlowMethod m, double t0) {
+    release();
+    dim = p.dim;
+    guards = p.guard_count;
+    method = m;
+    y = N_VNew_Serial(dim, ctx);
+    ytmp = N_VNew_Serial(dim, ctx);
+    mem = CVodeCreate(m == FlowMethod::bdf ? CV_BDF : CV_ADAMS, ctx);
+    if (!y || !ytmp || !mem) throw std::runtime_error("CVODE: out of memory");
+    check(CVodeSetErrHandlerFn(mem, &on_error, this), "CVodeSetErrHandlerFn");
+    check(CVodeInit(mem, &rhs, t0, y), "CVodeInit");
+    check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+    if (m == FlowMethod::bdf) {
+      A = SUNDenseMatrix(dim, dim, ctx);
+      LS = SUNLinSol_Dense(y, A, ctx);
+      check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
+    } else {
+      // Adams without a linear solver needs a fixed-point nonlinear solver,
+      // else the first call fails (NUMERICS.md).
+      NLS = SUNNonlinSol_FixedPoint(y, 0, ctx);
+      check(CVodeSetNonlinearSolver(mem, NLS), "CVodeSetNonlinearSolver");
+    }
+    if (guards > 0) {
+      check(CVodeRootInit(mem, guards, &roots), "CVodeRootInit");
+      check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+    }
+    root_info.assign(guards, 0);
+    crossed.assign(guards, 0);
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator() : impl_(std::make_unique<Impl>()) {
+  if (sundials::create_context(&impl_->ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
+}
+
+CvodeIntegrator::~CvodeIntegrator() {
+  impl_->release();
+  if (impl_->ctx) SUNContext_Free(&impl_->ctx);
+}
+
+void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions& options, double t0,
+                            const double* x0, double t_stop) {
+  Impl& s = *impl_;
+  s.problem = problem;
+  s.last_error.clear();
+  const bool rebuild = !s.mem || s.dim != problem.dim || s.guards != problem.guard_count || s.method != options.method;
+  if (rebuild) s.build(problem, options.method, t0);
+  std::copy(x0, x0 + problem.dim, N_VGetArrayPointer(s.y));
+  s.check(CVodeReInit(s.mem, t0, s.y), "CVodeReInit");
+  s.check(CVodeSStolerances(s.mem, options.rtol, options.atol), "CVodeSStolerances");
+  s.check(CVodeSetMaxStep(s.mem, std::isfinite(options.max_step) ? options.max_step : 0.0), "CVodeSetMaxStep");
+  // CV_ONE_STEP takes one step per call, so CVODE's own per-call limit (500
+  // by default) never binds; the per-segment limit is counted in advance().
+  s.check(CVodeSetMaxNumSteps(s.mem, 1000), "CVodeSetMaxNumSteps");
+  s.max_steps = options.max_internal_steps;
+  s.steps_this_segment = 0;
+  s.t_stop = t_stop;
+  s.t_start = t0;
+  if (std::isfinite(t_stop)) s.check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime");
+  if (s.guards > 0) {
+    s.check(CVodeSetRootDirection(s.mem, const_cast<int*>(problem.directions)), "CVodeSetRootDirection");
+  }
+}
+
+StepReport CvodeIntegrator::advance() {
+  Impl& s = *impl_;
+  StepReport r;
+  long nst_before = 0;
+  CVodeGetNumSteps(s.mem, &nst_before);
+  if (nst_before >= s.max_steps) {
+    r.kind = StepReport::Kind::failure;
+    CVodeGetCurrentTime(s.mem, &r.t);
+    r.message = "CV_TOO_MUCH_WORK: more than max_internal_steps = " + std::to_string(s.max_steps) +
+                " internal steps in one flow segment";
+    return r;
+  }
+  // With CV_ONE_STEP, tout only fixes the direction and bounds CVODE's first
+  // step estimate; an unbounded TSPAN gets a far but finite one.
+  const double tout = std::isfinite(s.t_stop) ? s.t_stop : s.t_start + 1e6 * (1.0 + std::abs(s.t_start));
+  sunrealtype tret = 0.0;
+  const int flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
+  r.t = tret;
+  r.x = N_VGetArrayPointer(s.y);
+  sunrealtype hu = 0.0;
+  CVodeGetLastStep(s.mem, &hu);
+  sunrealtype tn = tret;
+  CVodeGetCurrentTime(s.mem, &tn);
+  r.step_begin = tn - hu;
+  if (flag == CV_ROOT_RETURN) {
+    CVodeGetRootInfo(s.mem, s.root_info.data());
+    s.crossed = s.root_info;
+    r.kind = StepReport::Kind::crossing;
+    r.crossed = s.crossed.data();
+    r.bracket_lo = tret - 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(tret) + std::abs(hu));
+  } else if (flag == CV_TSTOP_RETURN) {
+    r.kind = StepReport::Kind::stop_reached;
+  } else if (flag == CV_SUCCESS) {
+    r.kind = StepReport::Kind::step;
+  } else {
+    r.kind = StepReport::Kind::failure;
+    r.message = CVodeGetReturnFlagName(flag);
+    if (!s.last_error.empty()) r.message += " (" + s.last_error + ")";
+  }
+  return r;
+}
+
+void CvodeIntegrator::interpolate(double t, double* x) {
+  Impl& s = *impl_;
+  const int flag = CVodeGetDky(s.mem, t, 0, s.ytmp);
+  if (flag < 0) {
+    throw std::runtime_error(std::string("CVodeGetDky outside the last step: ") + CVodeGetReturnFlagName(flag));
+  }
+  const double* v = N_VGetArrayPointer(s.ytmp);
+  std::copy(v, v + s.dim, x);
+}
+
+SolverStats CvodeIntegrator::segment_stats() const {
+  const Impl& s = *impl_;
+  SolverStats st;
+  if (!s.mem) return st;
+  long v = 0;
+  CVodeGetNumSteps(s.mem, &v);
+  st.steps = v;
+  CVodeGetNumRhsEvals(s.mem, &v);
+  st.rhs_evaluations = v;
+  if (s.method == FlowMethod::bdf) {
+    // Finite-difference Jacobians cost right-hand-side calls too.
+    CVodeGetNumLinRhsEvals(s.mem, &v);
+    st.rhs_evaluations += v;
+  }
+  CVodeGetNumGEvals(s.mem, &v);
+  st.guard_evaluations = v;
+  CVodeGetNumErrTestFails(s.mem, &v);
+  st.error_test_failures = v;
+  CVodeGetNumNonlinSolvIters(s.mem, &v);
+  st.nonlinear_iterations = v;
+  return st;
+}
+
+std::string CvodeIntegrator::name() const { return impl_->method == FlowMethod::adams ? "cvode-adams" : "cvode-bdf"; }
+
+}  // namespace hybrid
