@@ -62,6 +62,18 @@ std::string state_text(const std::vector<std::string>& names, std::span<const do
   return os.str();
 }
 
+// "x[1] >= 0" → "velocity >= 0" with the model's component names.
+std::string readable_atom_name(std::string name, const std::vector<std::string>& components) {
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    const std::string token = "x[" + std::to_string(i) + "]";
+    for (std::size_t pos = name.find(token); pos != std::string::npos; pos = name.find(token, pos)) {
+      name.replace(pos, token.size(), components[i]);
+      pos += components[i].size();
+    }
+  }
+  return name;
+}
+
 class Engine {
  public:
   Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& o, FlowIntegrator& integ)
@@ -88,14 +100,26 @@ class Engine {
   SegmentEnd flow_segment();
   // Locates the change of guard i's truth on [lo, hi] (truth `before` at lo,
   // its negation at hi); returns the bracket with hi just past the change.
-  std::pair<double, double> locate(int i, double lo, double hi, bool before);
+  struct Bracket {
+    double lo, hi;
+    bool lo_moved;  // some point after the initial lo still had the old truth
+  };
+  Bracket locate(int i, double lo, double hi, bool before);
   bool atom_truth(int i, double g) const { (void)i; return g >= 0.0; }
   bool relevant_change(int i, bool before, bool after) const {
     return i < nc_ ? (before && !after) : (!before && after);
   }
+  // Equal up to a few ulps per component: the flow has not moved x.
+  bool same_state(const double* a, const double* b) const {
+    for (int i = 0; i < n_; ++i) {
+      if (std::abs(a[i] - b[i]) > 8.0 * kEps * std::max(1.0, std::abs(b[i]))) return false;
+    }
+    return true;
+  }
   void eval_guards(const double* x) {
     for (int i = 0; i < ng_; ++i) g_[i] = guard_value(m_, nc_, i, x);
   }
+  std::string readable(const std::string& atom) const { return readable_atom_name(atom, m_.component_names); }
   void end(TerminationCause c, std::string msg) {
     r_.cause = c;
     r_.message = std::move(msg);
@@ -134,8 +158,8 @@ class Engine {
 
 SimulationResult Engine::run(std::span<const double> x0) {
   r_.arc = HybridArc(n_, m_.component_names);
-  for (int i = 0; i < nc_; ++i) r_.guard_names.push_back("C: " + m_.flow_set.atom_name(i));
-  for (int i = nc_; i < ng_; ++i) r_.guard_names.push_back("D: " + m_.jump_set.atom_name(i - nc_));
+  for (int i = 0; i < nc_; ++i) r_.guard_names.push_back("C: " + readable(m_.flow_set.atom_name(i)));
+  for (int i = nc_; i < ng_; ++i) r_.guard_names.push_back("D: " + readable(m_.jump_set.atom_name(i - nc_)));
   t_ = h_.t0;
   j_ = h_.j0;
   x_.assign(x0.begin(), x0.end());
@@ -266,6 +290,16 @@ Engine::SegmentEnd Engine::flow_segment() {
       failure_ = os.str();
       return SegmentEnd::failure;
     }
+    if (rep.t <= prev_t) {
+      // t + h == t in floating point: the step size underflowed, which for a
+      // growing state is a finite-time escape.
+      std::ostringstream os;
+      os.precision(17);
+      os << "the step size underflowed (t + h == t) at t = " << rep.t << " with |x| = " << max_abs(std::span<const double>(rep.x, n_))
+         << ": finite-time blow-up?";
+      failure_ = os.str();
+      return SegmentEnd::failure;
+    }
     const std::span<const double> xr(rep.x, n_);
     if (!finite_and_bounded(xr, o_.max_state_magnitude)) {
       std::ostringstream os;
@@ -288,17 +322,21 @@ Engine::SegmentEnd Engine::flow_segment() {
         xs = xs_.data();
       }
       eval_guards(xs);
-      struct Change { int guard; double lo, hi; };
+      struct Change { int guard; double lo, hi; bool lo_moved; };
       std::vector<Change> changes;
       for (int i = 0; i < ng_; ++i) {
         new_truth_[i] = atom_truth(i, g_[i]);
         if (new_truth_[i] != truth_[i] && relevant_change(i, truth_[i], new_truth_[i])) {
-          auto [lo, hi] = locate(i, s_prev, s, truth_[i]);
-          changes.push_back({i, lo, hi});
+          const Bracket b = locate(i, s_prev, s, truth_[i]);
+          changes.push_back({i, b.lo, b.hi, b.lo_moved});
         }
       }
       if (!changes.empty()) crossing_explained = true;
-      std::sort(changes.begin(), changes.end(), [](const Change& a, const Change& b) { return a.hi < b.hi; });
+      // Earliest first; at equal times an atom of D first, so the event log
+      // names the guard that made the jump due.
+      std::sort(changes.begin(), changes.end(), [this](const Change& a, const Change& b) {
+        return a.hi != b.hi ? a.hi < b.hi : (a.guard >= nc_) > (b.guard >= nc_);
+      });
       for (const Change& ch : changes) {
         ++r_.stats.located_events;
         const double* xh = xs;
@@ -313,8 +351,11 @@ Engine::SegmentEnd Engine::flow_segment() {
         stop_guard_ = ch.guard;
         stop_lo_ = ch.lo;
         stop_hi_ = ch.hi;
-        if (!in_c0 && ch.hi - t_start <= 4.0 * time_resolution(ch.hi, ch.hi - t_start)) {
-          return SegmentEnd::no_flow;  // leaves C at once: no flow is possible
+        if (!in_c0 && ((ch.lo == t_start && !ch.lo_moved) || same_state(xh, x_.data()))) {
+          // The flow leaves C before the state has moved by more than
+          // rounding (points where x still rounds to x0 keep g = 0 exactly):
+          // no flow is possible from x.
+          return SegmentEnd::no_flow;
         }
         t_ = ch.hi;
         x_.assign(xh, xh + n_);
@@ -336,7 +377,7 @@ Engine::SegmentEnd Engine::flow_segment() {
   }
 }
 
-std::pair<double, double> Engine::locate(int i, double lo, double hi, bool before) {
+Engine::Bracket Engine::locate(int i, double lo, double hi, bool before) {
   // Illinois (modified regula falsi) on the dense output, keeping the
   // invariant truth(lo) == before, truth(hi) == !before; falls back to
   // bisection when a value is exactly zero or the bracket stops shrinking.
@@ -349,6 +390,7 @@ std::pair<double, double> Engine::locate(int i, double lo, double hi, bool befor
   double ghi = value_at(hi);
   double glo = value_at(lo);
   int side = 0;
+  bool lo_moved = false;
   for (int it = 0; it < 200 && hi - lo > res; ++it) {
     double t = 0.5 * (lo + hi);
     const bool secant_ok = std::isfinite(glo) && std::isfinite(ghi) && glo != 0.0 && ghi != 0.0 &&
@@ -362,6 +404,7 @@ std::pair<double, double> Engine::locate(int i, double lo, double hi, bool befor
     if (atom_truth(i, gt) == before) {
       lo = t;
       glo = gt;
+      lo_moved = true;
       if (side == -1) ghi *= 0.5;  // Illinois: halve the retained end
       side = -1;
     } else {
@@ -371,7 +414,7 @@ std::pair<double, double> Engine::locate(int i, double lo, double hi, bool befor
       side = +1;
     }
   }
-  return {lo, hi};
+  return {lo, hi, lo_moved};
 }
 
 }  // namespace

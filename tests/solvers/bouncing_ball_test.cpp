@@ -74,7 +74,7 @@ TEST(BouncingBall, EventLogRecordsBracketGuardAndStates) {
     EXPECT_EQ(r.guard_names[e.guard], "D: height <= 0");
     EXPECT_NEAR(e.x_after[1], -ball.restitution * e.x_before[1], 1e-15);
   }
-  EXPECT_EQ(r.stats.segments, 3);
+  EXPECT_EQ(r.stats.segments, 4);  // three flights to impacts 1-3, one to impact 4 (due at J = 3)
   EXPECT_GT(r.stats.steps, 0);
   EXPECT_GT(r.stats.rhs_evaluations, r.stats.steps);
 }

@@ -25,7 +25,13 @@ TEST(CvodePitfalls, StartOnTheFloorMovingDownJumpsAtOnce) {
                             {.priority = p, .rtol = 1e-10, .atol = 1e-12});
     ASSERT_EQ(r.arc.jump_count(), 2) << r.message;
     EXPECT_EQ(r.arc.jump_times()[0], 0.0);
-    EXPECT_EQ(r.events[0].guard, -1);  // found by the membership test, not by a root
+    if (p == Priority::jump) {
+      EXPECT_EQ(r.events[0].guard, -1);  // found by the membership test, not by a root
+    } else {
+      // Flow priority tries to flow first and finds the flow leaves C at once.
+      ASSERT_GE(r.events[0].guard, 0);
+      EXPECT_EQ(r.guard_names[r.events[0].guard], "C: height >= 0");
+    }
     EXPECT_NEAR(r.arc.jump_times()[1], 2.0 * 0.8 / ball.gravity, 1e-9);
     testing::expect_arc_invariants(r, ball, p);
   }
@@ -83,7 +89,7 @@ TEST(CvodePitfalls, GuardIdenticallyZeroIsNeitherAnErrorNorAnEvent) {
   const auto times = r.arc.jump_times();
   ASSERT_EQ(times.size(), 3u);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(times[k], k + 1.0, 1e-9);
-  for (const auto& e : r.events) EXPECT_EQ(r.guard_names[e.guard], "D: x[0] >= 1");
+  for (const auto& e : r.events) EXPECT_EQ(r.guard_names[e.guard], "D: x1 >= 1");
   testing::expect_arc_invariants(r, m);
 }
 
@@ -134,12 +140,17 @@ struct TinyGuard {
 };
 
 TEST(CvodePitfalls, TinyGuardValuesAreLocatedByTheIntegrator) {
-  const auto r = simulate(TinyGuard{}, Vec<1>{0.0}, Horizon{.t = 10.0, .j = 4}, {.rtol = 1e-10, .atol = 1e-12});
+  // set_tolerance is absolute in guard units: with guards of size 1e-200 the
+  // default 1e-9 band would contain every x, so this model needs 0.
+  const auto r = simulate(TinyGuard{}, Vec<1>{0.0}, Horizon{.t = 10.0, .j = 4},
+                          {.rtol = 1e-10, .atol = 1e-12, .set_tolerance = 0.0});
   ASSERT_EQ(r.arc.jump_count(), 4) << r.message;
   const auto times = r.arc.jump_times();
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(times[k], k + 1.0, 1e-9);
-  EXPECT_EQ(r.stats.integrator_roots, 4);  // each crossing seen by CVODE itself
-  testing::expect_arc_invariants(r, TinyGuard{});
+  // Each crossing seen by CVODE itself: four jumps plus the fifth crossing,
+  // at which the jump due at J = 4 ends the solution.
+  EXPECT_EQ(r.stats.integrator_roots, 5);
+  testing::expect_arc_invariants(r, TinyGuard{}, Priority::jump, 0.0);
 }
 
 // --- the 500-step default ---------------------------------------------------
