@@ -19,7 +19,6 @@ HYBRID_DEBIAN_PACKAGES=(
 hybrid_missing_packages() {
   local missing=()
   for p in "${HYBRID_DEBIAN_PACKAGES[@]}"; do
-    [[ "$p" == \#* ]] && continue
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi

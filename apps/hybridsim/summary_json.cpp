@@ -1,0 +1,34 @@
+#include "hybridsim/summary_json.hpp"
+
+namespace hybridsim {
+
+nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::SimulationResult& r) {
+  nlohmann::json j;
+  j["model"] = model.name();
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& p : model.parameters()) params[p.name] = p.value;
+  j["parameters"] = params;
+  j["termination"] = std::string(hybrid::to_string(r.cause));
+  j["message"] = r.message;
+  const auto end = r.arc.end_time();
+  j["t_end"] = end.t;
+  j["j_end"] = end.j;
+  j["jumps"] = r.arc.jump_count();
+  j["jump_times"] = r.arc.jump_times();
+  nlohmann::json x_end = nlohmann::json::object();
+  const auto names = r.arc.component_names();
+  const auto x = r.arc.x(r.arc.size() - 1);
+  for (std::size_t i = 0; i < names.size(); ++i) x_end[names[i]] = x[i];
+  j["x_end"] = x_end;
+  j["samples"] = r.arc.size();
+  j["stats"] = {{"steps", r.stats.steps},
+                {"rhs_evaluations", r.stats.rhs_evaluations},
+                {"guard_evaluations", r.stats.guard_evaluations},
+                {"error_test_failures", r.stats.error_test_failures},
+                {"segments", r.stats.segments},
+                {"located_events", r.stats.located_events},
+                {"integrator_roots", r.stats.integrator_roots}};
+  return j;
+}
+
+}  // namespace hybridsim

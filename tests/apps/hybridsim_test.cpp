@@ -1,0 +1,87 @@
+// hybridsim in-process: output files, summary keys, and the one-line errors
+// with exit status 2 for bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hybridsim/run_command.hpp"
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+CliRun hybridsim(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  const int status = hybridsim::hybridsim_main(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+void expect_bad_input(const std::vector<std::string>& args, const std::string& mentions) {
+  const CliRun r = hybridsim(args);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(mentions), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+TEST(Hybridsim, ListShowsModelsAndParameters) {
+  const CliRun r = hybridsim({"list"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("bouncing_ball"), std::string::npos);
+  EXPECT_NE(r.out.find("--param restitution=0.8"), std::string::npos);
+}
+
+TEST(Hybridsim, RunWritesSummaryAndCsv) {
+  const CliRun r = hybridsim({"run", "bouncing_ball", "--param", "restitution=0.5", "--x0", "height=2",
+                           "--tspan", "0,10", "--jspan", "0,3", "--rtol", "1e-10", "--atol", "1e-12", "--out",
+                           "ball.csv", "--summary", "ball.json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f("ball.json");
+  const auto j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["model"], "bouncing_ball");
+  EXPECT_EQ(j["termination"], "j_reached");
+  EXPECT_EQ(j["jumps"], 3);
+  EXPECT_EQ(j["j_end"], 3);
+  ASSERT_EQ(j["jump_times"].size(), 3u);
+  // Closed form: t1 = sqrt(2 h0 / g) with h0 = 2; the second impact follows
+  // after a flight of 2 λ v1 / g (λ = 0.5).
+  const double t1 = std::sqrt(2.0 * 2.0 / 9.81), v1 = 9.81 * t1;
+  EXPECT_NEAR(j["jump_times"][0].get<double>(), t1, 1e-8);
+  EXPECT_NEAR(j["jump_times"][1].get<double>(), t1 + 2.0 * 0.5 * v1 / 9.81, 1e-8);
+  EXPECT_TRUE(j["x_end"].contains("height"));
+  EXPECT_TRUE(j["x_end"].contains("velocity"));
+  EXPECT_EQ(j["parameters"]["restitution"], 0.5);
+  std::ifstream csv("ball.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,j,height,velocity");
+}
+
+TEST(Hybridsim, BadInputIsOneLineWithStatus2) {
+  expect_bad_input({"run", "no_such_model"}, "unknown model 'no_such_model'");
+  expect_bad_input({"run", "bouncing_ball", "--param", "mass=1"}, "no parameter 'mass'");
+  expect_bad_input({"run", "bouncing_ball", "--param", "gravity=-1"}, "gravity");
+  expect_bad_input({"run", "bouncing_ball", "--x0", "1,0,3"}, "2 components, got 3");
+  expect_bad_input({"run", "bouncing_ball", "--x0", "nan,0"}, "NaN");
+  expect_bad_input({"run", "bouncing_ball", "--x0", "speed=1"}, "unknown component 'speed'");
+  expect_bad_input({"run", "bouncing_ball", "--tspan", "1,1"}, "empty");
+  expect_bad_input({"run", "bouncing_ball", "--tspan", "5,1"}, "reversed");
+  expect_bad_input({"run", "bouncing_ball", "--jspan", "3,1"}, "jspan");
+  expect_bad_input({"run", "bouncing_ball", "--rtol", "-1"}, "rtol");
+  expect_bad_input({"run", "bouncing_ball", "--priority", "sideways"}, "priority");
+  expect_bad_input({"run"}, "model");
+  expect_bad_input({"frobnicate"}, "frobnicate");
+}
+
+TEST(Hybridsim, HelpIsNotAnError) {
+  const CliRun r = hybridsim({"run", "--help"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("--priority"), std::string::npos);
+}
+
+}  // namespace
