@@ -7,7 +7,7 @@ set_target_properties(hybrid_solvers PROPERTIES EXPORT_NAME solvers OUTPUT_NAME 
 target_include_directories(hybrid_solvers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hybrid_solvers PUBLIC hybrid::core
+target_link_libraries(hybrid_solvers PUBLIC hybrid::core Boost::headers
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
 install(TARGETS hybrid_solvers EXPORT hybridTargets

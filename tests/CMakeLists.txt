@@ -16,9 +16,15 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 add_executable(solver_tests
   solvers/bouncing_ball_test.cpp
   solvers/known_answers_test.cpp
-  solvers/cvode_pitfalls_test.cpp)
+  solvers/cvode_pitfalls_test.cpp
+  solvers/engine_semantics_test.cpp)
 target_link_libraries(solver_tests PRIVATE hybrid::solvers hybrid::models hybrid_test_support)
 gtest_discover_tests(solver_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(verification_tests
+  verification/arc_invariants_test.cpp)
+target_link_libraries(verification_tests PRIVATE hybrid::models hybrid_test_support)
+gtest_discover_tests(verification_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(model_tests
   models/registry_test.cpp)

@@ -1,6 +1,7 @@
 // The model catalogue: lookup by name, parameters, validation.
 #include <gtest/gtest.h>
 
+#include "arc_assertions.hpp"
 #include "hybrid/errors.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/solvers/cvode_integrator.hpp"
@@ -39,6 +40,7 @@ TEST(Registry, EveryCatalogueEntryRunsFromItsDefaultState) {
     const auto r = m->simulate(x0, Horizon{.t = 0.5, .j = 5}, {}, cvode);
     EXPECT_GE(r.arc.size(), 1u) << e.name;
     EXPECT_FALSE(r.message.empty()) << e.name;
+    testing::expect_arc_invariants(r, m->erased());
   }
 }
 

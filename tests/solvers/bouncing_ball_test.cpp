@@ -77,6 +77,7 @@ TEST(BouncingBall, EventLogRecordsBracketGuardAndStates) {
   EXPECT_EQ(r.stats.segments, 4);  // three flights to impacts 1-3, one to impact 4 (due at J = 3)
   EXPECT_GT(r.stats.steps, 0);
   EXPECT_GT(r.stats.rhs_evaluations, r.stats.steps);
+  testing::expect_arc_invariants(r, ball);
 }
 
 TEST(BouncingBall, ZenoIsDetectedWhenJumpsAccumulate) {

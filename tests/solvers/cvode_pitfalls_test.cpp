@@ -45,6 +45,7 @@ TEST(CvodePitfalls, BallAtRestOnTheFloorDoesNotFallThrough) {
   EXPECT_EQ(r.cause, TerminationCause::zeno_suspected) << r.message;
   EXPECT_EQ(r.arc.end_time().t, 0.0);
   for (std::size_t k = 0; k < r.arc.size(); ++k) EXPECT_GE(r.arc.x(k)[0], 0.0);
+  testing::expect_arc_invariants(r, ball);
 }
 
 // --- spurious re-detection after a jump ----------------------------------
@@ -112,6 +113,7 @@ TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsMissedWithoutInteriorSampling) 
   // linear flow grow past the band width and the band is stepped over.
   const auto r = simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0}, {});
   EXPECT_EQ(r.arc.jump_count(), 0) << "CVODE's step pattern changed: the band was hit without sampling";
+  testing::expect_arc_invariants(r, BandCrossing{});
 }
 
 TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsFoundWithInteriorSampling) {
@@ -170,6 +172,7 @@ TEST(CvodePitfalls, MoreThan500StepsInOneSegmentIsNotAFailure) {
   EXPECT_GT(r.stats.steps, 1900);
   // 1e-8: rtol 1e-10 over 2000 steps of a non-dissipative flow.
   EXPECT_NEAR(r.arc.state(r.arc.size() - 1)[0], std::cos(2.0), 1e-8);
+  testing::expect_arc_invariants(r, Oscillator{});
 }
 
 TEST(CvodePitfalls, StepLimitPerSegmentIsReportedWithTheFlagName) {
@@ -178,6 +181,7 @@ TEST(CvodePitfalls, StepLimitPerSegmentIsReportedWithTheFlagName) {
   EXPECT_EQ(r.cause, TerminationCause::solver_failure);
   EXPECT_NE(r.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_LT(r.arc.end_time().t, 0.2);
+  testing::expect_arc_invariants(r, Oscillator{});
 }
 
 }  // namespace

@@ -75,6 +75,7 @@ TEST(KnownAnswers, EmptySetsGiveAOnePointSolution) {
   ASSERT_EQ(r.arc.size(), 1u);
   EXPECT_EQ(r.arc.t(0), 0.0);
   EXPECT_EQ(r.arc.x(0)[0], 0.25);
+  testing::expect_arc_invariants(r, m);
 }
 
 TEST(KnownAnswers, SignFlipOnlyJumps) {
@@ -94,6 +95,7 @@ TEST(KnownAnswers, SignFlipWithUnboundedJspanIsZeno) {
   const auto r = simulate(m, Vec<1>{3.0}, Horizon{.t = 1.0}, {.zeno_jumps = 50});
   EXPECT_EQ(r.cause, TerminationCause::zeno_suspected) << r.message;
   EXPECT_EQ(r.arc.jump_count(), 50);
+  testing::expect_arc_invariants(r, m);
 }
 
 TEST(KnownAnswers, ConstantFlowOnlyFlows) {

@@ -15,4 +15,11 @@ void expect_arc_invariants(const SimulationResult& r, const M& model, Priority p
   EXPECT_TRUE(report.ok()) << report.summary();
 }
 
+inline void expect_arc_invariants(const SimulationResult& r, const ErasedModel& model,
+                                  Priority priority = Priority::jump, double set_tolerance = 1e-9) {
+  const auto report = verification::check_arc_invariants(
+      r.arc, model, {.priority = priority, .set_tolerance = set_tolerance, .jump_tolerance = 0.0});
+  EXPECT_TRUE(report.ok()) << report.summary();
+}
+
 }  // namespace hybrid::testing

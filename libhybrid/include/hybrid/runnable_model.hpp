@@ -35,6 +35,9 @@ class RunnableModel {
   virtual std::vector<double> default_initial_state() const = 0;
   virtual SimulationResult simulate(std::span<const double> x0, const Horizon& horizon,
                                     const SimulationOptions& options, FlowIntegrator& integrator) const = 0;
+  // The model as function pointers (for checks on its solutions); valid as
+  // long as this object lives and its parameters are unchanged.
+  virtual ErasedModel erased() const = 0;
 };
 
 // A parameter of model M: a double data member.
@@ -91,6 +94,7 @@ class RunnableModelT final : public RunnableModel {
     }
     return simulate_erased(erase(model_), x0, horizon, options, integrator);
   }
+  ErasedModel erased() const override { return erase(model_); }
   const M& model() const { return model_; }
 
  private:
