@@ -96,32 +96,37 @@ TEST(CvodePitfalls, GuardIdenticallyZeroIsNeitherAnErrorNorAnEvent) {
 
 // --- two crossings inside one step ----------------------------------------
 
-// x' = 1 from 0; D = {−(x − 2)(x − 2.5) ≥ 0} = [2, 2.5], one atom that is
-// negative at both ends of a long step over the band. G(x) = x + 10.
+// x' = 1 from 0; D = {−(x − 2)(x − 2.1) ≥ 0} = [2, 2.1], one atom that is
+// negative at both ends of a step over the band. G(x) = x + 10.
 struct BandCrossing {
   static constexpr int dim = 1;
   Vec<1> flow(const Vec<1>&) const { return Vec<1>::Ones(); }
   Vec<1> jump(const Vec<1>& x) const { return Vec<1>::Constant(x[0] + 10.0); }
   StateSet flow_set() const { return everywhere(); }
   StateSet jump_set() const {
-    return StateSet::atom("band", [](const Vec<1>& x) { return -(x[0] - 2.0) * (x[0] - 2.5); });
+    return StateSet::atom("band", [](const Vec<1>& x) { return -(x[0] - 2.0) * (x[0] - 2.1); });
   }
 };
 
 TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsMissedWithoutInteriorSampling) {
-  // Documents the limitation: with step-end checks only, CVODE's steps on a
-  // linear flow grow past the band width and the band is stepped over.
-  const auto r = simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0}, {});
-  EXPECT_EQ(r.arc.jump_count(), 0) << "CVODE's step pattern changed: the band was hit without sampling";
-  testing::expect_arc_invariants(r, BandCrossing{});
+  // Documents the limitation: with step-end checks only, the band is stepped
+  // over (CVODE's steps on this linear flow are longer than 0.1 near x = 2,
+  // with or without a max step of 1).
+  for (double max_step : std::array<double, 2>{INFINITY, 1.0}) {
+    const auto r = simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0}, {.max_step = max_step});
+    EXPECT_EQ(r.arc.jump_count(), 0) << "max_step " << max_step
+                                     << ": CVODE's step pattern changed, the band was hit without sampling";
+    testing::expect_arc_invariants(r, BandCrossing{});
+  }
 }
 
 TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsFoundWithInteriorSampling) {
-  // max_step 1 and 4 interior samples: consecutive checks are at most 0.2
-  // apart, below the band width 0.5, so the entry at x = 2 (t = 2) is found.
+  // max_step 1 and 19 interior samples: consecutive checks are at most 0.05
+  // apart, below the band width 0.1, so the entry at x = 2 (t = 2) is found.
   const auto r = simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0, .j = 1},
-                          {.max_step = 1.0, .interior_samples = 4});
+                          {.max_step = 1.0, .interior_samples = 19});
   ASSERT_EQ(r.arc.jump_count(), 1) << r.message;
+  // 1e-9: x = t exactly along the flow; the root is bracketed to ~1e-14.
   EXPECT_NEAR(r.arc.jump_times()[0], 2.0, 1e-9);
   testing::expect_arc_invariants(r, BandCrossing{});
 }

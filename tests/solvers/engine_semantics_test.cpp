@@ -98,3 +98,37 @@ TEST(EngineSemantics, AdamsAndBdfAgreeOnTheRamp) {
 
 }  // namespace
 }  // namespace hybrid
+
+namespace hybrid {
+namespace {
+
+// C = {x ≥ 0}, D = ∅, f = rate. A start 1e-12 below the boundary is in C
+// within set_tolerance (1e-9): it is on the boundary. Moving out, no flow is
+// possible (one-point solution, left_C_and_D); moving in, it flows to T.
+struct HalfLine {
+  static constexpr int dim = 1;
+  double rate = -1.0;
+  Vec<1> flow(const Vec<1>&) const { return Vec<1>::Constant(rate); }
+  Vec<1> jump(const Vec<1>& x) const { return x; }
+  StateSet flow_set() const { return at_least(0, 0.0); }
+  StateSet jump_set() const { return nowhere(); }
+};
+
+TEST(EngineSemantics, StartInToleranceBandWithOutwardFlowDoesNotFlow) {
+  const HalfLine out{.rate = -1.0};
+  const auto r = simulate(out, Vec<1>{-1e-12}, Horizon{.t = 2.0});
+  EXPECT_EQ(r.cause, TerminationCause::left_C_and_D) << r.message;
+  EXPECT_EQ(r.arc.size(), 1u);
+  testing::expect_arc_invariants(r, out);
+}
+
+TEST(EngineSemantics, StartInToleranceBandWithInwardFlowFlows) {
+  const HalfLine in{.rate = 1.0};
+  const auto r = simulate(in, Vec<1>{-1e-12}, Horizon{.t = 2.0});
+  EXPECT_EQ(r.cause, TerminationCause::t_reached) << r.message;
+  EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], 2.0, 1e-9);
+  testing::expect_arc_invariants(r, in);
+}
+
+}  // namespace
+}  // namespace hybrid
