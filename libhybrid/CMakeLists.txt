@@ -1,4 +1,6 @@
 # hybrid::core — the engine. Depends on Eigen only.
+# Every .cpp under src/ belongs to the library (CONFIGURE_DEPENDS re-globs on build).
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 hybrid_add_library(core
-  SOURCES src/hybrid_arc.cpp src/simulate_engine.cpp src/simulation_options.cpp src/state_set.cpp
+  SOURCES ${sources}
   PUBLIC_DEPS Eigen3::Eigen)

@@ -1,3 +1,5 @@
 # hybrid::verification — numerical checks on solutions and certificates.
 # Depends on hybrid::core only.
-hybrid_add_library(verification SOURCES src/arc_invariants.cpp PUBLIC_DEPS hybrid::core)
+# Every .cpp under src/ belongs to the library (CONFIGURE_DEPENDS re-globs on build).
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+hybrid_add_library(verification SOURCES ${sources} PUBLIC_DEPS hybrid::core)
