@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 
 #include "hybrid/simulate_with.hpp"
@@ -76,8 +77,9 @@ std::string readable_atom_name(std::string name, const std::vector<std::string>&
 
 class Engine {
  public:
-  Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& o, FlowIntegrator& integ)
-      : m_(m), h_(h), o_(o), integ_(integ), n_(m.dim) {
+  Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& o, FlowIntegrator& integ,
+         detail::BranchPlan* plan)
+      : m_(m), h_(h), o_(o), integ_(integ), n_(m.dim), plan_(plan), rng_(o.seed) {
     nc_ = m.flow_set.atom_count();
     ng_ = nc_ + m.jump_set.atom_count();
     guard_ctx_.model = &m_;
@@ -95,7 +97,14 @@ class Engine {
   SimulationResult run(std::span<const double> x0);
 
  private:
-  enum class SegmentEnd { reached_t, stopped, no_flow, failure, not_finite };
+  enum class SegmentEnd { reached_t, stopped, no_flow, failure, not_finite, cancelled };
+
+  bool jump_preferred_on_c_and_d();
+  int choose_successor(int count);
+  bool report_progress();
+  // Portable uniform draw in [0, 1): 53 random bits of a mt19937_64 (the
+  // standard distributions differ between library implementations).
+  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
 
   SegmentEnd flow_segment();
   // Locates the change of guard i's truth on [lo, hi] (truth `before` at lo,
@@ -139,6 +148,9 @@ class Engine {
   const SimulationOptions& o_;
   FlowIntegrator& integ_;
   const int n_;
+  detail::BranchPlan* plan_;
+  std::mt19937_64 rng_;
+  bool visit_flows_ = false;  // Priority::random: this visit of C ∩ D chose to flow
   int nc_ = 0, ng_ = 0;
   GuardContext guard_ctx_;
   std::vector<int> directions_;
@@ -178,7 +190,8 @@ SimulationResult Engine::run(std::span<const double> x0) {
     }
     const bool in_c = m_.flow_set.contains(x_.data(), tol);
     const bool in_d = m_.jump_set.contains(x_.data(), tol);
-    if (in_d && (o_.priority == Priority::jump || !in_c || flow_blocked)) {
+    if (!in_d) visit_flows_ = false;
+    if (in_d && (!in_c || flow_blocked || jump_preferred_on_c_and_d())) {
       if (j_ >= h_.j) {
         std::ostringstream os;
         os << "a jump was due at t = " << t_ << " but j = " << j_ << " is the end of JSPAN";
@@ -187,11 +200,13 @@ SimulationResult Engine::run(std::span<const double> x0) {
       }
       successors.clear();
       m_.jump(m_.context, x_.data(), successors);
-      if (successors.size() < static_cast<std::size_t>(n_)) {
+      const int count = static_cast<int>(successors.size() / static_cast<std::size_t>(n_));
+      if (count == 0) {
         end(TerminationCause::left_C_and_D,
             "x is in D but the jump map returned no successor at t = " + std::to_string(t_));
         break;
       }
+      const int chosen = choose_successor(count);
       EventRecord ev;
       ev.t = t_;
       ev.j = j_;
@@ -199,7 +214,9 @@ SimulationResult Engine::run(std::span<const double> x0) {
       ev.bracket_lo = flow_blocked ? stop_lo_ : t_;
       ev.bracket_hi = flow_blocked ? stop_hi_ : t_;
       ev.x_before = x_;
-      ev.x_after.assign(successors.begin(), successors.begin() + n_);
+      ev.successor = chosen;
+      ev.successor_count = count;
+      ev.x_after.assign(successors.begin() + chosen * n_, successors.begin() + (chosen + 1) * n_);
       zeno_run = (t_ - last_jump_t <= o_.zeno_flow_time) ? zeno_run + 1 : 1;
       last_jump_t = t_;
       if (!finite_and_bounded(ev.x_after, o_.max_state_magnitude)) {
@@ -213,7 +230,9 @@ SimulationResult Engine::run(std::span<const double> x0) {
       ++j_;
       r_.arc.push_back(t_, j_, x_.data());
       flow_blocked = false;
+      visit_flows_ = false;
       stop_guard_ = -1;
+      if (!report_progress()) break;
       if (zeno_run >= o_.zeno_jumps) {
         std::ostringstream os;
         os << zeno_run << " consecutive jumps with at most " << o_.zeno_flow_time
@@ -247,9 +266,54 @@ SimulationResult Engine::run(std::span<const double> x0) {
       end(TerminationCause::state_not_finite, failure_);
       break;
     }
+    if (seg == SegmentEnd::cancelled) break;
     flow_blocked = true;  // stopped or no_flow: decide at the top
   }
   return std::move(r_);
+}
+
+bool Engine::jump_preferred_on_c_and_d() {
+  switch (o_.priority) {
+    case Priority::jump: return true;
+    case Priority::flow: return false;
+    case Priority::random:
+      // One draw per visit of C ∩ D: a visit that chose to flow keeps flowing
+      // until it leaves D (visit_flows_ is cleared then) or must jump.
+      if (visit_flows_) return false;
+      if (uniform() < o_.jump_probability) return true;
+      visit_flows_ = true;
+      return false;
+  }
+  return true;
+}
+
+int Engine::choose_successor(int count) {
+  if (count > 1 && plan_) {
+    const std::size_t n = plan_->counts.size();
+    plan_->counts.push_back(count);
+    const int c = n < plan_->choices.size() ? plan_->choices[n] : 0;
+    return std::clamp(c, 0, count - 1);
+  }
+  if (count > 1 && o_.jump_selection == JumpSelection::random) {
+    return std::min(count - 1, static_cast<int>(uniform() * count));
+  }
+  return 0;
+}
+
+bool Engine::report_progress() {
+  if (!o_.progress) return true;
+  SimulationProgress p;
+  p.t = t_;
+  p.j = j_;
+  if (std::isfinite(h_.t)) p.t_fraction = (t_ - h_.t0) / (h_.t - h_.t0);
+  if (h_.j != std::numeric_limits<long>::max() && h_.j > h_.j0) {
+    p.j_fraction = static_cast<double>(j_ - h_.j0) / static_cast<double>(h_.j - h_.j0);
+  }
+  if (o_.progress(p)) return true;
+  std::ostringstream os;
+  os << "cancelled by the progress callback at (t, j) = (" << t_ << ", " << j_ << ")";
+  end(TerminationCause::cancelled, os.str());
+  return false;
 }
 
 Engine::SegmentEnd Engine::flow_segment() {
@@ -346,7 +410,8 @@ Engine::SegmentEnd Engine::flow_segment() {
         }
         const bool in_d = m_.jump_set.contains(xh, tol);
         const bool in_c0 = m_.flow_set.contains(xh, 0.0);
-        const bool jump_due = in_d && (o_.priority == Priority::jump || !in_c0);
+        if (!in_d) visit_flows_ = false;
+        const bool jump_due = in_d && (!in_c0 || jump_preferred_on_c_and_d());
         if (!jump_due && in_c0) continue;  // e.g. velocity changes sign in mid-air
         stop_guard_ = ch.guard;
         stop_lo_ = ch.lo;
@@ -373,6 +438,13 @@ Engine::SegmentEnd Engine::flow_segment() {
       return SegmentEnd::reached_t;
     }
     if (o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
+    // A visit of C ∩ D ends when the flow leaves D (checked at step ends: a
+    // leave-and-return inside one step is one visit).
+    if (visit_flows_ && !m_.jump_set.contains(x_.data(), tol)) visit_flows_ = false;
+    if (!report_progress()) {
+      if (!o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
+      return SegmentEnd::cancelled;
+    }
     prev_t = rep.t;
   }
 }
@@ -421,6 +493,12 @@ Engine::Bracket Engine::locate(int i, double lo, double hi, bool before) {
 
 SimulationResult simulate_erased(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
                                  const SimulationOptions& options, FlowIntegrator& integrator) {
+  return detail::simulate_planned(model, x0, horizon, options, integrator, nullptr);
+}
+
+SimulationResult detail::simulate_planned(const ErasedModel& model, std::span<const double> x0,
+                                          const Horizon& horizon, const SimulationOptions& options,
+                                          FlowIntegrator& integrator, BranchPlan* plan) {
   options.validate();
   horizon.validate();
   if (static_cast<int>(x0.size()) != model.dim) {
@@ -433,7 +511,7 @@ SimulationResult simulate_erased(const ErasedModel& model, std::span<const doubl
                             " is not finite");
     }
   }
-  Engine engine(model, horizon, options, integrator);
+  Engine engine(model, horizon, options, integrator, plan);
   return engine.run(x0);
 }
 

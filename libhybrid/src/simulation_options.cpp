@@ -32,6 +32,9 @@ void SimulationOptions::validate() const {
   if (zeno_jumps <= 0) bad("zeno_jumps", zeno_jumps, "must be > 0");
   if (!(zeno_flow_time >= 0.0)) bad("zeno_flow_time", zeno_flow_time, "must be >= 0");
   if (!(max_state_magnitude > 0.0)) bad("max_state_magnitude", max_state_magnitude, "must be > 0");
+  if (!(jump_probability >= 0.0 && jump_probability <= 1.0)) {
+    bad("jump_probability", jump_probability, "must be in [0, 1]");
+  }
 }
 
 void Horizon::validate() const {
@@ -62,6 +65,7 @@ std::string_view to_string(TerminationCause cause) {
     case TerminationCause::state_not_finite: return "state_not_finite";
     case TerminationCause::solver_failure: return "solver_failure";
     case TerminationCause::zeno_suspected: return "zeno_suspected";
+    case TerminationCause::cancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -69,7 +73,8 @@ std::string_view to_string(TerminationCause cause) {
 TerminationCause termination_cause_from_string(std::string_view name) {
   for (auto c : {TerminationCause::t_reached, TerminationCause::j_reached,
                  TerminationCause::left_C_and_D, TerminationCause::state_not_finite,
-                 TerminationCause::solver_failure, TerminationCause::zeno_suspected}) {
+                 TerminationCause::solver_failure, TerminationCause::zeno_suspected,
+                 TerminationCause::cancelled}) {
     if (to_string(c) == name) return c;
   }
   throw InvalidArgument("unknown termination cause '" + std::string(name) + "'");

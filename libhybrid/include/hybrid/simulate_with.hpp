@@ -37,6 +37,18 @@ SimulationResult simulate_erased(const ErasedModel& model, std::span<const doubl
                                  const Horizon& horizon, const SimulationOptions& options,
                                  FlowIntegrator& integrator);
 
+namespace detail {
+// Successor choices for explore(): the n-th jump whose G(x) has several
+// elements takes choices[n] (0 beyond the end of choices); `counts` receives
+// the number of successors of every such jump, in order.
+struct BranchPlan {
+  std::vector<int> choices;
+  std::vector<int> counts;
+};
+SimulationResult simulate_planned(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
+                                  const SimulationOptions& options, FlowIntegrator& integrator, BranchPlan* plan);
+}  // namespace detail
+
 template <HybridModel M>
 ErasedModel erase(const M& model) {
   constexpr int n = M::dim;

@@ -2,6 +2,8 @@
 // Options of the event-driven simulator: a plain aggregate with defaults,
 // usable with designated initializers, and a validate() that throws
 // hybrid::InvalidArgument naming the field and the bad value.
+#include <cstdint>
+#include <functional>
 #include <limits>
 
 namespace hybrid {
@@ -9,7 +11,24 @@ namespace hybrid {
 // Rule on C ∩ D. `jump`: jump whenever x ∈ D (HyEQ rule = 1).
 // `flow`: flow while x ∈ C and flow is possible; jump only from D \ C or when
 // no flow is possible (HyEQ rule = 2).
-enum class Priority { jump, flow };
+// `random`: on each visit of C ∩ D draw once (probability jump_probability)
+// whether to jump or to flow; a flow so chosen continues until the solution
+// leaves D or must jump (HyEQ rule = 3, but drawn per visit, not per step, so
+// the arc does not depend on the step size).
+enum class Priority { jump, flow, random };
+
+// Which successor of a set-valued G a single simulation follows (explore()
+// follows all of them).
+enum class JumpSelection { first, random };
+
+// What a progress callback sees: the fractions of TSPAN and JSPAN done
+// (a fraction is 0 when its span is unbounded).
+struct SimulationProgress {
+  double t = 0.0;
+  long j = 0;
+  double t_fraction = 0.0;
+  double j_fraction = 0.0;
+};
 
 enum class FlowMethod { bdf, adams };
 
@@ -43,6 +62,13 @@ struct SimulationOptions {
   // Store every accepted integrator step as a sample (true), or only the
   // segment ends and events (false).
   bool store_steps = true;
+  double jump_probability = 0.5;  // Priority::random
+  JumpSelection jump_selection = JumpSelection::first;
+  // Seed of the random priority and random jump selection: same seed, same arc.
+  std::uint64_t seed = 0;
+  // Called after every accepted step and every jump; returning false cancels
+  // the simulation (TerminationCause::cancelled). Empty: no callback.
+  std::function<bool(const SimulationProgress&)> progress;
 
   void validate() const;
 };

@@ -17,6 +17,7 @@ enum class TerminationCause {
   state_not_finite,  // a non-finite (or escaping) state: finite-time blow-up
   solver_failure,    // the flow integrator failed; the message names its flag
   zeno_suspected,    // many jumps with (almost) no flow time between them
+  cancelled,         // the progress callback asked to stop
 };
 
 std::string_view to_string(TerminationCause cause);
@@ -40,6 +41,8 @@ struct EventRecord {
   double t = 0.0;
   long j = 0;              // j before the jump
   int guard = -1;          // index in the model's guard list; -1: x was in D at a segment start
+  int successor = 0;       // which element of G(x) was taken
+  int successor_count = 1; // how many G(x) had
   double bracket_lo = 0.0; // time bracket of the located crossing (equal if none)
   double bracket_hi = 0.0;
   std::vector<double> x_before;
