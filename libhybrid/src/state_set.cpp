@@ -120,6 +120,33 @@ std::string StateSet::describe(int node) const {
 
 std::string StateSet::describe() const { return describe(root_); }
 
+std::string StateSet::atom_name(int i) const {
+  const Atom& a = atoms_[i];
+  return a.negated ? "not(" + a.name + ")" : a.name;
+}
+
+StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix) const {
+  StateSet s = *this;
+  for (Atom& a : s.atoms_) {
+    a.name = prefix + a.name;
+    a.g = [g = a.g, map, z_dim](const double* X) {
+      // A stack buffer for the usual small subsystems; nested
+      // interconnections call this recursively, so no shared scratch space.
+      constexpr int kSmall = 32;
+      double small[kSmall];
+      std::vector<double> large;
+      double* z = small;
+      if (z_dim > kSmall) {
+        large.resize(z_dim);
+        z = large.data();
+      }
+      (*map)(X, z);
+      return g(z);
+    };
+  }
+  return s;
+}
+
 namespace {
 std::string bound_name(int component, const char* op, double value) {
   std::ostringstream os;

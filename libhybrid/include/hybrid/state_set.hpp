@@ -19,6 +19,7 @@
 // `Set<N>` is an alias: the dimension documents the model, the set itself
 // reads states through a pointer (one compiled copy for every dimension).
 #include <functional>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -60,11 +61,19 @@ class StateSet {
   // Value of atom i at x, with the atom's sign as it stands in the formula
   // (a negated atom reports −g).
   double atom_value(int i, const double* x) const;
-  const std::string& atom_name(int i) const { return atoms_[i].name; }
+  // The atom as it stands in the formula ("not(...)" for a negated one).
+  std::string atom_name(int i) const;
   bool is_everything() const;
   bool is_nothing() const;
   // The formula in words, e.g. "(height >= 0) and (velocity <= 0)".
   std::string describe() const;
+
+  // {X : map(X) ∈ S}, the set seen through a map z = map(X) of dimension
+  // z_dim: every atom g becomes g ∘ map, named prefix + its name. This is how
+  // an interconnection sees a subsystem's set over (x_k, u_k) from the
+  // composite state.
+  using StateMap = std::function<void(const double* X, double* z)>;
+  StateSet pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix) const;
 
  private:
   struct Atom {
