@@ -1,10 +1,15 @@
 #include "hybridsim/run_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/explore.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/solvers/cvode_integrator.hpp"
 #include "hybridsim/cli_values.hpp"
@@ -30,6 +35,39 @@ struct RunArguments {
   int interior_samples = 0;
   std::string out_csv;
   std::string summary;
+  std::uint64_t seed = 0;
+  double jump_probability = 0.5;
+  std::string jump_selection = "first";
+  bool explore = false;
+  long max_solutions = 1000;
+  bool progress = true;
+};
+
+// A one-line progress indicator on stderr, shown only when the run takes
+// more than a second and stderr is a terminal (never in logs or pipes).
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)), start_(clock::now()) {}
+  ~ProgressLine() {
+    if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  }
+  bool operator()(const hybrid::SimulationProgress& p) {
+    if (!enabled_) return true;
+    const auto now = clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200)) return true;
+    last_ = now;
+    shown_ = true;
+    std::cerr << "\rt " << std::fixed << std::setprecision(1) << 100.0 * p.t_fraction << "%  j "
+              << 100.0 * p.j_fraction << "%  (t = " << std::setprecision(4) << p.t << ", j = " << p.j << ")   "
+              << std::flush;
+    return true;
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool enabled_;
+  bool shown_ = false;
+  clock::time_point start_, last_{};
 };
 
 void list_models(std::ostream& out) {
@@ -41,6 +79,45 @@ void list_models(std::ostream& out) {
     out << "\n";
     for (const auto& p : m->parameters()) out << "    --param " << p.name << "=" << p.value << "  " << p.description << "\n";
   }
+}
+
+// Every maximal solution of a set-valued jump map: one CSV per solution
+// (FILE.csv → FILE.<k>.csv) and a summary with one entry per solution.
+int explore_model(const hybrid::RunnableModel& model, const std::vector<double>& x0, const hybrid::Horizon& horizon,
+                  const hybrid::SimulationOptions& options, hybrid::FlowIntegrator& integrator, const RunArguments& a,
+                  std::ostream& out) {
+  const auto ex = hybrid::explore_erased(model.erased(), x0, horizon, options, integrator,
+                                         {.max_solutions = a.max_solutions});
+  nlohmann::json j;
+  j["model"] = model.name();
+  j["truncated"] = ex.truncated;
+  j["message"] = ex.message;
+  j["solutions"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < ex.solutions.size(); ++k) {
+    const auto& s = ex.solutions[k];
+    nlohmann::json e = summary_json(model, s.result);
+    e["choices"] = s.choices;
+    j["solutions"].push_back(e);
+    if (!a.out_csv.empty()) {
+      std::string path = a.out_csv;
+      const auto dot = path.rfind(".csv");
+      path = (dot == std::string::npos ? path : path.substr(0, dot)) + "." + std::to_string(k) + ".csv";
+      s.result.arc.write_csv(path);
+    }
+  }
+  if (!a.summary.empty()) {
+    std::ofstream f(a.summary);
+    if (!f) throw hybrid::InvalidArgument("--summary: cannot write '" + a.summary + "'");
+    f << j.dump(2) << "\n";
+  }
+  out << "model        " << model.name() << "\n";
+  out << "solutions    " << ex.solutions.size() << (ex.truncated ? " (truncated: " : " (") << ex.message << ")\n";
+  for (std::size_t k = 0; k < ex.solutions.size(); ++k) {
+    const auto& r = ex.solutions[k].result;
+    out << "  " << k << ": " << hybrid::to_string(r.cause) << ", " << r.arc.jump_count() << " jumps, ends at t = "
+        << r.arc.end_time().t << "\n";
+  }
+  return 0;
 }
 
 int run_model(const RunArguments& a, std::ostream& out) {
@@ -60,10 +137,18 @@ int run_model(const RunArguments& a, std::ostream& out) {
   options.atol = a.atol;
   options.max_step = a.max_step;
   options.interior_samples = a.interior_samples;
-  options.priority = a.priority == "flow" ? hybrid::Priority::flow : hybrid::Priority::jump;
+  options.priority = a.priority == "flow"     ? hybrid::Priority::flow
+                     : a.priority == "random" ? hybrid::Priority::random
+                                              : hybrid::Priority::jump;
+  options.seed = a.seed;
+  options.jump_probability = a.jump_probability;
+  options.jump_selection = a.jump_selection == "random" ? hybrid::JumpSelection::random : hybrid::JumpSelection::first;
+  ProgressLine progress(a.progress);
+  options.progress = [&progress](const hybrid::SimulationProgress& p) { return progress(p); };
   options.method = a.method == "adams" ? hybrid::FlowMethod::adams : hybrid::FlowMethod::bdf;
 
   hybrid::CvodeIntegrator cvode;
+  if (a.explore) return explore_model(*model, x0, horizon, options, cvode, a, out);
   const auto result = model->simulate(x0, horizon, options, cvode);
 
   if (!a.out_csv.empty()) result.arc.write_csv(a.out_csv);
@@ -102,7 +187,16 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--rtol", a.rtol, "relative tolerance of the flow integrator");
   run->add_option("--atol", a.atol, "absolute tolerance of the flow integrator");
   run->add_option("--max-step", a.max_step, "largest internal step");
-  run->add_option("--priority", a.priority, "rule on C ∩ D: jump or flow")->check(CLI::IsMember({"jump", "flow"}));
+  run->add_option("--priority", a.priority, "rule on C ∩ D: jump, flow, or random (one draw per visit)")
+      ->check(CLI::IsMember({"jump", "flow", "random"}));
+  run->add_option("--jump-probability", a.jump_probability, "random priority: probability of jumping on C ∩ D");
+  run->add_option("--seed", a.seed, "seed of the random priority and random jump selection");
+  run->add_option("--jump-selection", a.jump_selection, "successor of a set-valued G: first or random")
+      ->check(CLI::IsMember({"first", "random"}));
+  run->add_flag("--explore", a.explore, "enumerate every maximal solution of a set-valued G (up to --jspan)");
+  run->add_option("--max-solutions", a.max_solutions, "bound on the solutions --explore returns");
+  run->add_flag("--progress,!--no-progress", a.progress,
+                "progress line on stderr for runs over 1 s when stderr is a terminal (default on)");
   run->add_option("--method", a.method, "CVODE method: bdf or adams")->check(CLI::IsMember({"bdf", "adams"}));
   run->add_option("--interior-samples", a.interior_samples, "guard checks inside each step (double crossings)");
   run->add_option("--out", a.out_csv, "write the solution as CSV (t,j,components)");

@@ -4,6 +4,8 @@
 
 #include "hybrid/models/bouncing_ball.hpp"
 #include "hybrid/models/elementary_systems.hpp"
+#include "hybrid/models/fireflies.hpp"
+#include "hybrid/runnable_interconnection.hpp"
 
 namespace hybrid::models {
 
@@ -39,7 +41,20 @@ const std::vector<Entry>& entries() {
     add.operator()<SignFlip>("sign_flip", "only jumps: C = empty, D = R, g(x) = -x", {}, {1.0});
     add.operator()<ConstantFlow>("constant_flow", "only flows: C = R, D = empty, f = rate",
                                  {{"rate", &ConstantFlow::rate, "constant flow rate"}}, {0.0});
+    add.operator()<BranchingReset>("branching_reset", "set-valued G: C = {x <= 1}, D = {x = 1}, G(x) = {0, far}",
+                                   {{"far", &BranchingReset::far, "second successor (> 1 ends the branch)"}}, {0.0});
     add.operator()<QuadraticBlowup>("quadratic_blowup", "x' = x^2: finite escape time 1/x0", {}, {1.0});
+    e.push_back({"fireflies", "two coupled fireflies (interconnection): tau' = 1, flash at 1, push the other by (1+eps)",
+                 [] {
+                   return std::make_unique<RunnableInterconnection>(
+                       "fireflies", "two coupled fireflies (interconnection)",
+                       std::vector<ParameterInfo>{{"eps", 0.3, "coupling: a flash pushes the other timer to (1+eps) tau (> 0)"}},
+                       std::vector<double>{0.5, 0.0}, [](const std::map<std::string, double>& p) {
+                         const double eps = p.at("eps");
+                         if (!(eps > 0.0)) throw InvalidArgument("eps = " + std::to_string(eps) + " is invalid: must be > 0");
+                         return make_fireflies(eps);
+                       });
+                 }});
     return e;
   }();
   return list;

@@ -78,6 +78,44 @@ TEST(Hybridsim, BadInputIsOneLineWithStatus2) {
   expect_bad_input({"frobnicate"}, "frobnicate");
 }
 
+TEST(Hybridsim, ExploreWritesOneEntryPerSolution) {
+  // branching_reset with J = 3 has J + 1 = 4 maximal solutions (see
+  // models/elementary_systems.hpp): three end left_C_and_D, one j_reached.
+  const CliRun r = hybridsim({"run", "branching_reset", "--explore", "--jspan", "0,3", "--tspan", "0,10",
+                              "--summary", "explore.json", "--out", "explore.csv"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f("explore.json");
+  const auto j = nlohmann::json::parse(f);
+  ASSERT_EQ(j["solutions"].size(), 4u);
+  EXPECT_FALSE(j["truncated"].get<bool>());
+  int left = 0;
+  for (const auto& s : j["solutions"]) left += s["termination"] == "left_C_and_D";
+  EXPECT_EQ(left, 3);
+  EXPECT_TRUE(std::ifstream("explore.3.csv").good());
+}
+
+TEST(Hybridsim, RandomPrioritySameSeedSameJumps) {
+  auto jumps = [](const char* seed) {
+    const CliRun r = hybridsim({"run", "ramp_reset", "--param", "ceiling=2", "--x0", "0.5", "--priority", "random",
+                                "--seed", seed, "--tspan", "0,30", "--summary", "random.json"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::ifstream f("random.json");
+    return nlohmann::json::parse(f)["jump_times"];
+  };
+  EXPECT_EQ(jumps("11"), jumps("11"));
+  EXPECT_NE(jumps("11"), jumps("12"));
+}
+
+TEST(Hybridsim, FirefliesRunAsAnInterconnection) {
+  const CliRun r = hybridsim({"run", "fireflies", "--tspan", "0,7", "--summary", "fireflies.json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f("fireflies.json");
+  const auto j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["jumps"], 11);  // derived in tests/solvers/interconnection_test.cpp
+  EXPECT_NEAR(j["jump_times"][8].get<double>(), 4.242093555, 1e-8);
+  EXPECT_EQ(j["x_end"]["j_firefly1"], 11.0);
+}
+
 TEST(Hybridsim, HelpIsNotAnError) {
   const CliRun r = hybridsim({"run", "--help"});
   EXPECT_EQ(r.status, 0);

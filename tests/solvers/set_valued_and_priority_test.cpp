@@ -7,24 +7,19 @@
 #include <map>
 
 #include "arc_assertions.hpp"
+#include "hybrid/models/elementary_systems.hpp"
 #include "hybrid/simulate.hpp"
 
 namespace hybrid {
 namespace {
 
-// x' = 1 on C = {x ≤ 1}; D = {x = 1}; G(x) = {0, 2}. Successor 0 flows one
-// more time unit back to x = 1; successor 2 is in neither C nor D, so that
-// solution ends there (left_C_and_D). With J jumps allowed the tree has
-// J + 1 maximal solutions: for k = 1..J, "0 for k − 1 jumps, then 2" ends
-// with k jumps at t = k; "0 every time" reaches x = 1 again at t = J + 1 with
-// a jump due at j = J (j_reached).
-struct TwoSuccessors {
-  static constexpr int dim = 1;
-  Vec<1> flow(const Vec<1>&) const { return Vec<1>::Ones(); }
-  std::array<Vec<1>, 2> jump(const Vec<1>&) const { return {Vec<1>::Constant(0.0), Vec<1>::Constant(2.0)}; }
-  StateSet flow_set() const { return at_most(0, 1.0); }
-  StateSet jump_set() const { return equal_to(0, 1.0); }
-};
+// models::BranchingReset: x' = 1 on C = {x ≤ 1}; D = {x = 1}; G(x) = {0, 2}.
+// Successor 0 flows one more time unit back to x = 1; successor 2 is in
+// neither C nor D, so that solution ends there (left_C_and_D). With J jumps
+// allowed the tree has J + 1 maximal solutions: for k = 1..J, "0 for k − 1
+// jumps, then 2" ends with k jumps at t = k; "0 every time" reaches x = 1
+// again at t = J + 1 with a jump due at j = J (j_reached).
+using TwoSuccessors = models::BranchingReset;
 
 TEST(SetValuedJumps, ExploreReturnsTheWholeTree) {
   const TwoSuccessors m;

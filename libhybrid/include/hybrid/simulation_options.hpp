@@ -68,7 +68,7 @@ struct SimulationOptions {
   std::uint64_t seed = 0;
   // Called after every accepted step and every jump; returning false cancels
   // the simulation (TerminationCause::cancelled). Empty: no callback.
-  std::function<bool(const SimulationProgress&)> progress;
+  std::function<bool(const SimulationProgress&)> progress{};
 
   void validate() const;
 };

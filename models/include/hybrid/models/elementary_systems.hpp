@@ -76,4 +76,18 @@ struct QuadraticBlowup {
   StateSet jump_set() const { return nowhere(); }
 };
 
+// A set-valued jump map: x' = 1 on C = {x ≤ 1}, D = {x = 1}, G(x) = {0, far}
+// with far > 1. Successor 0 flows back to x = 1 after one time unit; the
+// successor `far` is in neither C nor D, so that branch ends. With J jumps
+// allowed there are J + 1 maximal solutions.
+struct BranchingReset {
+  static constexpr int dim = 1;
+  static constexpr std::array<std::string_view, dim> components{"x"};
+  double far = 2.0;
+  Vec<1> flow(const Vec<1>&) const { return Vec<1>::Ones(); }
+  std::array<Vec<1>, 2> jump(const Vec<1>&) const { return {Vec<1>::Constant(0.0), Vec<1>::Constant(far)}; }
+  StateSet flow_set() const { return at_most(0, 1.0); }
+  StateSet jump_set() const { return equal_to(0, 1.0); }
+};
+
 }  // namespace hybrid::models
