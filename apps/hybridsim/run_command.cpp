@@ -12,6 +12,7 @@
 #include "hybrid/explore.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/solvers/cvode_integrator.hpp"
+#include "hybrid/solvers/odeint_integrator.hpp"
 #include "hybridsim/cli_values.hpp"
 #include "hybridsim/summary_json.hpp"
 
@@ -41,6 +42,7 @@ struct RunArguments {
   bool explore = false;
   long max_solutions = 1000;
   bool progress = true;
+  std::string solver = "cvode";
 };
 
 // A one-line progress indicator on stderr, shown only when the run takes
@@ -148,8 +150,10 @@ int run_model(const RunArguments& a, std::ostream& out) {
   options.method = a.method == "adams" ? hybrid::FlowMethod::adams : hybrid::FlowMethod::bdf;
 
   hybrid::CvodeIntegrator cvode;
-  if (a.explore) return explore_model(*model, x0, horizon, options, cvode, a, out);
-  const auto result = model->simulate(x0, horizon, options, cvode);
+  hybrid::OdeintIntegrator odeint;
+  hybrid::FlowIntegrator& integrator = a.solver == "odeint" ? static_cast<hybrid::FlowIntegrator&>(odeint) : cvode;
+  if (a.explore) return explore_model(*model, x0, horizon, options, integrator, a, out);
+  const auto result = model->simulate(x0, horizon, options, integrator);
 
   if (!a.out_csv.empty()) result.arc.write_csv(a.out_csv);
   const auto summary = summary_json(*model, result);
@@ -197,6 +201,8 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--max-solutions", a.max_solutions, "bound on the solutions --explore returns");
   run->add_flag("--progress,!--no-progress", a.progress,
                 "progress line on stderr for runs over 1 s when stderr is a terminal (default on)");
+  run->add_option("--solver", a.solver, "flow integrator: cvode (event location by rootfinding) or odeint (Dormand-Prince)")
+      ->check(CLI::IsMember({"cvode", "odeint"}));
   run->add_option("--method", a.method, "CVODE method: bdf or adams")->check(CLI::IsMember({"bdf", "adams"}));
   run->add_option("--interior-samples", a.interior_samples, "guard checks inside each step (double crossings)");
   run->add_option("--out", a.out_csv, "write the solution as CSV (t,j,components)");

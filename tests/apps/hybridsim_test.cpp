@@ -116,6 +116,18 @@ TEST(Hybridsim, FirefliesRunAsAnInterconnection) {
   EXPECT_EQ(j["x_end"]["j_firefly1"], 11.0);
 }
 
+TEST(Hybridsim, OdeintSolverGivesTheSameImpacts) {
+  auto first_impact = [](const char* solver) {
+    const CliRun r = hybridsim({"run", "bouncing_ball", "--solver", solver, "--rtol", "1e-10", "--atol", "1e-12",
+                                "--jspan", "0,3", "--summary", "solver.json"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::ifstream f("solver.json");
+    return nlohmann::json::parse(f)["jump_times"][2].get<double>();
+  };
+  // Both within 1e-8 of the closed form (tests/solvers/odeint_agreement_test.cpp).
+  EXPECT_NEAR(first_impact("odeint"), first_impact("cvode"), 1e-8);
+}
+
 TEST(Hybridsim, HelpIsNotAnError) {
   const CliRun r = hybridsim({"run", "--help"});
   EXPECT_EQ(r.status, 0);
