@@ -12,6 +12,7 @@
 #include "hybrid/explore.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/solvers/cvode_integrator.hpp"
+#include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/odeint_integrator.hpp"
 #include "hybridsim/cli_values.hpp"
 #include "hybridsim/summary_json.hpp"
@@ -43,6 +44,10 @@ struct RunArguments {
   long max_solutions = 1000;
   bool progress = true;
   std::string solver = "cvode";
+  double dt = 1e-3;
+  std::string moreau_variant = "prox";
+  double theta = 0.5;
+  long sample_every = 1;
 };
 
 // A one-line progress indicator on stderr, shown only when the run takes
@@ -122,6 +127,48 @@ int explore_model(const hybrid::RunnableModel& model, const std::vector<double>&
   return 0;
 }
 
+void write_outputs(const hybrid::RunnableModel& model, const hybrid::SimulationResult& result, nlohmann::json summary,
+                   const RunArguments& a, std::ostream& out) {
+  if (!a.out_csv.empty()) result.arc.write_csv(a.out_csv);
+  if (!a.summary.empty()) {
+    std::ofstream f(a.summary);
+    if (!f) throw hybrid::InvalidArgument("--summary: cannot write '" + a.summary + "'");
+    f << summary.dump(2) << "\n";
+  }
+  out << std::setprecision(12);
+  out << "model        " << model.name() << "\n";
+  out << "termination  " << hybrid::to_string(result.cause) << " (" << result.message << ")\n";
+  out << "end (t, j)   (" << summary["t_end"].get<double>() << ", " << summary["j_end"].get<long>() << ")\n";
+  out << "jumps        " << result.arc.jump_count() << "\n";
+  out << "x_end        " << summary["x_end"].dump() << "\n";
+  if (summary.contains("dist_A_end")) out << "dist_A_end   " << summary["dist_A_end"].get<double>() << "\n";
+  const auto times = result.arc.jump_times();
+  const std::size_t shown = std::min<std::size_t>(times.size(), 20);
+  for (std::size_t k = 0; k < shown; ++k) out << "jump " << std::setw(7) << k + 1 << " at t = " << times[k] << "\n";
+  if (times.size() > shown) out << "... " << times.size() - shown << " more jumps (see --summary)\n";
+}
+
+// Relay inclusions (set-valued friction): Moreau time-stepping.
+int run_moreau(const hybrid::RunnableModel& model, const std::vector<double>& x0, const hybrid::Horizon& horizon,
+               const RunArguments& a, std::ostream& out) {
+  const auto relay = model.relay();
+  if (!relay) {
+    throw hybrid::InvalidArgument("--solver moreau needs a relay inclusion; " + model.name() +
+                                  " has a single-valued flow (use cvode or odeint)");
+  }
+  hybrid::MoreauOptions o;
+  o.h = a.dt;
+  o.variant = hybrid::moreau_variant_from_string(a.moreau_variant);
+  o.theta = a.theta;
+  o.sample_every = a.sample_every;
+  const auto r = hybrid::simulate_moreau(*relay, x0, horizon, o);
+  nlohmann::json summary = summary_json(model, r.simulation);
+  summary["solver"] = {{"name", "moreau"}, {"variant", a.moreau_variant}, {"dt", a.dt}, {"theta", a.theta},
+                       {"sample_every", a.sample_every}, {"steps_outside_C", r.steps_outside_C}};
+  write_outputs(model, r.simulation, summary, a, out);
+  return 0;
+}
+
 int run_model(const RunArguments& a, std::ostream& out) {
   auto model = hybrid::models::make_model(a.model);
   for (const auto& p : a.params) {
@@ -149,29 +196,16 @@ int run_model(const RunArguments& a, std::ostream& out) {
   options.progress = [&progress](const hybrid::SimulationProgress& p) { return progress(p); };
   options.method = a.method == "adams" ? hybrid::FlowMethod::adams : hybrid::FlowMethod::bdf;
 
+  if (a.solver == "moreau") return run_moreau(*model, x0, horizon, a, out);
   hybrid::CvodeIntegrator cvode;
   hybrid::OdeintIntegrator odeint;
   hybrid::FlowIntegrator& integrator = a.solver == "odeint" ? static_cast<hybrid::FlowIntegrator&>(odeint) : cvode;
   if (a.explore) return explore_model(*model, x0, horizon, options, integrator, a, out);
   const auto result = model->simulate(x0, horizon, options, integrator);
 
-  if (!a.out_csv.empty()) result.arc.write_csv(a.out_csv);
-  const auto summary = summary_json(*model, result);
-  if (!a.summary.empty()) {
-    std::ofstream f(a.summary);
-    if (!f) throw hybrid::InvalidArgument("--summary: cannot write '" + a.summary + "'");
-    f << summary.dump(2) << "\n";
-  }
-  out << std::setprecision(12);
-  out << "model        " << model->name() << "\n";
-  out << "termination  " << hybrid::to_string(result.cause) << " (" << result.message << ")\n";
-  out << "end (t, j)   (" << summary["t_end"].get<double>() << ", " << summary["j_end"].get<long>() << ")\n";
-  out << "jumps        " << result.arc.jump_count() << "\n";
-  out << "x_end        " << summary["x_end"].dump() << "\n";
-  const auto times = result.arc.jump_times();
-  const std::size_t shown = std::min<std::size_t>(times.size(), 20);
-  for (std::size_t k = 0; k < shown; ++k) out << "jump " << std::setw(7) << k + 1 << " at t = " << times[k] << "\n";
-  if (times.size() > shown) out << "... " << times.size() - shown << " more jumps (see --summary)\n";
+  nlohmann::json summary = summary_json(*model, result);
+  summary["solver"] = {{"name", integrator.name()}};
+  write_outputs(*model, result, summary, a, out);
   return 0;
 }
 
@@ -201,8 +235,14 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--max-solutions", a.max_solutions, "bound on the solutions --explore returns");
   run->add_flag("--progress,!--no-progress", a.progress,
                 "progress line on stderr for runs over 1 s when stderr is a terminal (default on)");
-  run->add_option("--solver", a.solver, "flow integrator: cvode (event location by rootfinding) or odeint (Dormand-Prince)")
-      ->check(CLI::IsMember({"cvode", "odeint"}));
+  run->add_option("--solver", a.solver,
+                  "cvode (event location by rootfinding), odeint (Dormand-Prince), or moreau (relay inclusions)")
+      ->check(CLI::IsMember({"cvode", "odeint", "moreau"}));
+  run->add_option("--dt", a.dt, "Moreau: fixed step size");
+  run->add_option("--moreau-variant", a.moreau_variant, "Moreau: algorithm1, prox or theta")
+      ->check(CLI::IsMember({"algorithm1", "prox", "theta"}));
+  run->add_option("--theta", a.theta, "Moreau theta variant: implicitness in [0.5, 1]");
+  run->add_option("--sample-every", a.sample_every, "Moreau: keep every N-th step (jumps always kept)");
   run->add_option("--method", a.method, "CVODE method: bdf or adams")->check(CLI::IsMember({"bdf", "adams"}));
   run->add_option("--interior-samples", a.interior_samples, "guard checks inside each step (double crossings)");
   run->add_option("--out", a.out_csv, "write the solution as CSV (t,j,components)");

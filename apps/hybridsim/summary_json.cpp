@@ -20,6 +20,7 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
   const auto x = r.arc.x(r.arc.size() - 1);
   for (std::size_t i = 0; i < names.size(); ++i) x_end[names[i]] = x[i];
   j["x_end"] = x_end;
+  if (const auto d = model.distance_to_attractor(x)) j["dist_A_end"] = *d;
   j["samples"] = r.arc.size();
   j["stats"] = {{"steps", r.stats.steps},
                 {"rhs_evaluations", r.stats.rhs_evaluations},

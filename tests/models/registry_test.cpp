@@ -5,6 +5,7 @@
 #include "hybrid/errors.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/solvers/cvode_integrator.hpp"
+#include "hybrid/solvers/moreau_solver.hpp"
 
 namespace hybrid {
 namespace {
@@ -37,6 +38,14 @@ TEST(Registry, EveryCatalogueEntryRunsFromItsDefaultState) {
     auto m = models::make_model(e.name);
     const auto x0 = m->default_initial_state();
     ASSERT_EQ(static_cast<int>(x0.size()), m->dim()) << e.name;
+    if (const auto relay = m->relay()) {
+      // Relay inclusions are time-stepped; the event-driven path refuses them.
+      EXPECT_THROW(m->simulate(x0, Horizon{.t = 0.5}, {}, cvode), InvalidArgument) << e.name;
+      const auto r = simulate_moreau(*relay, x0, Horizon{.t = 0.5, .j = 5}, {.h = 1e-3});
+      EXPECT_EQ(r.simulation.cause, TerminationCause::t_reached) << e.name << ": " << r.simulation.message;
+      EXPECT_NEAR(r.simulation.arc.end_time().t, 0.5, 1e-12) << e.name;
+      continue;
+    }
     const auto r = m->simulate(x0, Horizon{.t = 0.5, .j = 5}, {}, cvode);
     EXPECT_GE(r.arc.size(), 1u) << e.name;
     EXPECT_FALSE(r.message.empty()) << e.name;

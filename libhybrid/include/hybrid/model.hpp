@@ -49,13 +49,13 @@ concept HasComponentNames = requires {
 
 // A jump map returning one successor (single-valued G).
 template <class M>
-concept SingleValuedJump = HybridModel<M> && requires(const M& m, const Vec<M::dim>& x) {
+concept SingleValuedJump = requires(const M& m, const Vec<M::dim>& x) {
   { m.jump(x) } -> std::convertible_to<Vec<M::dim>>;
 };
 
 // A jump map returning a range of successors (set-valued G).
 template <class M>
-concept SetValuedJump = HybridModel<M> && !SingleValuedJump<M> &&
+concept SetValuedJump = !SingleValuedJump<M> &&
     requires(const M& m, const Vec<M::dim>& x) {
       requires std::ranges::input_range<decltype(m.jump(x))>;
       requires std::convertible_to<std::ranges::range_value_t<decltype(m.jump(x))>, Vec<M::dim>>;
@@ -73,8 +73,10 @@ std::vector<std::string> component_names() {
 }
 
 // All successors G(x), as a vector (one element for a single-valued map).
-// Called once per jump, never in the flow's hot loop.
-template <HybridModel M>
+// Called once per jump, never in the flow's hot loop. (Relay models use it
+// too, so it asks only for a jump map.)
+template <class M>
+  requires SingleValuedJump<M> || SetValuedJump<M>
 std::vector<Vec<M::dim>> jump_successors(const M& model, const Vec<M::dim>& x) {
   if constexpr (SingleValuedJump<M>) {
     return {Vec<M::dim>(model.jump(x))};

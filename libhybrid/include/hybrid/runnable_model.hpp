@@ -10,7 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+#include <optional>
+
 #include "hybrid/errors.hpp"
+#include "hybrid/relay_model.hpp"
 #include "hybrid/simulate_with.hpp"
 
 namespace hybrid {
@@ -38,13 +42,22 @@ class RunnableModel {
   // The model as function pointers (for checks on its solutions); valid as
   // long as this object lives and its parameters are unchanged.
   virtual ErasedModel erased() const = 0;
+  // Relay inclusions (set-valued flow) are time-stepped, not event-driven:
+  // they return their erased relay form here (valid like erased()).
+  virtual std::optional<ErasedRelayModel> relay() const { return std::nullopt; }
+  // |x|_A when the model has a stated attractor (the paper's closed loops).
+  virtual std::optional<double> distance_to_attractor(std::span<const double>) const { return std::nullopt; }
 };
 
-// A parameter of model M: a double data member.
+// A parameter of model M: a double data member, or any double reachable
+// from the model (a member of a member).
 template <class M>
 struct ParamSpec {
+  ParamSpec(const char* n, double M::*member, const char* d)
+      : name(n), ref([member](M& m) -> double& { return m.*member; }), description(d) {}
+  ParamSpec(const char* n, std::function<double&(M&)> r, const char* d) : name(n), ref(std::move(r)), description(d) {}
   const char* name;
-  double M::*member;
+  std::function<double&(M&)> ref;
   const char* description;
 };
 
@@ -65,7 +78,8 @@ class RunnableModelT final : public RunnableModel {
   std::vector<std::string> component_names() const override { return hybrid::component_names<M>(); }
   std::vector<ParameterInfo> parameters() const override {
     std::vector<ParameterInfo> out;
-    for (const auto& p : params_) out.push_back({p.name, model_.*(p.member), p.description});
+    M copy = model_;
+    for (const auto& p : params_) out.push_back({p.name, p.ref(copy), p.description});
     return out;
   }
   void set_parameter(const std::string& pname, double value) override {
@@ -75,7 +89,7 @@ class RunnableModelT final : public RunnableModel {
         throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
       }
       M candidate = model_;
-      candidate.*(p.member) = value;
+      p.ref(candidate) = value;
       if constexpr (SelfValidating<M>) candidate.validate();
       model_ = candidate;
       return;
