@@ -5,7 +5,7 @@ add_library(hybridsim_cli STATIC
   hybridsim/run_command.cpp
   hybridsim/summary_json.cpp)
 target_include_directories(hybridsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hybridsim_cli PUBLIC hybrid::models hybrid::solvers CLI11::CLI11
+target_link_libraries(hybridsim_cli PUBLIC hybrid::models hybrid::solvers hybrid::verification CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 add_executable(hybridsim hybridsim/main.cpp)

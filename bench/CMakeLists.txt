@@ -1,3 +1,4 @@
 # Google Benchmark suite: speed is measured here, never asserted in tests.
-add_executable(hybrid_bench bouncing_ball_bench.cpp)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(hybrid_bench ${bench_sources})
 target_link_libraries(hybrid_bench PRIVATE hybrid::solvers hybrid::models benchmark::benchmark benchmark::benchmark_main)

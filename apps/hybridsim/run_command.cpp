@@ -48,6 +48,7 @@ struct RunArguments {
   std::string moreau_variant = "prox";
   double theta = 0.5;
   long sample_every = 1;
+  double settle_threshold = 1e-3;
 };
 
 // A one-line progress indicator on stderr, shown only when the run takes
@@ -162,7 +163,7 @@ int run_moreau(const hybrid::RunnableModel& model, const std::vector<double>& x0
   o.theta = a.theta;
   o.sample_every = a.sample_every;
   const auto r = hybrid::simulate_moreau(*relay, x0, horizon, o);
-  nlohmann::json summary = summary_json(model, r.simulation);
+  nlohmann::json summary = summary_json(model, r.simulation, a.settle_threshold);
   summary["solver"] = {{"name", "moreau"}, {"variant", a.moreau_variant}, {"dt", a.dt}, {"theta", a.theta},
                        {"sample_every", a.sample_every}, {"steps_outside_C", r.steps_outside_C}};
   write_outputs(model, r.simulation, summary, a, out);
@@ -203,7 +204,7 @@ int run_model(const RunArguments& a, std::ostream& out) {
   if (a.explore) return explore_model(*model, x0, horizon, options, integrator, a, out);
   const auto result = model->simulate(x0, horizon, options, integrator);
 
-  nlohmann::json summary = summary_json(*model, result);
+  nlohmann::json summary = summary_json(*model, result, a.settle_threshold);
   summary["solver"] = {{"name", integrator.name()}};
   write_outputs(*model, result, summary, a, out);
   return 0;
@@ -243,6 +244,7 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
       ->check(CLI::IsMember({"algorithm1", "prox", "theta"}));
   run->add_option("--theta", a.theta, "Moreau theta variant: implicitness in [0.5, 1]");
   run->add_option("--sample-every", a.sample_every, "Moreau: keep every N-th step (jumps always kept)");
+  run->add_option("--settle-threshold", a.settle_threshold, "settling time threshold on |x|_A (default 1e-3)");
   run->add_option("--method", a.method, "CVODE method: bdf or adams")->check(CLI::IsMember({"bdf", "adams"}));
   run->add_option("--interior-samples", a.interior_samples, "guard checks inside each step (double crossings)");
   run->add_option("--out", a.out_csv, "write the solution as CSV (t,j,components)");

@@ -1,8 +1,13 @@
 #include "hybridsim/summary_json.hpp"
 
+#include <cmath>
+
+#include "hybrid/verification/convergence_metrics.hpp"
+
 namespace hybridsim {
 
-nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::SimulationResult& r) {
+nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::SimulationResult& r,
+                            double settle_threshold) {
   nlohmann::json j;
   j["model"] = model.name();
   nlohmann::json params = nlohmann::json::object();
@@ -20,7 +25,15 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
   const auto x = r.arc.x(r.arc.size() - 1);
   for (std::size_t i = 0; i < names.size(); ++i) x_end[names[i]] = x[i];
   j["x_end"] = x_end;
-  if (const auto d = model.distance_to_attractor(x)) j["dist_A_end"] = *d;
+  if (const auto d = model.distance_to_attractor(x)) {
+    j["dist_A_end"] = *d;
+    // First time after which |x|_A stays at or below the threshold (on the
+    // stored samples); null when it has not settled within the horizon.
+    const double t_settle = hybrid::verification::settling_time(
+        r.arc, [&model](std::span<const double> y) { return *model.distance_to_attractor(y); }, settle_threshold);
+    j["settling_threshold"] = settle_threshold;
+    j["settling_time"] = std::isfinite(t_settle) ? nlohmann::json(t_settle) : nlohmann::json(nullptr);
+  }
   j["samples"] = r.arc.size();
   j["stats"] = {{"steps", r.stats.steps},
                 {"rhs_evaluations", r.stats.rhs_evaluations},

@@ -7,7 +7,9 @@
 namespace hybridsim {
 
 // Keys: model, parameters, termination, message, t_end, j_end, jumps,
-// jump_times, x_end (object by component name), stats.
-nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::SimulationResult& result);
+// jump_times, x_end (object by component name), samples, stats; for models
+// with an attractor also dist_A_end, settling_time (to settle_threshold).
+nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::SimulationResult& result,
+                            double settle_threshold = 1e-3);
 
 }  // namespace hybridsim

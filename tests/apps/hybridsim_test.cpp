@@ -128,6 +128,30 @@ TEST(Hybridsim, OdeintSolverGivesTheSameImpacts) {
   EXPECT_NEAR(first_impact("odeint"), first_impact("cvode"), 1e-8);
 }
 
+TEST(Hybridsim, MoreauRunsThePaperModelsWithDistanceToA) {
+  for (const char* model : {"pid-coulomb", "pid-stribeck", "reset-pid-coulomb", "reset-pid-coulomb-stribeck",
+                            "reset-pid-stribeck", "clegg-pid"}) {
+    for (const char* variant : {"algorithm1", "prox", "theta"}) {
+      const CliRun r = hybridsim({"run", model, "--solver", "moreau", "--dt", "1e-3", "--moreau-variant", variant,
+                                  "--tspan", "0,5", "--sample-every", "10", "--summary", "moreau.json"});
+      ASSERT_EQ(r.status, 0) << model << " " << variant << ": " << r.err;
+      std::ifstream f("moreau.json");
+      const auto j = nlohmann::json::parse(f);
+      EXPECT_EQ(j["termination"], "t_reached") << model;
+      EXPECT_NEAR(j["t_end"].get<double>(), 5.0, 1e-12);
+      // |x|_A of (19) from x_end by hand.
+      const double s = j["x_end"]["sigma"], p = j["x_end"]["phi"], v = j["x_end"]["v"];
+      const double dz = std::max(0.0, std::abs(p) - 1.0);
+      EXPECT_NEAR(j["dist_A_end"].get<double>(), std::sqrt(s * s + v * v + dz * dz), 1e-12) << model;
+    }
+  }
+  // A relay inclusion cannot be event-driven: a clear error, status 2.
+  expect_bad_input({"run", "pid-coulomb", "--solver", "cvode"}, "--solver moreau");
+  expect_bad_input({"run", "bouncing_ball", "--solver", "moreau"}, "relay inclusion");
+  expect_bad_input({"run", "pid-coulomb", "--solver", "moreau", "--param", "kd=0.1"}, "kp kd > ki");
+  expect_bad_input({"run", "pid-coulomb", "--solver", "moreau", "--dt", "0"}, "h = 0");
+}
+
 TEST(Hybridsim, HelpIsNotAnError) {
   const CliRun r = hybridsim({"run", "--help"});
   EXPECT_EQ(r.status, 0);
