@@ -18,6 +18,8 @@ hybrid_test_suite(core_tests core hybrid::core)
 hybrid_test_suite(solver_tests solvers hybrid::solvers hybrid::models)
 hybrid_test_suite(verification_tests verification hybrid::verification hybrid::solvers hybrid::models)
 hybrid_test_suite(model_tests models hybrid::models hybrid::solvers)
+# Its own executable: it replaces the global operator new.
+hybrid_test_suite(allocation_tests allocation hybrid::models hybrid::solvers)
 
 if(HYBRID_BUILD_APPS)
   add_subdirectory(apps)

@@ -249,6 +249,7 @@ MoreauResult simulate_moreau(const ErasedRelayModel& model, std::span<const doub
   if (steps < 1) steps = 1;
   const double reserve = std::min<double>(static_cast<double>(steps / options.sample_every) + 16.0, 5e7);
   r.arc.reserve(static_cast<std::size_t>(reserve));
+  out.multiplier.reserve(static_cast<std::size_t>(reserve));
 
   std::vector<double> x(x0.begin(), x0.end()), xn(n), successors;
   successors.reserve(4 * static_cast<std::size_t>(n));
