@@ -1,6 +1,7 @@
 # The hybridsim program (CLI11 and nlohmann/json are found at the top level).
 
 add_library(hybridsim_cli STATIC
+  hybridsim/arc_command.cpp
   hybridsim/cli_values.cpp
   hybridsim/run_command.cpp
   hybridsim/summary_json.cpp)

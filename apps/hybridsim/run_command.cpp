@@ -14,6 +14,7 @@
 #include "hybrid/solvers/cvode_integrator.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/odeint_integrator.hpp"
+#include "hybridsim/arc_command.hpp"
 #include "hybridsim/cli_values.hpp"
 #include "hybridsim/summary_json.hpp"
 
@@ -250,10 +251,12 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--out", a.out_csv, "write the solution as CSV (t,j,components)");
   run->add_option("--summary", a.summary, "write a JSON summary");
 
-  if (!args.empty() && args[0] != "list" && args[0] != "run" && args[0].rfind('-', 0) != 0) {
-    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, run)\n";
+  if (!args.empty() && args[0] != "list" && args[0] != "run" && args[0] != "arc" && args[0].rfind('-', 0) != 0) {
+    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, run, arc)\n";
     return kBadInput;
   }
+  ArcArguments arc_args;
+  const ArcCommands arc_commands = add_arc_commands(app, arc_args);
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
@@ -267,6 +270,7 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
       list_models(out);
       return 0;
     }
+    if (run_arc_command(arc_commands, arc_args, out)) return 0;
     return run_model(a, out);
   } catch (const hybrid::InvalidArgument& e) {
     err << "hybridsim: error: " << e.what() << "\n";

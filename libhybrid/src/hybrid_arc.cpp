@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <limits>
+#include <cstdlib>
 #include <sstream>
 
 #include "hybrid/errors.hpp"
@@ -136,6 +137,53 @@ void HybridArc::write_csv(const std::string& path) const {
   if (!out) throw InvalidArgument("cannot open output file '" + path + "' for writing");
   write_csv(out);
   if (!out) throw InvalidArgument("error while writing '" + path + "'");
+}
+
+HybridArc HybridArc::read_csv(std::istream& is, const std::string& source) {
+  std::string line;
+  if (!std::getline(is, line)) throw InvalidArgument(source + ": empty file (expected a header t,j,...)");
+  auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    return out;
+  };
+  auto header = split(line);
+  if (header.size() < 3 || header[0] != "t" || header[1] != "j") {
+    throw InvalidArgument(source + ":1: header must be t,j,<components>, got '" + line + "'");
+  }
+  HybridArc arc(static_cast<int>(header.size() - 2), std::vector<std::string>(header.begin() + 2, header.end()));
+  std::vector<double> x(arc.dim());
+  for (long row = 2; std::getline(is, line); ++row) {
+    if (line.empty()) continue;
+    const auto cells = split(line);
+    if (cells.size() != header.size()) {
+      throw InvalidArgument(source + ":" + std::to_string(row) + ": " + std::to_string(cells.size()) +
+                            " values, the header has " + std::to_string(header.size()));
+    }
+    auto number = [&](const std::string& c, std::size_t col) {
+      char* end = nullptr;
+      const double v = std::strtod(c.c_str(), &end);
+      if (c.empty() || end != c.c_str() + c.size()) {
+        throw InvalidArgument(source + ":" + std::to_string(row) + ": column " + header[col] + ": '" + c +
+                              "' is not a number");
+      }
+      return v;
+    };
+    const double t = number(cells[0], 0);
+    const double j = number(cells[1], 1);
+    for (int i = 0; i < arc.dim(); ++i) x[i] = number(cells[i + 2], i + 2);
+    arc.push_back(t, static_cast<long>(j), x.data());
+  }
+  if (arc.empty()) throw InvalidArgument(source + ": no samples");
+  return arc;
+}
+
+HybridArc HybridArc::read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InvalidArgument("cannot open '" + path + "' for reading");
+  return read_csv(in, path);
 }
 
 }  // namespace hybrid

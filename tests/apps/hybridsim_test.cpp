@@ -152,6 +152,30 @@ TEST(Hybridsim, MoreauRunsThePaperModelsWithDistanceToA) {
   expect_bad_input({"run", "pid-coulomb", "--solver", "moreau", "--dt", "0"}, "h = 0");
 }
 
+TEST(Hybridsim, ArcCommandsWorkOnSolutionFiles) {
+  ASSERT_EQ(hybridsim({"run", "bouncing_ball", "--jspan", "0,3", "--out", "arc_a.csv"}).status, 0);
+  ASSERT_EQ(hybridsim({"run", "bouncing_ball", "--jspan", "0,3", "--param", "gravity=9.9", "--out", "arc_b.csv"}).status, 0);
+  const CliRun stats = hybridsim({"arc", "stats", "arc_a.csv"});
+  ASSERT_EQ(stats.status, 0) << stats.err;
+  const auto s = nlohmann::json::parse(stats.out);
+  EXPECT_EQ(s["jumps"], 3);
+  ASSERT_EQ(s["flow_lengths"].size(), 4u);
+  // First flight t1 = sqrt(2/9.81) (closed form), to the default rtol.
+  EXPECT_NEAR(s["flow_lengths"][0].get<double>(), std::sqrt(2.0 / 9.81), 1e-6);
+  const CliRun same = hybridsim({"arc", "closeness", "arc_a.csv", "arc_a.csv"});
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_EQ(nlohmann::json::parse(same.out)["epsilon"], 0.0);
+  const CliRun diff = hybridsim({"arc", "closeness", "arc_a.csv", "arc_b.csv"});
+  EXPECT_GT(nlohmann::json::parse(diff.out)["epsilon"].get<double>(), 0.0);
+  const CliRun grid = hybridsim({"arc", "resample", "arc_a.csv", "--dt", "0.1", "--policy", "after"});
+  ASSERT_EQ(grid.status, 0) << grid.err;
+  EXPECT_EQ(grid.out.substr(0, 20), "t,j,height,velocity\n");
+  const CliRun sel = hybridsim({"arc", "select", "arc_a.csv", "--components", "velocity"});
+  EXPECT_EQ(sel.out.substr(0, 13), "t,j,velocity\n");
+  expect_bad_input({"arc", "stats", "no_such_file.csv"}, "no_such_file.csv");
+  expect_bad_input({"arc", "select", "arc_a.csv", "--components", "mass"}, "mass");
+}
+
 TEST(Hybridsim, HelpIsNotAnError) {
   const CliRun r = hybridsim({"run", "--help"});
   EXPECT_EQ(r.status, 0);

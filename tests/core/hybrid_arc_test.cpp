@@ -65,6 +65,28 @@ TEST(HybridArc, CsvHasHeaderAndRepeatsTheTimeOfAJump) {
   EXPECT_EQ(rows[3], "1,1,5");
 }
 
+TEST(HybridArc, CsvRoundTripsAndBadFilesNameTheLine) {
+  const HybridArc a = sample_arc();
+  std::stringstream ss;
+  a.write_csv(ss);
+  const HybridArc b = HybridArc::read_csv(ss);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(b.t(k), a.t(k));
+    EXPECT_EQ(b.j(k), a.j(k));
+    EXPECT_EQ(b.x(k)[0], a.x(k)[0]);  // max_digits10: exact round trip
+  }
+  std::istringstream bad("t,j,x\n0,0,1\n0.5,0,abc\n");
+  try {
+    HybridArc::read_csv(bad, "bad.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
+  }
+  std::istringstream no_header("0,0,1\n");
+  EXPECT_THROW(HybridArc::read_csv(no_header), InvalidArgument);
+}
+
 TEST(HybridArc, RejectsBadConstruction) {
   EXPECT_THROW(HybridArc(0, {}), InvalidArgument);
   EXPECT_THROW(HybridArc(2, {"a"}), InvalidArgument);

@@ -74,6 +74,9 @@ class HybridArc {
   // two rows with the same t). Full double precision.
   void write_csv(std::ostream& os) const;
   void write_csv(const std::string& path) const;
+  // The inverse of write_csv; errors name the source, line and column.
+  static HybridArc read_csv(std::istream& is, const std::string& source = "csv");
+  static HybridArc read_csv(const std::string& path);
 
  private:
   int dim_ = 0;

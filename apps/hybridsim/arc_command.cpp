@@ -1,0 +1,119 @@
+#include "hybridsim/arc_command.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "hybrid/arc_operations.hpp"
+#include "hybrid/errors.hpp"
+#include "hybrid/verification/arc_distance.hpp"
+
+namespace hybridsim {
+
+namespace {
+
+hybrid::JumpPolicy policy_from(const std::string& p) {
+  using hybrid::JumpPolicy;
+  if (p == "before") return JumpPolicy::before;
+  if (p == "after") return JumpPolicy::after;
+  if (p == "mean") return JumpPolicy::mean;
+  if (p == "nan") return JumpPolicy::nan;
+  return JumpPolicy::both;
+}
+
+void emit(const hybrid::HybridArc& arc, const std::string& path, std::ostream& out) {
+  if (path.empty() || path == "-") {
+    arc.write_csv(out);
+  } else {
+    arc.write_csv(path);
+  }
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a) {
+  auto* arc = app.add_subcommand("arc", "operations on solution CSV files (t,j,<components>)");
+  arc->require_subcommand(1);
+  ArcCommands c;
+  c.resample = arc->add_subcommand("resample", "interpolate onto a uniform time grid");
+  c.resample->add_option("file", a.input, "solution CSV")->required();
+  c.resample->add_option("--dt", a.dt, "grid spacing")->required();
+  c.resample->add_option("--policy", a.policy, "value at a jump instant: before, after, both, mean, nan")
+      ->check(CLI::IsMember({"before", "after", "both", "mean", "nan"}));
+  c.resample->add_option("--out", a.out, "output CSV (default: stdout)");
+  c.restrict = arc->add_subcommand("restrict", "keep a t-range and/or a j-range");
+  c.restrict->add_option("file", a.input, "solution CSV")->required();
+  c.restrict->add_option("--t", a.t_range, "T0,T1")->delimiter(',')->expected(2);
+  c.restrict->add_option("--j", a.j_range, "J0,J1")->delimiter(',')->expected(2);
+  c.restrict->add_option("--out", a.out, "output CSV (default: stdout)");
+  c.select = arc->add_subcommand("select", "keep some components");
+  c.select->add_option("file", a.input, "solution CSV")->required();
+  c.select->add_option("--components", a.components, "names, comma separated")->delimiter(',')->required();
+  c.select->add_option("--out", a.out, "output CSV (default: stdout)");
+  c.stats = arc->add_subcommand("stats", "jumps, flow lengths, total flow time, shortest flow interval (JSON)");
+  c.stats->add_option("file", a.input, "solution CSV")->required();
+  c.closeness = arc->add_subcommand("closeness", "(tau, eps)-closeness and graph distance of two solutions (JSON)");
+  c.closeness->add_option("file", a.input, "first solution CSV")->required();
+  c.closeness->add_option("other", a.other, "second solution CSV")->required();
+  c.closeness->add_option("--tau", a.tau, "hybrid-time window t + j <= tau (default: everything)");
+  return c;
+}
+
+bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& out) {
+  if (!c.resample) return false;
+  if (c.resample->parsed()) {
+    const auto arc = hybrid::HybridArc::read_csv(a.input);
+    if (!(a.dt > 0.0)) throw hybrid::InvalidArgument("--dt must be > 0");
+    std::vector<double> grid;
+    const double t0 = arc.t(0), t1 = arc.end_time().t;
+    const long n = static_cast<long>(std::floor((t1 - t0) / a.dt * (1.0 + 1e-12)));
+    for (long k = 0; k <= n; ++k) grid.push_back(std::min(t0 + k * a.dt, t1));
+    emit(hybrid::interpolate_on_grid(arc, grid, policy_from(a.policy)), a.out, out);
+    return true;
+  }
+  if (c.restrict->parsed()) {
+    auto arc = hybrid::HybridArc::read_csv(a.input);
+    if (!a.t_range.empty()) arc = hybrid::restrict_t(arc, a.t_range[0], a.t_range[1]);
+    if (!a.j_range.empty()) {
+      arc = hybrid::restrict_j(arc, static_cast<long>(a.j_range[0]), static_cast<long>(a.j_range[1]));
+    }
+    emit(arc, a.out, out);
+    return true;
+  }
+  if (c.select->parsed()) {
+    const auto arc = hybrid::HybridArc::read_csv(a.input);
+    emit(hybrid::select_components(arc, a.components), a.out, out);
+    return true;
+  }
+  if (c.stats->parsed()) {
+    const auto arc = hybrid::HybridArc::read_csv(a.input);
+    nlohmann::json j;
+    j["samples"] = arc.size();
+    j["jumps"] = arc.jump_count();
+    j["jump_times"] = arc.jump_times();
+    j["flow_lengths"] = hybrid::flow_lengths(arc);
+    j["total_flow_time"] = hybrid::total_flow_time(arc);
+    j["shortest_flow_interval"] = number_or_null(hybrid::shortest_flow_interval(arc));
+    j["shortest_positive_flow_interval"] = number_or_null(hybrid::shortest_flow_interval(arc, true));
+    out << j.dump(2) << "\n";
+    return true;
+  }
+  if (c.closeness->parsed()) {
+    const auto a1 = hybrid::HybridArc::read_csv(a.input);
+    const auto a2 = hybrid::HybridArc::read_csv(a.other);
+    const auto rep = hybrid::verification::tau_epsilon_closeness(a1, a2, a.tau);
+    nlohmann::json j;
+    j["tau"] = a.tau;
+    j["epsilon"] = number_or_null(rep.epsilon);
+    j["epsilon_per_j"] = rep.epsilon_per_j;
+    j["jumps_compared"] = rep.jumps_compared;
+    j["reason"] = rep.reason;
+    j["graph_sup_distance"] = number_or_null(hybrid::verification::graph_sup_distance(a1, a2));
+    out << j.dump(2) << "\n";
+    return true;
+  }
+  return false;
+}
+
+}  // namespace hybridsim

@@ -1,0 +1,32 @@
+#pragma once
+// `hybridsim arc ...`: operations on solution CSV files (the t,j,<components>
+// format `run --out` writes): resample, restrict, select, stats, closeness.
+#include <CLI/CLI.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace hybridsim {
+
+struct ArcArguments {
+  std::string input, other, out;
+  double dt = 0.0;
+  std::string policy = "both";
+  std::vector<double> t_range, j_range;
+  std::vector<std::string> components;
+  double tau = 1e300;
+};
+
+struct ArcCommands {
+  CLI::App* resample = nullptr;
+  CLI::App* restrict = nullptr;
+  CLI::App* select = nullptr;
+  CLI::App* stats = nullptr;
+  CLI::App* closeness = nullptr;
+};
+
+ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a);
+// Runs the parsed arc subcommand; returns false when none was parsed.
+bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& out);
+
+}  // namespace hybridsim
