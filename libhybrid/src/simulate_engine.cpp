@@ -511,6 +511,7 @@ SimulationResult detail::simulate_planned(const ErasedModel& model, std::span<co
                             " is not finite");
     }
   }
+  if (model.check_initial) model.check_initial(model.context, x0.data());
   Engine engine(model, horizon, options, integrator, plan);
   return engine.run(x0);
 }

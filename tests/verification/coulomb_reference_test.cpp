@@ -272,16 +272,19 @@ TEST(CoulombReference, FindsSlipsShorterThanTheScanStep) {
     EXPECT_EQ(r.phases()[1].kind, FrictionPhase::stick);
   }
   {
-    // (2, 0.999 + 6.4e-7, 1e-7): v(0) = 1e-7, v'(0) = −1e-3, v''(0) ≈ 2, so
-    // v ≈ 1e-7 − 1e-3 t + t² dips below 0 on (1.13e-4, 8.9e-4) and is
-    // positive again at t = 1e-3: both samples of the first scan step are
-    // positive, only the dip check finds the zero t = (1e-3 − √6e-7)/2.
+    // (2, 0.999 + 6.4e-7, 1e-7): v(0) = 1e-7, v'(0) = −1e-3, v''(0) = 2 −
+    // k_p 1e-7 + k_d 1e-3 = b ≈ 2.0064, so v ≈ 1e-7 − 1e-3 t + (b/2) t² dips
+    // below 0 on about (1.13e-4, 8.9e-4) and is positive again at t = 1e-3:
+    // both samples of the first scan step are positive, only the dip check
+    // finds the first zero, the smaller root of the quadratic (the cubic
+    // term v''' t³/6 ≈ −13 t³/6 shifts it by ~4e-9).
     const Vec x0(2.0, 0.999 + 6.4e-7, 1e-7);
     const CoulombPidReference r(g, x0, 0.01);
     ASSERT_GE(r.phases().size(), 2u);
     const ReferencePhase& slip = r.phases()[0];
     EXPECT_EQ(slip.kind, FrictionPhase::slip_positive);
-    EXPECT_NEAR(slip.t_end, (1e-3 - std::sqrt(6e-7)) / 2, 1e-8);
+    const double b = 2.0 - g.kp * 1e-7 + g.kd * 1e-3;
+    EXPECT_NEAR(slip.t_end, (1e-3 - std::sqrt(1e-6 - 2.0 * b * 1e-7)) / b, 2e-8);
     EXPECT_EQ(r.phases()[1].kind, FrictionPhase::stick);
     Vec x = x0;
     for (int k = 0; k < 1000; ++k) x = rk4_step(g, 1, x, slip.t_end / 1000);

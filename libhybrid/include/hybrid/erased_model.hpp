@@ -20,6 +20,9 @@ struct ErasedModel {
   void (*flow)(const void* context, const double* x, double* dxdt) = nullptr;
   // All successors G(x), appended to `successors` (dim values each).
   void (*jump)(const void* context, const double* x, std::vector<double>& successors) = nullptr;
+  // Optional: throws InvalidArgument for an initial state the model refuses
+  // (outside its constraint set, e.g. Ξ̄ of the paper's automata).
+  void (*check_initial)(const void* context, const double* x) = nullptr;
 };
 
 }  // namespace hybrid

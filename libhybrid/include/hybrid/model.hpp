@@ -16,6 +16,8 @@
 //
 //   static constexpr std::array<std::string_view, n> components;   names for
 //                                             CSV headers and summaries.
+//   void check_initial_state(const Vec<n>& x) const;   throws InvalidArgument
+//                                             for initial states the model refuses.
 //
 // Discrete variables and timers are ordinary components with zero (or unit)
 // flow, as in the automata of the paper.

@@ -68,6 +68,11 @@ ErasedModel erase(const M& model) {
       out.insert(out.end(), y.data(), y.data() + n);
     }
   };
+  if constexpr (requires(const M& m, const Vec<n>& x) { m.check_initial_state(x); }) {
+    e.check_initial = [](const void* ctx, const double* x) {
+      static_cast<const M*>(ctx)->check_initial_state(Vec<n>(Eigen::Map<const Vec<n>>(x)));
+    };
+  }
   return e;
 }
 
