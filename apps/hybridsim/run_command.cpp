@@ -33,7 +33,7 @@ struct RunArguments {
   double rtol = hybrid::SimulationOptions{}.rtol;
   double atol = hybrid::SimulationOptions{}.atol;
   double max_step = hybrid::SimulationOptions{}.max_step;
-  std::string priority = "jump";
+  std::string priority;  // empty: the model's default, else jump
   std::string method = "bdf";
   int interior_samples = 0;
   std::string out_csv;
@@ -42,6 +42,7 @@ struct RunArguments {
   double jump_probability = 0.5;
   std::string jump_selection = "first";
   bool explore = false;
+  bool explore_priority = false;
   long max_solutions = 1000;
   bool progress = true;
   std::string solver = "cvode";
@@ -86,7 +87,7 @@ void list_models(std::ostream& out) {
     const auto names = m->component_names();
     for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
     out << "\n";
-    for (const auto& p : m->parameters()) out << "    --param " << p.name << "=" << p.value << "  " << p.description << "\n";
+    for (const auto& p : m->parameters()) out << "    --param " << p.name << "=" << p.text() << "  " << p.description << "\n";
   }
 }
 
@@ -96,7 +97,7 @@ int explore_model(const hybrid::RunnableModel& model, const std::vector<double>&
                   const hybrid::SimulationOptions& options, hybrid::FlowIntegrator& integrator, const RunArguments& a,
                   std::ostream& out) {
   const auto ex = hybrid::explore_erased(model.erased(), x0, horizon, options, integrator,
-                                         {.max_solutions = a.max_solutions});
+                                         {.max_solutions = a.max_solutions, .branch_on_priority = a.explore_priority});
   nlohmann::json j;
   j["model"] = model.name();
   j["truncated"] = ex.truncated;
@@ -174,8 +175,11 @@ int run_moreau(const hybrid::RunnableModel& model, const std::vector<double>& x0
 int run_model(const RunArguments& a, std::ostream& out) {
   auto model = hybrid::models::make_model(a.model);
   for (const auto& p : a.params) {
-    const auto [name, value] = parse_assignment(p, "--param");
-    model->set_parameter(name, value);
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
+    const std::string name = p.substr(0, eq), text = p.substr(eq + 1);
+    if (text == "nan" || text == "NaN" || text == "NAN") throw hybrid::InvalidArgument("--param " + name + ": NaN is not allowed");
+    model->set_parameter_text(name, text);
   }
   const std::vector<double> x0 = a.x0.empty() ? model->default_initial_state()
                                               : parse_initial_state(a.x0, model->component_names(),
@@ -190,7 +194,9 @@ int run_model(const RunArguments& a, std::ostream& out) {
   options.interior_samples = a.interior_samples;
   options.priority = a.priority == "flow"     ? hybrid::Priority::flow
                      : a.priority == "random" ? hybrid::Priority::random
+                     : a.priority == "model"  ? hybrid::Priority::model
                                               : hybrid::Priority::jump;
+  if (a.priority.empty()) options.priority = model->default_priority().value_or(hybrid::Priority::jump);
   options.seed = a.seed;
   options.jump_probability = a.jump_probability;
   options.jump_selection = a.jump_selection == "random" ? hybrid::JumpSelection::random : hybrid::JumpSelection::first;
@@ -227,8 +233,11 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--rtol", a.rtol, "relative tolerance of the flow integrator");
   run->add_option("--atol", a.atol, "absolute tolerance of the flow integrator");
   run->add_option("--max-step", a.max_step, "largest internal step");
-  run->add_option("--priority", a.priority, "rule on C ∩ D: jump, flow, or random (one draw per visit)")
-      ->check(CLI::IsMember({"jump", "flow", "random"}));
+  run->add_option("--priority", a.priority,
+                  "rule on C ∩ D: jump, flow, random (one draw per visit), or model (the model's own rule); "
+                  "default: the model's rule if it has one, else jump")
+      ->check(CLI::IsMember({"jump", "flow", "random", "model"}));
+  run->add_flag("--explore-priority", a.explore_priority, "with --explore: also branch on flow/jump at C ∩ D");
   run->add_option("--jump-probability", a.jump_probability, "random priority: probability of jumping on C ∩ D");
   run->add_option("--seed", a.seed, "seed of the random priority and random jump selection");
   run->add_option("--jump-selection", a.jump_selection, "successor of a set-valued G: first or random")

@@ -11,7 +11,13 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
   nlohmann::json j;
   j["model"] = model.name();
   nlohmann::json params = nlohmann::json::object();
-  for (const auto& p : model.parameters()) params[p.name] = p.value;
+  for (const auto& p : model.parameters()) {
+    if (p.choices.empty()) {
+      params[p.name] = p.value;
+    } else {
+      params[p.name] = p.text();
+    }
+  }
   j["parameters"] = params;
   j["termination"] = std::string(hybrid::to_string(r.cause));
   j["message"] = r.message;

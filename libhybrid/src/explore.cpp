@@ -24,16 +24,18 @@ ExploreResult explore_erased(const ErasedModel& model, std::span<const double> x
       return out;
     }
     detail::BranchPlan plan;
+    plan.branch_on_priority = limits.branch_on_priority;
     plan.choices = std::move(pending.back());
     pending.pop_back();
     SimulationResult r = detail::simulate_planned(model, x0, horizon, options, integrator, &plan);
-    // Beyond the prefix the run took successor 0: every other successor there
-    // starts a new solution. Pushed in reverse so the stack pops them in order.
+    // Beyond the prefix the run took successor 0, or the options' priority
+    // on C ∩ D: every other choice there starts a new solution. Pushed in
+    // reverse so the stack pops them in order.
     const std::size_t fixed = plan.choices.size();
-    std::vector<int> taken = plan.choices;
-    taken.resize(plan.counts.size(), 0);
+    std::vector<int> taken = plan.taken;
     for (std::size_t i = plan.counts.size(); i-- > fixed;) {
-      for (int c = plan.counts[i] - 1; c >= 1; --c) {
+      for (int c = plan.counts[i] - 1; c >= 0; --c) {
+        if (c == taken[i]) continue;
         std::vector<int> prefix(taken.begin(), taken.begin() + static_cast<std::ptrdiff_t>(i));
         prefix.push_back(c);
         pending.push_back(std::move(prefix));

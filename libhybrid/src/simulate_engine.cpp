@@ -89,6 +89,8 @@ class Engine {
     for (int i = 0; i < ng_; ++i) directions_[i] = i < nc_ ? -1 : +1;
     g_.resize(ng_);
     truth_.resize(ng_);
+    threshold_.assign(ng_, 0.0);
+    c_truth_.resize(nc_ + 1);
     new_truth_.resize(ng_);
     xs_.resize(n_);
     xhi_.resize(n_);
@@ -100,6 +102,8 @@ class Engine {
   enum class SegmentEnd { reached_t, stopped, no_flow, failure, not_finite, cancelled };
 
   bool jump_preferred_on_c_and_d();
+  int default_priority_choice();
+  const double* current_point_ = nullptr;  // the state the C ∩ D rule is asked about
   int choose_successor(int count);
   bool report_progress();
   // Portable uniform draw in [0, 1): 53 random bits of a mt19937_64 (the
@@ -114,7 +118,15 @@ class Engine {
     bool lo_moved;  // some point after the initial lo still had the old truth
   };
   Bracket locate(int i, double lo, double hi, bool before);
-  bool atom_truth(int i, double g) const { (void)i; return g >= 0.0; }
+  // Atom i holds when g ≥ threshold_[i]: 0, except for an atom of C that a
+  // segment starts inside its tolerance band (−tol ≤ g < 0), which holds
+  // until the flow leaves the band (the start counts as on the boundary).
+  bool atom_truth(int i, double g) const { return g >= threshold_[i]; }
+  // C at x from the atoms' truths with those thresholds.
+  bool in_flow_set(const double* x) {
+    for (int i = 0; i < nc_; ++i) c_truth_[i] = atom_truth(i, m_.flow_set.atom_value(i, x));
+    return m_.flow_set.contains_truths(c_truth_.data());
+  }
   bool relevant_change(int i, bool before, bool after) const {
     return i < nc_ ? (before && !after) : (!before && after);
   }
@@ -155,7 +167,8 @@ class Engine {
   GuardContext guard_ctx_;
   std::vector<int> directions_;
   std::vector<double> g_;
-  std::vector<char> truth_, new_truth_;
+  std::vector<char> truth_, new_truth_, c_truth_;
+  std::vector<double> threshold_;
   std::vector<double> xs_, xhi_;
 
   SimulationResult r_;
@@ -191,6 +204,7 @@ SimulationResult Engine::run(std::span<const double> x0) {
     const bool in_c = m_.flow_set.contains(x_.data(), tol);
     const bool in_d = m_.jump_set.contains(x_.data(), tol);
     if (!in_d) visit_flows_ = false;
+    current_point_ = x_.data();
     if (in_d && (!in_c || flow_blocked || jump_preferred_on_c_and_d())) {
       if (j_ >= h_.j) {
         std::ostringstream os;
@@ -273,9 +287,19 @@ SimulationResult Engine::run(std::span<const double> x0) {
 }
 
 bool Engine::jump_preferred_on_c_and_d() {
+  if (plan_ && plan_->branch_on_priority) {
+    // explore(): both choices on C ∩ D are solutions of the inclusion.
+    const std::size_t n = plan_->counts.size();
+    plan_->counts.push_back(2);
+    plan_->kinds.push_back(detail::BranchPlan::Kind::priority);
+    const int c = n < plan_->choices.size() ? plan_->choices[n] : default_priority_choice();
+    plan_->taken.push_back(c);
+    return c == 1;  // 1: jump, 0: flow
+  }
   switch (o_.priority) {
     case Priority::jump: return true;
     case Priority::flow: return false;
+    case Priority::model: return m_.prefers_jump ? m_.prefers_jump(m_.context, current_point_) : true;
     case Priority::random:
       // One draw per visit of C ∩ D: a visit that chose to flow keeps flowing
       // until it leaves D (visit_flows_ is cleared then) or must jump.
@@ -287,12 +311,24 @@ bool Engine::jump_preferred_on_c_and_d() {
   return true;
 }
 
+int Engine::default_priority_choice() {
+  // The first branch explore() follows is the one the options' priority
+  // would take (so it is simulate()'s solution).
+  const detail::BranchPlan* saved = plan_;
+  plan_ = nullptr;
+  const bool jump = jump_preferred_on_c_and_d();
+  plan_ = const_cast<detail::BranchPlan*>(saved);
+  return jump ? 1 : 0;
+}
+
 int Engine::choose_successor(int count) {
   if (count > 1 && plan_) {
     const std::size_t n = plan_->counts.size();
     plan_->counts.push_back(count);
-    const int c = n < plan_->choices.size() ? plan_->choices[n] : 0;
-    return std::clamp(c, 0, count - 1);
+    plan_->kinds.push_back(detail::BranchPlan::Kind::successor);
+    const int c = std::clamp(n < plan_->choices.size() ? plan_->choices[n] : 0, 0, count - 1);
+    plan_->taken.push_back(c);
+    return c;
   }
   if (count > 1 && o_.jump_selection == JumpSelection::random) {
     return std::min(count - 1, static_cast<int>(uniform() * count));
@@ -327,7 +363,8 @@ Engine::SegmentEnd Engine::flow_segment() {
     guard_ctx_.scale[i] = (a > 0.0 && a < 1.0) ? std::min(1.0 / a, 1e100) : 1.0;
     // Atoms of C inside the tolerance band count as true: the state is on the
     // boundary of C (see the file comment).
-    truth_[i] = i < nc_ ? (g_[i] >= -tol) : atom_truth(i, g_[i]);
+    threshold_[i] = (i < nc_ && g_[i] < 0.0 && g_[i] >= -tol) ? -tol : 0.0;
+    truth_[i] = atom_truth(i, g_[i]);
   }
   FlowProblem p;
   p.dim = n_;
@@ -409,8 +446,9 @@ Engine::SegmentEnd Engine::flow_segment() {
           xh = xhi_.data();
         }
         const bool in_d = m_.jump_set.contains(xh, tol);
-        const bool in_c0 = m_.flow_set.contains(xh, 0.0);
+        const bool in_c0 = in_flow_set(xh);
         if (!in_d) visit_flows_ = false;
+        current_point_ = xh;
         const bool jump_due = in_d && (!in_c0 || jump_preferred_on_c_and_d());
         if (!jump_due && in_c0) continue;  // e.g. velocity changes sign in mid-air
         stop_guard_ = ch.guard;
@@ -422,9 +460,23 @@ Engine::SegmentEnd Engine::flow_segment() {
           // no flow is possible from x.
           return SegmentEnd::no_flow;
         }
-        t_ = ch.hi;
-        x_.assign(xh, xh + n_);
-        r_.arc.push_back(t_, j_, x_.data());
+        if (!in_c0 && !in_d) {
+          // The flow leaves C where no jump is possible: the solution ends at
+          // the last point inside C (the before-crossing end of the bracket),
+          // never stored outside C as if it had flowed there (NUMERICS.md).
+          integ_.interpolate(ch.lo, xhi_.data());
+          t_ = ch.lo;
+          x_.assign(xhi_.begin(), xhi_.end());
+        } else {
+          t_ = ch.hi;
+          x_.assign(xh, xh + n_);
+        }
+        if (t_ > r_.arc.end_time().t) {
+          r_.arc.push_back(t_, j_, x_.data());
+        } else {  // the bracket's end is the last stored sample: keep it as is
+          const auto last = r_.arc.x(r_.arc.size() - 1);
+          x_.assign(last.begin(), last.end());
+        }
         return SegmentEnd::stopped;
       }
       std::copy(new_truth_.begin(), new_truth_.end(), truth_.begin());
@@ -455,9 +507,9 @@ Engine::Bracket Engine::locate(int i, double lo, double hi, bool before) {
   // bisection when a value is exactly zero or the bracket stops shrinking.
   // Returns hi: the after-crossing end (NUMERICS.md).
   const double res = time_resolution(hi, hi - lo);
-  auto value_at = [&](double t) {
+  auto value_at = [&](double t) {  // relative to the atom's threshold, so 0 is the boundary
     integ_.interpolate(t, xs_.data());
-    return guard_value(m_, nc_, i, xs_.data());
+    return guard_value(m_, nc_, i, xs_.data()) - threshold_[i];
   };
   double ghi = value_at(hi);
   double glo = value_at(lo);
@@ -473,7 +525,7 @@ Engine::Bracket Engine::locate(int i, double lo, double hi, bool before) {
       t = std::clamp(t, lo + margin, hi - margin);
     }
     const double gt = value_at(t);
-    if (atom_truth(i, gt) == before) {
+    if ((gt >= 0.0) == before) {
       lo = t;
       glo = gt;
       lo_moved = true;

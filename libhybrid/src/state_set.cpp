@@ -100,6 +100,20 @@ bool StateSet::eval(int node, const double* x, double tol) const {
 
 bool StateSet::contains(const double* x, double tol) const { return eval(root_, x, tol); }
 
+bool StateSet::eval_truths(int node, const char* truth) const {
+  const Node& n = nodes_[node];
+  switch (n.kind) {
+    case Kind::all: return true;
+    case Kind::none: return false;
+    case Kind::atom: return truth[n.atom] != 0;
+    case Kind::conjunction: return eval_truths(n.lhs, truth) && eval_truths(n.rhs, truth);
+    case Kind::disjunction: return eval_truths(n.lhs, truth) || eval_truths(n.rhs, truth);
+  }
+  return false;
+}
+
+bool StateSet::contains_truths(const char* truth) const { return eval_truths(root_, truth); }
+
 bool StateSet::is_everything() const { return nodes_[root_].kind == Kind::all; }
 bool StateSet::is_nothing() const { return nodes_[root_].kind == Kind::none; }
 

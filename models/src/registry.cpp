@@ -5,6 +5,7 @@
 #include "hybrid/models/bouncing_ball.hpp"
 #include "hybrid/models/elementary_systems.hpp"
 #include "hybrid/models/fireflies.hpp"
+#include "hybrid/models/hdelta_automata.hpp"
 #include "hybrid/models/pid_loops.hpp"
 #include "hybrid/runnable_interconnection.hpp"
 #include "hybrid/runnable_relay_model.hpp"
@@ -43,6 +44,39 @@ std::vector<ParamSpec<M>> friction_parameters() {
           {"alpha", ref(&P::alpha), "reset factor of (30b): phi+ = -alpha phi, in [0, 1]"},
           {"delta", ref(&P::delta), "dwell time of the reset timer"},
           {"m", ref(&P::m), "mass (Algorithm 1's physical coordinates)"}};
+}
+
+// The automata's parameters: the friction loop's, with δ named `dwell`, and
+// `reading` (deterministic|literal) for (32)/(33).
+template <class M>
+std::vector<ParamSpec<M>> automaton_parameters(bool with_reading) {
+  using P = FrictionPidParameters;
+  auto ref = [](double P::*member) { return std::function<double&(M&)>([member](M& m) -> double& { return m.p.*member; }); };
+  std::vector<ParamSpec<M>> out{{"kp", ref(&P::kp), "proportional gain (normalized, > 0)"},
+                                {"ki", ref(&P::ki), "integral gain (normalized, > 0, kp kd > ki)"},
+                                {"kd", ref(&P::kd), "derivative gain (normalized)"},
+                                {"Fs", ref(&P::Fs), "static friction level"},
+                                {"L2", ref(&P::L2), "Stribeck slope at zero velocity (15)"},
+                                {"eps_v", ref(&P::eps_v), "half-width of the linear part of psi (15)"},
+                                {"Finf", ref(&P::Finf), "asymptotic (slip) friction level"},
+                                {"kappa", ref(&P::kappa), "shape parameter of (15)"},
+                                {"alpha", ref(&P::alpha), "reset factor of (32c)/(33c), in [0, 1]"},
+                                {"dwell", ref(&P::delta), "dwell time delta of the timer tau in [0, 2 delta]"},
+                                {"m", ref(&P::m), "mass (unused by the automata; kept for symmetry)"}};
+  if constexpr (requires(M m) { m.reading; }) {
+    if (with_reading) {
+      out.push_back({"reading", std::function<double&(M&)>([](M& m) -> double& { return m.reading; }),
+                     "(32f)-(32g): deterministic adds a = +-1 to D_1/D_-1; literal keeps G set-valued",
+                     {"deterministic", "literal"}});
+    }
+  }
+  return out;
+}
+
+template <class M>
+std::function<std::unique_ptr<RunnableModel>()> automaton_maker(const char* name, const char* summary, M model,
+                                                                bool with_reading, std::vector<double> x0) {
+  return [=] { return std::make_unique<RunnableModelT<M>>(name, summary, automaton_parameters<M>(with_reading), x0, model); };
 }
 
 template <class M>
@@ -92,6 +126,23 @@ const std::vector<Entry>& entries() {
                                       {1.0, 0.75, 0.0, 1.0});
     relay.operator()<CleggPid>("clegg-pid", "Clegg integrator with dwell time (48), Stribeck friction (Moreau)", true,
                                {1.0, 0.75, 0.0, 0.0});
+    HdeltaCoulomb limit;
+    limit.slip_friction_is_Finf = true;
+    e.push_back({"hdelta-coulomb", "automaton H_delta (23) of the Coulomb loop (17)",
+                 automaton_maker("hdelta-coulomb", "automaton H_delta (23)", HdeltaCoulomb{}, false,
+                                 {2.0, 0.0, 0.0, 0.0, 0.0})});
+    e.push_back({"hdelta-stribeck-limit", "automaton (23) with the flow map (36): slip friction Finf, stick at Fs",
+                 automaton_maker("hdelta-stribeck-limit", "automaton (23) with (36)", limit, false,
+                                 {1.0, 0.75, 0.0, 0.0, 0.0})});
+    e.push_back({"hdelta-reset-coulomb", "automaton (32) of the reset PID (30), logic variable a",
+                 automaton_maker("hdelta-reset-coulomb", "automaton (32)", HdeltaResetCoulomb{}, true,
+                                 {2.0, 1.0, 0.0, 0.0, 0.0, 1.0})});
+    e.push_back({"hdelta-reset-coulomb-shifted", "automaton (33): (32) in the shifted coordinates phihat = phi - a Fs",
+                 automaton_maker("hdelta-reset-coulomb-shifted", "automaton (33)", HdeltaResetCoulombShifted{}, true,
+                                 {2.0, 0.0, 0.0, 0.0, 0.0, 1.0})});
+    e.push_back({"hdelta-reset-stribeck", "automaton (44) of the two-step reset PID (39), Stribeck psi of (15)",
+                 automaton_maker("hdelta-reset-stribeck", "automaton (44)", HdeltaResetStribeck{}, false,
+                                 {1.0, 0.75, 0.0, 1.0, 0.0, 0.0})});
     e.push_back({"fireflies", "two coupled fireflies (interconnection): tau' = 1, flash at 1, push the other by (1+eps)",
                  [] {
                    return std::make_unique<RunnableInterconnection>(

@@ -31,13 +31,43 @@ struct CvodeIntegrator::Impl {
   FlowProblem problem;
   double t_stop = std::numeric_limits<double>::infinity();
   double t_start = 0.0;
+  double t_last = 0.0;  // the last time advance() returned
   long max_steps = 0;
   long steps_this_segment = 0;
   std::vector<int> root_info;
   std::vector<int> crossed;
   std::string last_error;
+  SolverStats carried;  // counters of this segment before an internal restart
 
   ~Impl() { release(); }
+
+  SolverStats current() const {
+    SolverStats st;
+    long v = 0;
+    CVodeGetNumSteps(mem, &v);
+    st.steps = v;
+    CVodeGetNumRhsEvals(mem, &v);
+    st.rhs_evaluations = v;
+    if (method == FlowMethod::bdf) {
+      CVodeGetNumLinRhsEvals(mem, &v);  // finite-difference Jacobians cost rhs calls too
+      st.rhs_evaluations += v;
+    }
+    CVodeGetNumGEvals(mem, &v);
+    st.guard_evaluations = v;
+    CVodeGetNumErrTestFails(mem, &v);
+    st.error_test_failures = v;
+    CVodeGetNumNonlinSolvIters(mem, &v);
+    st.nonlinear_iterations = v;
+    return st;
+  }
+  void carry_stats() {
+    const SolverStats c = current();
+    carried.steps += c.steps;
+    carried.rhs_evaluations += c.rhs_evaluations;
+    carried.guard_evaluations += c.guard_evaluations;
+    carried.error_test_failures += c.error_test_failures;
+    carried.nonlinear_iterations += c.nonlinear_iterations;
+  }
 
   void release() {
     if (mem) CVodeFree(&mem);
@@ -137,8 +167,10 @@ void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions&
   s.check(CVodeSetMaxNumSteps(s.mem, 1000), "CVodeSetMaxNumSteps");
   s.max_steps = options.max_internal_steps;
   s.steps_this_segment = 0;
+  s.carried = SolverStats{};
   s.t_stop = t_stop;
   s.t_start = t0;
+  s.t_last = t0;
   if (std::isfinite(t_stop)) s.check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime");
   if (s.guards > 0) {
     s.check(CVodeSetRootDirection(s.mem, const_cast<int*>(problem.directions)), "CVodeSetRootDirection");
@@ -150,6 +182,7 @@ StepReport CvodeIntegrator::advance() {
   StepReport r;
   long nst_before = 0;
   CVodeGetNumSteps(s.mem, &nst_before);
+  nst_before += s.carried.steps;
   if (nst_before >= s.max_steps) {
     r.kind = StepReport::Kind::failure;
     CVodeGetCurrentTime(s.mem, &r.t);
@@ -161,9 +194,26 @@ StepReport CvodeIntegrator::advance() {
   // step estimate; an unbounded TSPAN gets a far but finite one.
   const double tout = std::isfinite(s.t_stop) ? s.t_stop : s.t_start + 1e6 * (1.0 + std::abs(s.t_start));
   sunrealtype tret = 0.0;
-  const int flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
+  int flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
+  // A guard that became exactly zero and stays zero (a timer resting on its
+  // bound, τ = 2δ with τ' = 0) makes CVODE 6.4 stop with CV_ILL_INPUT ("root
+  // found at and very near t"). Restarting at the last returned point is
+  // correct (a guard zero at the start is marked inactive until it moves) and
+  // keeps the engine's dense-output window [last report, next report] valid.
+  for (int retry = 0; flag == CV_ILL_INPUT && retry < 3 &&
+                      s.last_error.find("very near") != std::string::npos; ++retry) {
+    const sunrealtype tn = s.t_last;
+    if (CVodeGetDky(s.mem, tn, 0, s.ytmp) < 0) break;
+    s.carry_stats();
+    N_VScale(1.0, s.ytmp, s.y);
+    s.last_error.clear();
+    s.check(CVodeReInit(s.mem, tn, s.y), "CVodeReInit");
+    if (std::isfinite(s.t_stop)) s.check(CVodeSetStopTime(s.mem, s.t_stop), "CVodeSetStopTime");
+    flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
+  }
   r.t = tret;
   r.x = N_VGetArrayPointer(s.y);
+  if (flag >= 0) s.t_last = tret;
   sunrealtype hu = 0.0;
   CVodeGetLastStep(s.mem, &hu);
   sunrealtype tn = tret;
@@ -199,24 +249,13 @@ void CvodeIntegrator::interpolate(double t, double* x) {
 
 SolverStats CvodeIntegrator::segment_stats() const {
   const Impl& s = *impl_;
-  SolverStats st;
-  if (!s.mem) return st;
-  long v = 0;
-  CVodeGetNumSteps(s.mem, &v);
-  st.steps = v;
-  CVodeGetNumRhsEvals(s.mem, &v);
-  st.rhs_evaluations = v;
-  if (s.method == FlowMethod::bdf) {
-    // Finite-difference Jacobians cost right-hand-side calls too.
-    CVodeGetNumLinRhsEvals(s.mem, &v);
-    st.rhs_evaluations += v;
-  }
-  CVodeGetNumGEvals(s.mem, &v);
-  st.guard_evaluations = v;
-  CVodeGetNumErrTestFails(s.mem, &v);
-  st.error_test_failures = v;
-  CVodeGetNumNonlinSolvIters(s.mem, &v);
-  st.nonlinear_iterations = v;
+  if (!s.mem) return {};
+  SolverStats st = s.current();
+  st.steps += s.carried.steps;
+  st.rhs_evaluations += s.carried.rhs_evaluations;
+  st.guard_evaluations += s.carried.guard_evaluations;
+  st.error_test_failures += s.carried.error_test_failures;
+  st.nonlinear_iterations += s.carried.nonlinear_iterations;
   return st;
 }
 

@@ -103,8 +103,9 @@ namespace hybrid {
 namespace {
 
 // C = {x ≥ 0}, D = ∅, f = rate. A start 1e-12 below the boundary is in C
-// within set_tolerance (1e-9): it is on the boundary. Moving out, no flow is
-// possible (one-point solution, left_C_and_D); moving in, it flows to T.
+// within set_tolerance (1e-9): it counts as on the boundary. Moving out, the
+// flow ends where it leaves the tolerance band (x = −1e-9, after 1e-9 − 1e-12
+// time units) with left_C_and_D; moving in, it flows to T.
 struct HalfLine {
   static constexpr int dim = 1;
   double rate = -1.0;
@@ -114,11 +115,12 @@ struct HalfLine {
   StateSet jump_set() const { return nowhere(); }
 };
 
-TEST(EngineSemantics, StartInToleranceBandWithOutwardFlowDoesNotFlow) {
+TEST(EngineSemantics, StartInToleranceBandWithOutwardFlowStopsAtTheBandEdge) {
   const HalfLine out{.rate = -1.0};
   const auto r = simulate(out, Vec<1>{-1e-12}, Horizon{.t = 2.0});
   EXPECT_EQ(r.cause, TerminationCause::left_C_and_D) << r.message;
-  EXPECT_EQ(r.arc.size(), 1u);
+  EXPECT_LE(r.arc.end_time().t, 1e-9);
+  EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], -1e-9, 1e-15);  // the edge of the band, not beyond
   testing::expect_arc_invariants(r, out);
 }
 

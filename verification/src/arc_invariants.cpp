@@ -56,7 +56,11 @@ ArcInvariantReport check_arc_invariants(const HybridArc& arc, const ErasedModel&
     const bool flow_after = k + 1 < n && arc.t(k + 1) > arc.t(k);
     if (!(flow_before || flow_after)) continue;
     const double* x = arc.x(k).data();
-    if (!m.flow_set.contains(x, o.set_tolerance)) fail(k, "flow sample outside C (tolerance " + std::to_string(o.set_tolerance) + ")");
+    if (!m.flow_set.contains(x, o.set_tolerance)) {
+      std::ostringstream os;
+      os << "flow sample outside C (tolerance " << o.set_tolerance << ")";
+      fail(k, os.str());
+    }
     // The last sample of a flow interval is the located event (or the end).
     const bool last_of_flow = flow_before && !flow_after;
     if (o.priority == Priority::jump && !last_of_flow && m.jump_set.contains(x, 0.0)) {

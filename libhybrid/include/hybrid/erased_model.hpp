@@ -23,6 +23,8 @@ struct ErasedModel {
   // Optional: throws InvalidArgument for an initial state the model refuses
   // (outside its constraint set, e.g. Ξ̄ of the paper's automata).
   void (*check_initial)(const void* context, const double* x) = nullptr;
+  // Optional: the model's rule on C ∩ D for Priority::model.
+  bool (*prefers_jump)(const void* context, const double* x) = nullptr;
 };
 
 }  // namespace hybrid

@@ -17,6 +17,9 @@ namespace hybrid {
 
 struct ExploreLimits {
   long max_solutions = 1000;
+  // Branch on C ∩ D as well (flow or jump), not only on G's successors: the
+  // solutions of the hybrid inclusion regardless of the priority option.
+  bool branch_on_priority = false;
   void validate() const;
 };
 

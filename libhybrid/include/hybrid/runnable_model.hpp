@@ -4,6 +4,8 @@
 // The flow integrator is passed in, so models/ (the catalogue) needs no
 // solver and the program chooses the back end.
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
 #include <map>
 #include <memory>
 #include <span>
@@ -23,6 +25,14 @@ struct ParameterInfo {
   std::string name;
   double value = 0.0;
   std::string description;
+  std::vector<std::string> choices;  // a named choice (value = index), e.g. reading=literal
+  std::string text() const {
+    if (!choices.empty()) return choices.at(static_cast<std::size_t>(value));
+    std::ostringstream os;
+    os.precision(17);
+    os << value;
+    return os.str();
+  }
 };
 
 class RunnableModel {
@@ -36,6 +46,25 @@ class RunnableModel {
   // Throws InvalidArgument for an unknown name, a non-finite value, or a value
   // the model rejects (its validate()).
   virtual void set_parameter(const std::string& name, double value) = 0;
+  // The command-line form NAME=TEXT: a number, or one of a choice
+  // parameter's names. Errors name the parameter and the accepted values.
+  virtual void set_parameter_text(const std::string& name, const std::string& text) {
+    for (const auto& p : parameters()) {
+      if (p.name != name || p.choices.empty()) continue;
+      for (std::size_t i = 0; i < p.choices.size(); ++i) {
+        if (p.choices[i] == text) return set_parameter(name, static_cast<double>(i));
+      }
+      std::string known;
+      for (const auto& c : p.choices) known += (known.empty() ? "" : "|") + c;
+      throw InvalidArgument("parameter " + name + " = '" + text + "' is invalid: must be " + known);
+    }
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size()) {
+      throw InvalidArgument("parameter " + name + ": '" + text + "' is not a number");
+    }
+    set_parameter(name, v);
+  }
   virtual std::vector<double> default_initial_state() const = 0;
   virtual SimulationResult simulate(std::span<const double> x0, const Horizon& horizon,
                                     const SimulationOptions& options, FlowIntegrator& integrator) const = 0;
@@ -45,6 +74,9 @@ class RunnableModel {
   // Relay inclusions (set-valued flow) are time-stepped, not event-driven:
   // they return their erased relay form here (valid like erased()).
   virtual std::optional<ErasedRelayModel> relay() const { return std::nullopt; }
+  // The priority rule the model is meant to be simulated with, if it has one
+  // (the paper's automata: Priority::model).
+  virtual std::optional<Priority> default_priority() const { return std::nullopt; }
   // |x|_A when the model has a stated attractor (the paper's closed loops).
   virtual std::optional<double> distance_to_attractor(std::span<const double>) const { return std::nullopt; }
 };
@@ -55,10 +87,12 @@ template <class M>
 struct ParamSpec {
   ParamSpec(const char* n, double M::*member, const char* d)
       : name(n), ref([member](M& m) -> double& { return m.*member; }), description(d) {}
-  ParamSpec(const char* n, std::function<double&(M&)> r, const char* d) : name(n), ref(std::move(r)), description(d) {}
+  ParamSpec(const char* n, std::function<double&(M&)> r, const char* d, std::vector<std::string> c = {})
+      : name(n), ref(std::move(r)), description(d), choices(std::move(c)) {}
   const char* name;
   std::function<double&(M&)> ref;
   const char* description;
+  std::vector<std::string> choices;  // non-empty: the value is an index into these names
 };
 
 template <class M>
@@ -79,7 +113,7 @@ class RunnableModelT final : public RunnableModel {
   std::vector<ParameterInfo> parameters() const override {
     std::vector<ParameterInfo> out;
     M copy = model_;
-    for (const auto& p : params_) out.push_back({p.name, p.ref(copy), p.description});
+    for (const auto& p : params_) out.push_back({p.name, p.ref(copy), p.description, p.choices});
     return out;
   }
   void set_parameter(const std::string& pname, double value) override {
@@ -87,6 +121,9 @@ class RunnableModelT final : public RunnableModel {
       if (pname != p.name) continue;
       if (!std::isfinite(value)) {
         throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
+      }
+      if (!p.choices.empty() && (value < 0 || value >= static_cast<double>(p.choices.size()) || value != std::floor(value))) {
+        throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not a valid choice index");
       }
       M candidate = model_;
       p.ref(candidate) = value;
@@ -109,6 +146,10 @@ class RunnableModelT final : public RunnableModel {
     return simulate_erased(erase(model_), x0, horizon, options, integrator);
   }
   ErasedModel erased() const override { return erase(model_); }
+  std::optional<Priority> default_priority() const override {
+    if constexpr (requires { M::default_priority; }) return M::default_priority;
+    return std::nullopt;
+  }
   const M& model() const { return model_; }
 
  private:

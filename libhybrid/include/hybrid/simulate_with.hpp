@@ -42,8 +42,14 @@ namespace detail {
 // elements takes choices[n] (0 beyond the end of choices); `counts` receives
 // the number of successors of every such jump, in order.
 struct BranchPlan {
+  enum class Kind { successor, priority };
   std::vector<int> choices;
   std::vector<int> counts;
+  std::vector<Kind> kinds;  // what each branch point was
+  std::vector<int> taken;   // the choice the run made at each branch point
+  // Also branch on every visit of C ∩ D (flow or jump), the other choice of
+  // a hybrid inclusion without a priority rule.
+  bool branch_on_priority = false;
 };
 SimulationResult simulate_planned(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
                                   const SimulationOptions& options, FlowIntegrator& integrator, BranchPlan* plan);
@@ -71,6 +77,11 @@ ErasedModel erase(const M& model) {
   if constexpr (requires(const M& m, const Vec<n>& x) { m.check_initial_state(x); }) {
     e.check_initial = [](const void* ctx, const double* x) {
       static_cast<const M*>(ctx)->check_initial_state(Vec<n>(Eigen::Map<const Vec<n>>(x)));
+    };
+  }
+  if constexpr (requires(const M& m, const Vec<n>& x) { { m.prefers_jump(x) } -> std::convertible_to<bool>; }) {
+    e.prefers_jump = [](const void* ctx, const double* x) {
+      return static_cast<bool>(static_cast<const M*>(ctx)->prefers_jump(Vec<n>(Eigen::Map<const Vec<n>>(x))));
     };
   }
   return e;

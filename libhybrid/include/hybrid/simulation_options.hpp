@@ -15,7 +15,11 @@ namespace hybrid {
 // whether to jump or to flow; a flow so chosen continues until the solution
 // leaves D or must jump (HyEQ rule = 3, but drawn per visit, not per step, so
 // the arc does not depend on the step size).
-enum class Priority { jump, flow, random };
+// `model`: the model's own rule, `bool prefers_jump(x)` (detected; jump
+// priority for a model without one) — for hybrid inclusions such as the
+// paper's automata, whose complete solutions flow on some parts of C ∩ D
+// and jump on others.
+enum class Priority { jump, flow, random, model };
 
 // Which successor of a set-valued G a single simulation follows (explore()
 // follows all of them).

@@ -57,6 +57,10 @@ class StateSet {
     return contains(copy.data(), tol);
   }
 
+  // Membership from given atom truth values (truth[i] for atom i, as it
+  // stands in the formula): the simulator decides with its tracked truths.
+  bool contains_truths(const char* truth) const;
+
   int atom_count() const { return static_cast<int>(atoms_.size()); }
   // Value of atom i at x, with the atom's sign as it stands in the formula
   // (a negated atom reports −g).
@@ -91,6 +95,7 @@ class StateSet {
 
   static StateSet combine(Kind kind, const StateSet& a, const StateSet& b);
   bool eval(int node, const double* x, double tol) const;
+  bool eval_truths(int node, const char* truth) const;
   std::string describe(int node) const;
   int append(const StateSet& other);  // returns the root of `other` in *this
 

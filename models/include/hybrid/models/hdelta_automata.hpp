@@ -1,0 +1,324 @@
+#pragma once
+// The paper's hybrid automata H_δ: event-driven representations of the
+// friction closed loops, with a logic variable q (stick 0, slip ±1) and a
+// dwell timer τ ∈ [0, 2δ], τ' = 1 − dz₁(τ/δ).
+//
+//   HdeltaCoulomb               (23)   x̄ = (σ, φ, v, q, τ)
+//   HdeltaStribeckLimit         (23) with the flow map (36) (slip friction F_∞)
+//   HdeltaResetCoulomb          (32)   x̄ = (σ, φ, v, q, τ, a)
+//   HdeltaResetCoulombShifted   (33)   x̂ = (σ, φ̂, v, q, τ, a), φ̂ = φ − a F_s (33a)
+//   HdeltaResetStribeck         (44)   ξ̄ = (σ, φ, v, b, q, τ)
+//
+// Every set is written as in the paper, with the constraint set Ξ̄ as part
+// of C and of D. Readings of extraction errors (NOTES.md): (23h) F_δ is
+// F_s; (36) k_p̲ is k_p; (44d) k_l is k_i; (33e)-(33g) print φ for φ̂ (the sets
+// follow from (32e)-(32h) through (33a): a φ ≤ F_s ⇔ a φ̂ ≤ 0).
+//
+// (32f) and (32g) are printed as one set, and (33f) says D̂₁ = D̂₋₁. Read
+// literally, G is set-valued at a stick-to-slip transition (g₁ and g₋₁);
+// the deterministic reading adds a = 1 to D₁ and a = −1 to D₋₁. Parameter
+// `reading` selects it (0 deterministic, 1 literal).
+//
+// The jump maps evaluate "x ∈ D_i" with kJumpTolerance, the engine's default
+// set_tolerance, since G is the union of g_i over the D_i that contain x.
+//
+// These are hybrid inclusions without a priority rule: on C ∩ D a solution
+// may flow or jump, and the complete solutions of Lemmas 3 and 7 do both —
+// at a stick-to-slip transition g₁ lands in C_slip ∩ D₀ (v = 0, |q| = 1) and
+// must flow, while (44)'s resets D_σ, D_v must jump at once. Each automaton
+// states its rule as prefers_jump(x), used with Priority::model (its
+// default priority); explore() with branch_on_priority finds every solution
+// regardless.
+#include "hybrid/simulation_options.hpp"
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "hybrid/errors.hpp"
+#include "hybrid/models/friction_pid.hpp"
+#include "hybrid/models/pid_loops.hpp"
+#include "hybrid/state_set.hpp"
+
+namespace hybrid::models {
+
+inline constexpr double kJumpTolerance = 1e-9;
+
+namespace automaton_sets {
+
+// c ∈ {values}: a union of equalities (two atoms each).
+inline StateSet one_of(int i, std::initializer_list<double> values) {
+  StateSet s = nowhere();
+  for (double v : values) s = s || equal_to(i, v);
+  return s;
+}
+inline StateSet product_at_least(int i, int k, double c, const char* name) {
+  return StateSet::atom(name, [i, k, c](const double* x) { return x[i] * x[k] - c; });
+}
+inline StateSet product_at_most(int i, int k, double c, const char* name) {
+  return StateSet::atom(name, [i, k, c](const double* x) { return c - x[i] * x[k]; });
+}
+// τ ∈ [lo, hi] with a relative slack of 1e-9 (NOTES.md: compare timers with
+// a relative tolerance). τ' = 2 − τ/δ rests on 2δ, and the integrator's
+// rounding can put τ an ulp above it; without the slack the flow would "leave
+// C" there.
+inline StateSet timer_window(int tau, double lo, double hi) {
+  constexpr double slack = 1e-9;
+  return at_least(tau, lo * (1.0 - slack)) && at_most(tau, hi * (1.0 + slack));
+}
+
+// Refuses an initial state outside Ξ̄ (with the membership tolerance).
+inline void require_in(const StateSet& xi, const double* x, int n, const char* model) {
+  if (xi.contains(x, kJumpTolerance)) return;
+  std::string s = "(";
+  for (int i = 0; i < n; ++i) s += (i ? ", " : "") + std::to_string(x[i]);
+  throw InvalidArgument(std::string("initial state ") + s + ") is outside the constraint set Xi of " + model + ": " +
+                        xi.describe());
+}
+
+}  // namespace automaton_sets
+
+// (23): flow f̄ = (−k_i v, σ − k_p v, −k_d v + |q| φ − q F, 0, 1 − dz₁(τ/δ))
+// with F = F_s (23d) or F = F_∞ (36); C = C_slip ∪ C_stick, D = D₁ ∪ D₋₁ ∪ D₀.
+struct HdeltaCoulomb {
+  static constexpr int dim = 5;
+  enum { sigma, phi, v, q, tau };
+  static constexpr std::array<std::string_view, dim> components{"sigma", "phi", "v", "q", "tau"};
+  FrictionPidParameters p;
+  bool slip_friction_is_Finf = false;  // (36)
+
+  double dwell() const { return p.delta; }
+  double slip_friction() const { return slip_friction_is_Finf ? p.Finf : p.Fs; }
+
+  Vec<5> flow(const Vec<5>& x) const {
+    return {-p.ki * x[v], x[sigma] - p.kp * x[v], -p.kd * x[v] + std::abs(x[q]) * x[phi] - x[q] * slip_friction(), 0.0,
+            timer_rate(x[tau], dwell())};
+  }
+  // (23e): D₁ → g₁, D₋₁ → g₋₁ (q = 0, by the sign of φ), D₀ → g₀ (|q| = 1).
+  Vec<5> jump(const Vec<5>& x) const {
+    Vec<5> y = x;
+    if (x[q] == 0.0) {
+      y[q] = x[phi] > 0.0 ? 1.0 : -1.0;
+      y[tau] = 0.0;
+    } else {
+      y[q] = 0.0;
+    }
+    return y;
+  }
+  StateSet xi() const {  // (23a)
+    using namespace automaton_sets;
+    return one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell());
+  }
+  StateSet flow_set() const {
+    using namespace automaton_sets;
+    const StateSet slip = one_of(q, {-1.0, 1.0}) && product_at_least(q, v, 0.0, "q v >= 0");        // (23f)
+    const StateSet stick = equal_to(q, 0.0) && equal_to(v, 0.0) && at_most(phi, p.Fs) && at_least(phi, -p.Fs);  // (23g)
+    return xi() && (slip || stick);
+  }
+  StateSet jump_set() const {
+    using namespace automaton_sets;
+    const StateSet window = timer_window(tau, dwell(), 2.0 * dwell());
+    const StateSet d1 = equal_to(q, 0.0) && equal_to(v, 0.0) && at_least(phi, p.Fs) && window;    // (23h)
+    const StateSet dm1 = equal_to(q, 0.0) && equal_to(v, 0.0) && at_most(phi, -p.Fs) && window;   // (23i)
+    const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) &&
+                        product_at_most(q, phi, p.Fs, "q phi <= Fs");                              // (23j)
+    return xi() && (d1 || dm1 || d0);
+  }
+  static constexpr Priority default_priority = Priority::model;
+  // Flow on C ∩ D: every jump of (23) is due only when the flow cannot go on.
+  bool prefers_jump(const Vec<5>&) const { return false; }
+  void check_initial_state(const Vec<5>& x) const {
+    automaton_sets::require_in(xi(), x.data(), dim, slip_friction_is_Finf ? "hdelta-stribeck-limit" : "hdelta-coulomb");
+  }
+  void validate() const { p.validate(); }
+};
+
+// (32): x̄ = (σ, φ, v, q, τ, a), a ∈ {−1, 1} with a φ ≥ 0, a v ≥ 0 (32a).
+struct HdeltaResetCoulomb {
+  static constexpr int dim = 6;
+  enum { sigma, phi, v, q, tau, a };
+  static constexpr std::array<std::string_view, dim> components{"sigma", "phi", "v", "q", "tau", "a"};
+  FrictionPidParameters p;
+  double reading = 0.0;  // 0: deterministic, 1: literal (32f) = (32g)
+
+  bool literal() const { return reading != 0.0; }
+  double dwell() const { return p.delta; }
+
+  Vec<6> flow(const Vec<6>& x) const {  // (32b)
+    return {-p.ki * x[v], x[sigma] - p.kp * x[v], -p.kd * x[v] + std::abs(x[q]) * (x[phi] - x[a] * p.Fs), 0.0,
+            timer_rate(x[tau], dwell()), 0.0};
+  }
+  // (32c); at q = 0 the literal reading has both g₁ and g₋₁.
+  std::vector<Vec<6>> jump(const Vec<6>& x) const {
+    auto g_slip = [&](double new_q) {
+      Vec<6> y = x;
+      y[q] = new_q;
+      y[tau] = 0.0;
+      return y;
+    };
+    if (x[q] == 0.0) {
+      if (literal()) return {g_slip(1.0), g_slip(-1.0)};
+      return {g_slip(x[a] > 0.0 ? 1.0 : -1.0)};
+    }
+    Vec<6> y = x;  // g₀: the reset (30b) and the toggle of a
+    y[phi] = -p.alpha * x[phi];
+    y[q] = 0.0;
+    y[a] = -x[a];
+    return {y};
+  }
+  StateSet xi() const {  // (32a)
+    using namespace automaton_sets;
+    return one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell()) && one_of(a, {-1.0, 1.0}) &&
+           product_at_least(a, phi, 0.0, "a phi >= 0") && product_at_least(a, v, 0.0, "a v >= 0");
+  }
+  StateSet flow_set() const {
+    using namespace automaton_sets;
+    const StateSet slip = one_of(q, {-1.0, 1.0}) && product_at_least(q, v, 0.0, "q v >= 0");                 // (32d)
+    const StateSet stick = equal_to(q, 0.0) && equal_to(v, 0.0) && product_at_most(a, phi, p.Fs, "a phi <= Fs");  // (32e)
+    return xi() && (slip || stick);
+  }
+  StateSet jump_set() const {
+    using namespace automaton_sets;
+    const StateSet to_slip = equal_to(q, 0.0) && equal_to(v, 0.0) && product_at_least(a, phi, p.Fs, "a phi >= Fs") &&
+                             timer_window(tau, dwell(), 2.0 * dwell());                                   // (32f), (32g)
+    const StateSet d_slip = literal() ? to_slip : (to_slip && (equal_to(a, 1.0) || equal_to(a, -1.0)));
+    const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) && product_at_most(a, phi, p.Fs, "a phi <= Fs");  // (32h)
+    return xi() && (d_slip || d0);
+  }
+  static constexpr Priority default_priority = Priority::model;
+  bool prefers_jump(const Vec<6>&) const { return false; }  // as (23)
+  void check_initial_state(const Vec<6>& x) const {
+    automaton_sets::require_in(xi(), x.data(), dim, "hdelta-reset-coulomb");
+  }
+  void validate() const { p.validate(); }
+};
+
+// (33): the shifted coordinates x̂ = (σ, φ̂, v, q, τ, a), φ̂ = φ − a F_s. The
+// sets (33d)-(33g) carry only the discrete constraints (q, a, τ ranges) and
+// a v ≥ 0: the paper drops a φ ≥ 0 (a φ̂ ≥ −F_s), which is what makes the
+// dynamics homogeneous in (σ̂, φ̂, v̂) for α = 1 (Lemma 4).
+struct HdeltaResetCoulombShifted {
+  static constexpr int dim = 6;
+  enum { sigma, phihat, v, q, tau, a };
+  static constexpr std::array<std::string_view, dim> components{"sigma", "phihat", "v", "q", "tau", "a"};
+  FrictionPidParameters p;
+  double reading = 0.0;  // as in HdeltaResetCoulomb, for (33f)
+
+  bool literal() const { return reading != 0.0; }
+  double dwell() const { return p.delta; }
+
+  Vec<6> flow(const Vec<6>& x) const {  // (33c)
+    return {-p.ki * x[v], x[sigma] - p.kp * x[v], -p.kd * x[v] + std::abs(x[q]) * x[phihat], 0.0,
+            timer_rate(x[tau], dwell()), 0.0};
+  }
+  std::vector<Vec<6>> jump(const Vec<6>& x) const {
+    auto g_slip = [&](double new_q) {
+      Vec<6> y = x;
+      y[q] = new_q;
+      y[tau] = 0.0;
+      return y;
+    };
+    if (x[q] == 0.0) {
+      if (literal()) return {g_slip(1.0), g_slip(-1.0)};
+      return {g_slip(x[a] > 0.0 ? 1.0 : -1.0)};
+    }
+    Vec<6> y = x;  // ĝ₀: φ̂⁺ = (1 − α) a F_s − α φ̂, a⁺ = −a
+    y[phihat] = (1.0 - p.alpha) * x[a] * p.Fs - p.alpha * x[phihat];
+    y[q] = 0.0;
+    y[a] = -x[a];
+    return {y};
+  }
+  StateSet xi() const {
+    using namespace automaton_sets;
+    return one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell()) && one_of(a, {-1.0, 1.0}) &&
+           product_at_least(a, v, 0.0, "a v >= 0");
+  }
+  StateSet flow_set() const {
+    using namespace automaton_sets;
+    const StateSet slip = one_of(q, {-1.0, 1.0}) && product_at_least(q, v, 0.0, "q v >= 0");                   // (33d)
+    const StateSet stick = equal_to(q, 0.0) && equal_to(v, 0.0) && product_at_most(a, phihat, 0.0, "a phihat <= 0");  // (33e)
+    return xi() && (slip || stick);
+  }
+  StateSet jump_set() const {
+    using namespace automaton_sets;
+    const StateSet to_slip = equal_to(q, 0.0) && equal_to(v, 0.0) &&
+                             product_at_least(a, phihat, 0.0, "a phihat >= 0") &&
+                             timer_window(tau, dwell(), 2.0 * dwell());                                      // (33f)
+    const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) && product_at_most(a, phihat, 0.0, "a phihat <= 0");  // (33g)
+    return xi() && (to_slip || d0);
+  }
+  static constexpr Priority default_priority = Priority::model;
+  bool prefers_jump(const Vec<6>&) const { return false; }  // as (23)
+  void check_initial_state(const Vec<6>& x) const {
+    automaton_sets::require_in(xi(), x.data(), dim, "hdelta-reset-coulomb-shifted");
+  }
+  void validate() const { p.validate(); }
+};
+
+// (44): ξ̄ = (σ, φ, v, b, q, τ) with ψ of (15).
+struct HdeltaResetStribeck {
+  static constexpr int dim = 6;
+  enum { sigma, phi, v, b, q, tau };
+  static constexpr std::array<std::string_view, dim> components{"sigma", "phi", "v", "b", "q", "tau"};
+  FrictionPidParameters p;
+
+  double dwell() const { return p.delta; }
+  double kpki() const { return p.kp / p.ki; }
+
+  Vec<6> flow(const Vec<6>& x) const {  // (44d); NOTES: −q(F_s − |ψ(v)|) = −F_s sign v + ψ(v) in slip
+    return {-p.ki * x[v], x[sigma] - p.kp * x[v],
+            -p.kd * x[v] + std::abs(x[q]) * x[phi] - x[q] * (p.Fs - std::abs(p.stribeck(x[v]))), 0.0, 0.0,
+            timer_rate(x[tau], dwell())};
+  }
+  // (44e): the union of g_p over the D_p that contain ξ̄.
+  std::vector<Vec<6>> jump(const Vec<6>& x) const {
+    std::vector<Vec<6>> out;
+    const double* d = x.data();
+    if (d_sigma().contains(d, kJumpTolerance)) out.push_back({x[sigma], -x[phi], x[v], -x[b], x[q], x[tau]});
+    if (d_v().contains(d, kJumpTolerance)) out.push_back({x[sigma], kpki() * x[sigma], x[v], -x[b], x[q], x[tau]});
+    if (d_0().contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], 0.0, x[tau]});
+    if (d_1().contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], 1.0, 0.0});
+    if (d_m1().contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], -1.0, 0.0});
+    return out;
+  }
+  StateSet xi() const {  // (44a)
+    using namespace automaton_sets;
+    const double k = kpki();
+    return one_of(b, {-1.0, 1.0}) && one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell()) &&
+           product_at_least(q, v, 0.0, "q v >= 0") &&
+           StateSet::atom("b q sigma >= 0", [](const double* y) { return y[b] * y[q] * y[sigma]; }) &&
+           StateSet::atom("sigma phi - (kp/ki) sigma^2 >= 0",
+                          [k](const double* y) { return y[sigma] * y[phi] - k * y[sigma] * y[sigma]; }) &&
+           StateSet::atom("b q phi >= 0", [](const double* y) { return y[b] * y[q] * y[phi]; });
+  }
+  StateSet d_sigma() const {
+    return xi() && equal_to(sigma, 0.0) && equal_to(b, 1.0) && automaton_sets::one_of(q, {-1.0, 1.0});
+  }
+  StateSet d_v() const { return xi() && equal_to(v, 0.0) && equal_to(b, -1.0) && equal_to(q, 0.0); }
+  StateSet d_0() const { return xi() && equal_to(v, 0.0) && automaton_sets::one_of(q, {-1.0, 1.0}); }
+  StateSet d_1() const {
+    return xi() && equal_to(v, 0.0) && at_least(phi, p.Fs) && equal_to(b, 1.0) && equal_to(q, 0.0) &&
+           automaton_sets::timer_window(tau, dwell(), 2.0 * dwell());
+  }
+  StateSet d_m1() const {
+    return xi() && equal_to(v, 0.0) && at_most(phi, -p.Fs) && equal_to(b, 1.0) && equal_to(q, 0.0) &&
+           automaton_sets::timer_window(tau, dwell(), 2.0 * dwell());
+  }
+  StateSet flow_set() const {  // (44f)
+    const StateSet slip = automaton_sets::one_of(q, {-1.0, 1.0});
+    const StateSet stick = equal_to(v, 0.0) && at_most(phi, p.Fs) && at_least(phi, -p.Fs) && equal_to(q, 0.0);
+    return xi() && (slip || stick);
+  }
+  StateSet jump_set() const { return d_sigma() || d_v() || d_0() || d_1() || d_m1(); }  // (44g)
+  static constexpr Priority default_priority = Priority::model;
+  // The resets of (39) happen at once (as in (39), whose C = Ξ leaves no
+  // choice); the stick/slip changes D₀, D₁, D₋₁ only when flow cannot go on.
+  bool prefers_jump(const Vec<6>& x) const {
+    return d_sigma().contains(x.data(), kJumpTolerance) || d_v().contains(x.data(), kJumpTolerance);
+  }
+  void check_initial_state(const Vec<6>& x) const {
+    automaton_sets::require_in(xi(), x.data(), dim, "hdelta-reset-stribeck");
+  }
+  void validate() const { p.validate(); }
+};
+
+}  // namespace hybrid::models
