@@ -102,6 +102,18 @@ class Engine {
   enum class SegmentEnd { reached_t, stopped, no_flow, failure, not_finite, cancelled };
 
   bool jump_preferred_on_c_and_d();
+  // Samples at the requested output times strictly before t (dense output of
+  // the current step; times at or before the last stored sample are skipped).
+  void emit_outputs_before(double t) {
+    const auto& times = o_.output_times;
+    while (next_output_ < times.size() && times[next_output_] < t) {
+      const double s = times[next_output_++];
+      if (s <= r_.arc.end_time().t) continue;
+      integ_.interpolate(s, xs_.data());
+      r_.arc.push_back(s, j_, xs_.data());
+    }
+  }
+  std::size_t next_output_ = 0;
   int default_priority_choice();
   const double* current_point_ = nullptr;  // the state the C ∩ D rule is asked about
   int choose_successor(int count);
@@ -471,6 +483,7 @@ Engine::SegmentEnd Engine::flow_segment() {
           t_ = ch.hi;
           x_.assign(xh, xh + n_);
         }
+        emit_outputs_before(t_);
         if (t_ > r_.arc.end_time().t) {
           r_.arc.push_back(t_, j_, x_.data());
         } else {  // the bracket's end is the last stored sample: keep it as is
@@ -485,11 +498,14 @@ Engine::SegmentEnd Engine::flow_segment() {
     if (rep.kind == StepReport::Kind::crossing && !crossing_explained) ++r_.stats.ignored_redetections;
     t_ = rep.t;
     x_.assign(rep.x, rep.x + n_);
+    emit_outputs_before(t_);
     if (rep.kind == StepReport::Kind::stop_reached || t_ >= h_.t) {
       r_.arc.push_back(t_, j_, x_.data());
       return SegmentEnd::reached_t;
     }
-    if (o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
+    const bool on_output = next_output_ < o_.output_times.size() && o_.output_times[next_output_] == t_;
+    if (on_output) ++next_output_;
+    if (o_.store_steps || on_output) r_.arc.push_back(t_, j_, x_.data());
     // A visit of C ∩ D ends when the flow leaves D (checked at step ends: a
     // leave-and-return inside one step is one visit).
     if (visit_flows_ && !m_.jump_set.contains(x_.data(), tol)) visit_flows_ = false;

@@ -32,6 +32,11 @@ void SimulationOptions::validate() const {
   if (zeno_jumps <= 0) bad("zeno_jumps", zeno_jumps, "must be > 0");
   if (!(zeno_flow_time >= 0.0)) bad("zeno_flow_time", zeno_flow_time, "must be >= 0");
   if (!(max_state_magnitude > 0.0)) bad("max_state_magnitude", max_state_magnitude, "must be > 0");
+  for (std::size_t k = 0; k < output_times.size(); ++k) {
+    if (!std::isfinite(output_times[k]) || (k > 0 && output_times[k] < output_times[k - 1])) {
+      bad("output_times", output_times[k], "must be finite and nondecreasing");
+    }
+  }
   if (!(jump_probability >= 0.0 && jump_probability <= 1.0)) {
     bad("jump_probability", jump_probability, "must be in [0, 1]");
   }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <vector>
 
 namespace hybrid {
 
@@ -66,6 +67,11 @@ struct SimulationOptions {
   // Store every accepted integrator step as a sample (true), or only the
   // segment ends and events (false).
   bool store_steps = true;
+  // Extra samples at these times (nondecreasing), from the integrator's
+  // dense output, in addition to the steps (or instead of them with
+  // store_steps = false): a solution on a caller's grid, e.g. to compare it
+  // node by node with a time-stepping solution.
+  std::vector<double> output_times{};
   double jump_probability = 0.5;  // Priority::random
   JumpSelection jump_selection = JumpSelection::first;
   // Seed of the random priority and random jump selection: same seed, same arc.
