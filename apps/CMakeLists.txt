@@ -3,6 +3,7 @@
 add_library(hybridsim_cli STATIC
   hybridsim/arc_command.cpp
   hybridsim/cli_values.cpp
+  hybridsim/compare_command.cpp
   hybridsim/run_command.cpp
   hybridsim/summary_json.cpp)
 target_include_directories(hybridsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

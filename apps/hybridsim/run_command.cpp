@@ -16,6 +16,7 @@
 #include "hybrid/solvers/odeint_integrator.hpp"
 #include "hybridsim/arc_command.hpp"
 #include "hybridsim/cli_values.hpp"
+#include "hybridsim/compare_command.hpp"
 #include "hybridsim/summary_json.hpp"
 
 namespace hybridsim {
@@ -260,10 +261,13 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--out", a.out_csv, "write the solution as CSV (t,j,components)");
   run->add_option("--summary", a.summary, "write a JSON summary");
 
-  if (!args.empty() && args[0] != "list" && args[0] != "run" && args[0] != "arc" && args[0].rfind('-', 0) != 0) {
-    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, run, arc)\n";
+  if (!args.empty() && args[0] != "list" && args[0] != "run" && args[0] != "arc" && args[0] != "compare" &&
+      args[0].rfind('-', 0) != 0) {
+    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, run, compare, arc)\n";
     return kBadInput;
   }
+  CompareArguments compare_args;
+  auto* compare = add_compare_command(app, compare_args);
   ArcArguments arc_args;
   const ArcCommands arc_commands = add_arc_commands(app, arc_args);
   std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -280,6 +284,7 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
       return 0;
     }
     if (run_arc_command(arc_commands, arc_args, out)) return 0;
+    if (compare->parsed()) return run_compare(compare_args, out);
     return run_model(a, out);
   } catch (const hybrid::InvalidArgument& e) {
     err << "hybridsim: error: " << e.what() << "\n";

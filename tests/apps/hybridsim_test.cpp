@@ -176,6 +176,29 @@ TEST(Hybridsim, ArcCommandsWorkOnSolutionFiles) {
   expect_bad_input({"arc", "select", "arc_a.csv", "--components", "mass"}, "mass");
 }
 
+TEST(Hybridsim, CompareReportsTheRepresentationCheck) {
+  const CliRun r = hybridsim({"compare", "--inclusion", "pid-coulomb", "--automaton", "hdelta-coulomb", "--x0", "2,0,0",
+                              "--dt", "1e-3", "--moreau-variant", "theta", "--tspan", "0,10"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"sup_distance", "tau_eps", "matched", "candidates", "ended_early"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["candidates"], 15);  // q0 ∈ {−1, 0, 1} × 5 values of tau0
+  // Moreau θ = ½ at h = 1e-3 is within ~1e-4 of the exact solution
+  // (tests/verification/representation_test.cpp measures 3e-5 at the
+  // automaton's samples); a wrong match would be O(1) away.
+  EXPECT_LT(j["sup_distance"].get<double>(), 1e-3);
+  expect_bad_input({"compare", "--inclusion", "hdelta-coulomb", "--automaton", "pid-coulomb", "--x0", "2,0,0"},
+                   "not a relay inclusion");
+}
+
+TEST(Hybridsim, AutomataRefuseStatesOutsideXi) {
+  expect_bad_input({"run", "hdelta-coulomb", "--x0", "2,0,0,0.5,0"}, "outside the constraint set");
+  expect_bad_input({"run", "hdelta-reset-coulomb", "--x0", "2,-1,0,0,0.02,1"}, "outside the constraint set");
+  expect_bad_input({"run", "hdelta-reset-coulomb", "--param", "reading=sometimes"}, "deterministic|literal");
+}
+
 TEST(Hybridsim, HelpIsNotAnError) {
   const CliRun r = hybridsim({"run", "--help"});
   EXPECT_EQ(r.status, 0);
