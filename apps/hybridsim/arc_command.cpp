@@ -1,6 +1,7 @@
 #include "hybridsim/arc_command.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "hybrid/arc_operations.hpp"
@@ -26,6 +27,27 @@ void emit(const hybrid::HybridArc& arc, const std::string& path, std::ostream& o
   } else {
     arc.write_csv(path);
   }
+}
+
+// read_csv checks the format; a solution file must also lie on a hybrid time
+// domain: finite, nondecreasing t and nondecreasing j (else stats and
+// closeness would be computed on nonsense, e.g. negative flow lengths).
+hybrid::HybridArc read_arc(const std::string& path) {
+  auto arc = hybrid::HybridArc::read_csv(path);
+  for (std::size_t k = 0; k < arc.size(); ++k) {
+    const std::string where = path + ": sample " + std::to_string(k + 1) + ": ";
+    if (!std::isfinite(arc.t(k))) throw hybrid::InvalidArgument(where + "t is not finite");
+    if (arc.j(k) < 0) throw hybrid::InvalidArgument(where + "j = " + std::to_string(arc.j(k)) + " is negative");
+    if (k == 0) continue;
+    if (arc.t(k) < arc.t(k - 1) || arc.j(k) < arc.j(k - 1)) {
+      std::ostringstream os;
+      os.precision(17);
+      os << where << "(t, j) = (" << arc.t(k) << ", " << arc.j(k) << ") goes back from (" << arc.t(k - 1) << ", "
+         << arc.j(k - 1) << "): not a hybrid time domain";
+      throw hybrid::InvalidArgument(os.str());
+    }
+  }
+  return arc;
 }
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -63,7 +85,7 @@ ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a) {
 bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& out) {
   if (!c.resample) return false;
   if (c.resample->parsed()) {
-    const auto arc = hybrid::HybridArc::read_csv(a.input);
+    const auto arc = read_arc(a.input);
     if (!(a.dt > 0.0)) throw hybrid::InvalidArgument("--dt must be > 0");
     std::vector<double> grid;
     const double t0 = arc.t(0), t1 = arc.end_time().t;
@@ -73,7 +95,7 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     return true;
   }
   if (c.restrict->parsed()) {
-    auto arc = hybrid::HybridArc::read_csv(a.input);
+    auto arc = read_arc(a.input);
     if (!a.t_range.empty()) arc = hybrid::restrict_t(arc, a.t_range[0], a.t_range[1]);
     if (!a.j_range.empty()) {
       arc = hybrid::restrict_j(arc, static_cast<long>(a.j_range[0]), static_cast<long>(a.j_range[1]));
@@ -82,12 +104,12 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     return true;
   }
   if (c.select->parsed()) {
-    const auto arc = hybrid::HybridArc::read_csv(a.input);
+    const auto arc = read_arc(a.input);
     emit(hybrid::select_components(arc, a.components), a.out, out);
     return true;
   }
   if (c.stats->parsed()) {
-    const auto arc = hybrid::HybridArc::read_csv(a.input);
+    const auto arc = read_arc(a.input);
     nlohmann::json j;
     j["samples"] = arc.size();
     j["jumps"] = arc.jump_count();
@@ -100,8 +122,8 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     return true;
   }
   if (c.closeness->parsed()) {
-    const auto a1 = hybrid::HybridArc::read_csv(a.input);
-    const auto a2 = hybrid::HybridArc::read_csv(a.other);
+    const auto a1 = read_arc(a.input);
+    const auto a2 = read_arc(a.other);
     const auto rep = hybrid::verification::tau_epsilon_closeness(a1, a2, a.tau);
     nlohmann::json j;
     j["tau"] = a.tau;

@@ -20,6 +20,10 @@ std::vector<std::string> split(const std::string& text, char sep) {
   if (!text.empty() && text.back() == sep) parts.emplace_back();
   return parts;
 }
+// The library's wording (simulate(): "x0 component NAME = VALUE is not finite").
+std::string not_finite(const std::string& name, double value) {
+  return "x0 component " + name + " = " + std::to_string(value) + " is not finite";
+}
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
   if (b == std::string::npos) return "";
@@ -44,9 +48,10 @@ long parse_integer(const std::string& raw, const std::string& what) {
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+  if (text.empty() || end != text.c_str() + text.size()) {
     throw InvalidArgument(what + ": '" + text + "' is not an integer");
   }
+  if (errno == ERANGE) throw InvalidArgument(what + ": '" + text + "' is out of range");
   return v;
 }
 
@@ -81,7 +86,7 @@ std::vector<double> parse_initial_state(const std::string& text, const std::vect
     std::vector<double> x;
     for (std::size_t i = 0; i < parts.size(); ++i) {
       x.push_back(parse_number(parts[i], "--x0 component " + names[i]));
-      if (!std::isfinite(x.back())) throw InvalidArgument("--x0 component " + names[i] + " is not finite");
+      if (!std::isfinite(x.back())) throw InvalidArgument("--" + not_finite(names[i], x.back()));
     }
     return x;
   }
@@ -95,7 +100,7 @@ std::vector<double> parse_initial_state(const std::string& text, const std::vect
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw InvalidArgument("--x0: unknown component '" + name + "' (components: " + known + ")");
     }
-    if (!std::isfinite(value)) throw InvalidArgument("--x0 component " + name + " is not finite");
+    if (!std::isfinite(value)) throw InvalidArgument("--" + not_finite(name, value));
     x[i] = value;
   }
   return x;

@@ -3,10 +3,17 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "hybrid/errors.hpp"
 #include "hybrid/explore.hpp"
@@ -17,6 +24,8 @@
 #include "hybridsim/arc_command.hpp"
 #include "hybridsim/cli_values.hpp"
 #include "hybridsim/compare_command.hpp"
+#include "hybridsim/paper_command.hpp"
+#include "hybridsim/plot_command.hpp"
 #include "hybridsim/summary_json.hpp"
 
 namespace hybridsim {
@@ -24,6 +33,71 @@ namespace hybridsim {
 namespace {
 
 constexpr int kBadInput = 2;
+constexpr int kInterrupted = 130;  // 128 + SIGINT, what a shell reports for Ctrl-C
+
+// Set by SIGINT while an event-driven simulation runs; the progress callback
+// sees it and cancels the run (TerminationCause::cancelled), after which the
+// outputs are written and the exit status is 130.
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT flag must be async-signal-safe");
+
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+// Installs the SIGINT handler for the lifetime of a simulation and restores
+// the previous disposition afterwards (in-process callers, e.g. a fuzzer,
+// keep their own handler). SA_RESETHAND: a second Ctrl-C kills at once.
+class SigintScope {
+ public:
+  SigintScope() {
+    g_interrupted.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    installed_ = sigaction(SIGINT, &sa, &previous_) == 0;
+  }
+  ~SigintScope() {
+    if (installed_) sigaction(SIGINT, &previous_, nullptr);
+  }
+  SigintScope(const SigintScope&) = delete;
+  SigintScope& operator=(const SigintScope&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+  bool installed_ = false;
+};
+
+// Bad output paths are found before a run, not after it: the directory of
+// `path` must exist and be writable.
+void check_writable(const std::string& option, const std::string& path) {
+  if (path.empty() || path == "-") return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw hybrid::InvalidArgument(option + ": '" + path + "' is a directory");
+  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) {
+    throw hybrid::InvalidArgument(option + ": cannot write '" + path + "': directory '" + dir.string() +
+                                  "' does not exist");
+  }
+  if (access(dir.c_str(), W_OK) != 0) {
+    throw hybrid::InvalidArgument(option + ": cannot write '" + path + "': directory '" + dir.string() +
+                                  "' is not writable (" + std::strerror(errno) + ")");
+  }
+}
+
+// HyEQ: a solution from x0 outside C ∪ D is the single point x0
+// (left_C_and_D). That is not an error (the empty_sets model shows it), but
+// it is almost always a mistake on the command line: warn on one line.
+void warn_outside_C_and_D(const hybrid::StateSet& C, const hybrid::StateSet& D, double tol,
+                          const std::vector<std::string>& names, const std::vector<double>& x0, std::ostream& err) {
+  if (C.contains(x0.data(), tol) || D.contains(x0.data(), tol)) return;
+  std::ostringstream os;
+  os << std::setprecision(12) << "(";
+  for (std::size_t i = 0; i < x0.size(); ++i) os << (i ? ", " : "") << names[i] << " = " << x0[i];
+  os << ")";
+  err << "hybridsim: warning: x0 " << os.str()
+      << " is outside C and D: the solution is the single point x0 (left_C_and_D)\n";
+}
 
 struct RunArguments {
   std::string model;
@@ -128,7 +202,7 @@ int explore_model(const hybrid::RunnableModel& model, const std::vector<double>&
     out << "  " << k << ": " << hybrid::to_string(r.cause) << ", " << r.arc.jump_count() << " jumps, ends at t = "
         << r.arc.end_time().t << "\n";
   }
-  return 0;
+  return g_interrupted.load() ? kInterrupted : 0;
 }
 
 void write_outputs(const hybrid::RunnableModel& model, const hybrid::SimulationResult& result, nlohmann::json summary,
@@ -173,7 +247,24 @@ int run_moreau(const hybrid::RunnableModel& model, const std::vector<double>& x0
   return 0;
 }
 
-int run_model(const RunArguments& a, std::ostream& out) {
+int describe_model(const std::string& name, std::ostream& out) {
+  auto m = hybrid::models::make_model(name);
+  out << name << ": " << m->summary() << "\n\nstate components (in --x0 order):\n";
+  for (const auto& c : m->component_names()) out << "  " << c << "\n";
+  out << "\nparameters (defaults):\n";
+  for (const auto& p : m->parameters()) out << "  " << p.name << " = " << p.text() << "  " << p.description << "\n";
+  if (const auto r = m->relay()) {
+    out << "\nrelay inclusion x' in f(x) - B F Sign(c'x), F = " << r->F << " (time-stepped: --solver moreau)\n";
+    out << "C = " << r->flow_set.describe() << "\nD = " << r->jump_set.describe() << "\n";
+  } else {
+    const auto e = m->erased();
+    out << "\nC = " << e.flow_set.describe() << "\nD = " << e.jump_set.describe() << "\n";
+  }
+  if (m->default_priority()) out << "priority on C and D: the model's own rule (--priority model)\n";
+  return 0;
+}
+
+int run_model(const RunArguments& a, std::ostream& out, std::ostream& err) {
   auto model = hybrid::models::make_model(a.model);
   for (const auto& p : a.params) {
     const auto eq = p.find('=');
@@ -188,6 +279,12 @@ int run_model(const RunArguments& a, std::ostream& out) {
   const auto [t0, t1] = parse_time_span(a.tspan);
   const auto [j0, j1] = parse_jump_span(a.jspan);
   hybrid::Horizon horizon{.t0 = t0, .t = t1, .j0 = j0, .j = j1};
+  if (!(a.settle_threshold > 0.0) || !std::isfinite(a.settle_threshold)) {
+    throw hybrid::InvalidArgument("--settle-threshold = " + std::to_string(a.settle_threshold) +
+                                  " is invalid: must be a finite number > 0");
+  }
+  check_writable("--out", a.out_csv);
+  check_writable("--summary", a.summary);
   hybrid::SimulationOptions options;
   options.rtol = a.rtol;
   options.atol = a.atol;
@@ -202,19 +299,46 @@ int run_model(const RunArguments& a, std::ostream& out) {
   options.jump_probability = a.jump_probability;
   options.jump_selection = a.jump_selection == "random" ? hybrid::JumpSelection::random : hybrid::JumpSelection::first;
   ProgressLine progress(a.progress);
-  options.progress = [&progress](const hybrid::SimulationProgress& p) { return progress(p); };
+  // SIGINT (Ctrl-C) cancels the run through the progress callback.
+  options.progress = [&progress](const hybrid::SimulationProgress& p) {
+    return !g_interrupted.load(std::memory_order_relaxed) && progress(p);
+  };
   options.method = a.method == "adams" ? hybrid::FlowMethod::adams : hybrid::FlowMethod::bdf;
 
-  if (a.solver == "moreau") return run_moreau(*model, x0, horizon, a, out);
+  if (a.solver == "moreau") {
+    // MoreauOptions has no progress callback: a Moreau run cannot be
+    // cancelled, so SIGINT keeps its default action there.
+    if (const auto relay = model->relay()) {
+      warn_outside_C_and_D(relay->flow_set, relay->jump_set, hybrid::MoreauOptions{}.set_tolerance,
+                           model->component_names(), x0, err);
+    }
+    return run_moreau(*model, x0, horizon, a, out);
+  }
+  if (!model->relay()) {
+    const hybrid::ErasedModel erased = model->erased();
+    // The model's own refusal (e.g. outside Ξ̄ of an automaton) comes first: an error, not a warning.
+    if (erased.check_initial) erased.check_initial(erased.context, x0.data());
+    warn_outside_C_and_D(erased.flow_set, erased.jump_set, options.set_tolerance, model->component_names(), x0, err);
+  }
   hybrid::CvodeIntegrator cvode;
   hybrid::OdeintIntegrator odeint;
   hybrid::FlowIntegrator& integrator = a.solver == "odeint" ? static_cast<hybrid::FlowIntegrator&>(odeint) : cvode;
-  if (a.explore) return explore_model(*model, x0, horizon, options, integrator, a, out);
+  SigintScope sigint;
+  if (a.explore) {
+    const int status = explore_model(*model, x0, horizon, options, integrator, a, out);
+    if (status == kInterrupted) err << "hybridsim: interrupted (SIGINT): wrote the solutions found so far\n";
+    return status;
+  }
   const auto result = model->simulate(x0, horizon, options, integrator);
 
   nlohmann::json summary = summary_json(*model, result, a.settle_threshold);
   summary["solver"] = {{"name", integrator.name()}};
   write_outputs(*model, result, summary, a, out);
+  if (result.cause == hybrid::TerminationCause::cancelled && g_interrupted.load()) {
+    err << "hybridsim: interrupted (SIGINT) at (t, j) = (" << std::setprecision(12) << result.arc.end_time().t << ", "
+        << result.arc.end_time().j << "): wrote the solution so far\n";
+    return kInterrupted;
+  }
   return 0;
 }
 
@@ -240,7 +364,14 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
       ->check(CLI::IsMember({"jump", "flow", "random", "model"}));
   run->add_flag("--explore-priority", a.explore_priority, "with --explore: also branch on flow/jump at C ∩ D");
   run->add_option("--jump-probability", a.jump_probability, "random priority: probability of jumping on C ∩ D");
-  run->add_option("--seed", a.seed, "seed of the random priority and random jump selection");
+  run->add_option("--seed", a.seed, "seed of the random priority and random jump selection")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            // CLI11 would wrap "-1" around to 2^64 - 1.
+            return text.find('-') == std::string::npos ? std::string()
+                                                       : "must be an integer >= 0, got '" + text + "'";
+          },
+          "UINT"));
   run->add_option("--jump-selection", a.jump_selection, "successor of a set-valued G: first or random")
       ->check(CLI::IsMember({"first", "random"}));
   run->add_flag("--explore", a.explore, "enumerate every maximal solution of a set-valued G (up to --jspan)");
@@ -261,11 +392,33 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--out", a.out_csv, "write the solution as CSV (t,j,components)");
   run->add_option("--summary", a.summary, "write a JSON summary");
 
-  if (!args.empty() && args[0] != "list" && args[0] != "run" && args[0] != "arc" && args[0] != "compare" &&
-      args[0].rfind('-', 0) != 0) {
-    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, run, compare, arc)\n";
+  if (args.empty()) {
+    err << "hybridsim: error: a command is required (commands: list, run, compare, arc; see --help)\n";
     return kBadInput;
   }
+  if (args[0] != "list" && args[0] != "run" && args[0] != "arc" && args[0] != "compare" &&
+      args[0] != "plot" && args[0] != "paper" && args[0] != "describe" && args[0].rfind('-', 0) != 0) {
+    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, describe, run, compare, plot, paper, arc)\n";
+    return kBadInput;
+  }
+  if (args[0] == "arc") {
+    static const char* const arc_names[] = {"resample", "restrict", "select", "stats", "closeness"};
+    const bool known = args.size() > 1 && std::find(std::begin(arc_names), std::end(arc_names), args[1]) !=
+                                               std::end(arc_names);
+    if (args.size() == 1 || (!known && args[1].rfind('-', 0) != 0)) {
+      err << "hybridsim: error: " << (args.size() == 1 ? std::string("arc needs a command")
+                                                       : "unknown arc command '" + args[1] + "'")
+          << " (arc commands: resample, restrict, select, stats, closeness)\n";
+      return kBadInput;
+    }
+  }
+  std::string describe_name;
+  auto* describe = app.add_subcommand("describe", "a model's components, parameters, sets and maps");
+  describe->add_option("model", describe_name, "model name")->required();
+  PlotArguments plot_args;
+  auto* plot = add_plot_command(app, plot_args);
+  PaperArguments paper_args;
+  auto* paper = add_paper_command(app, paper_args);
   CompareArguments compare_args;
   auto* compare = add_compare_command(app, compare_args);
   ArcArguments arc_args;
@@ -285,7 +438,10 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
     }
     if (run_arc_command(arc_commands, arc_args, out)) return 0;
     if (compare->parsed()) return run_compare(compare_args, out);
-    return run_model(a, out);
+    if (describe->parsed()) return describe_model(describe_name, out);
+    if (plot->parsed()) return run_plot(plot_args, out);
+    if (paper->parsed()) return run_paper(paper_args, out);
+    return run_model(a, out, err);
   } catch (const hybrid::InvalidArgument& e) {
     err << "hybridsim: error: " << e.what() << "\n";
     return kBadInput;

@@ -131,8 +131,9 @@ class Engine {
   };
   Bracket locate(int i, double lo, double hi, bool before);
   // Atom i holds when g ≥ threshold_[i]: 0, except for an atom of C that a
-  // segment starts inside its tolerance band (−tol ≤ g < 0), which holds
-  // until the flow leaves the band (the start counts as on the boundary).
+  // segment starts inside its tolerance band (−tol ≤ g < 0) or that belongs
+  // to an equality, which holds down to −tol (the start counts as on the
+  // boundary; a thin set is held only up to rounding).
   bool atom_truth(int i, double g) const { return g >= threshold_[i]; }
   // C at x from the atoms' truths with those thresholds.
   bool in_flow_set(const double* x) {
@@ -269,9 +270,10 @@ SimulationResult Engine::run(std::span<const double> x0) {
       continue;
     }
     if (!in_c || flow_blocked) {
-      end(TerminationCause::left_C_and_D,
-          (in_c ? "no flow in C is possible and x is not in D at t = " : "x is in neither C nor D at t = ") +
-              std::to_string(t_) + ", x = " + state_text(m_.component_names, x_));
+      std::string why = (in_c ? "no flow in C is possible and x is not in D at t = " : "x is in neither C nor D at t = ") +
+                        std::to_string(t_) + ", x = " + state_text(m_.component_names, x_);
+      if (flow_blocked && stop_guard_ >= 0) why += " (the flow leaves C through " + r_.guard_names[stop_guard_] + ")";
+      end(TerminationCause::left_C_and_D, why);
       break;
     }
     if (t_ >= h_.t) {
@@ -375,7 +377,10 @@ Engine::SegmentEnd Engine::flow_segment() {
     guard_ctx_.scale[i] = (a > 0.0 && a < 1.0) ? std::min(1.0 / a, 1e100) : 1.0;
     // Atoms of C inside the tolerance band count as true: the state is on the
     // boundary of C (see the file comment).
-    threshold_[i] = (i < nc_ && g_[i] < 0.0 && g_[i] >= -tol) ? -tol : 0.0;
+    // C atoms inside the band at the start, and the atoms of C's thin sets
+    // (equalities such as v = 0, held only up to rounding), hold down to −tol.
+    const bool thin = i < nc_ && m_.flow_set.atom_is_thin(i);
+    threshold_[i] = (i < nc_ && (thin || (g_[i] < 0.0 && g_[i] >= -tol))) ? -tol : 0.0;
     truth_[i] = atom_truth(i, g_[i]);
   }
   FlowProblem p;

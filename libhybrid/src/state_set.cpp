@@ -180,7 +180,13 @@ StateSet at_most(int component, double value) {
 }
 
 StateSet equal_to(int component, double value) {
-  return at_least(component, value) && at_most(component, value);
+  return (at_least(component, value) && at_most(component, value)).as_thin();
+}
+
+StateSet StateSet::as_thin() const {
+  StateSet s = *this;
+  for (Atom& a : s.atoms_) a.thin = true;
+  return s;
 }
 
 }  // namespace hybrid

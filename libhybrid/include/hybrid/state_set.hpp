@@ -67,6 +67,12 @@ class StateSet {
   double atom_value(int i, const double* x) const;
   // The atom as it stands in the formula ("not(...)" for a negated one).
   std::string atom_name(int i) const;
+  // True for the two atoms of an equality (equal_to): the simulator gives
+  // them the membership tolerance, since a state on a thin set such as v = 0
+  // sits there only up to rounding.
+  bool atom_is_thin(int i) const { return atoms_[i].thin; }
+  // The set with all its atoms marked thin (what equal_to returns).
+  StateSet as_thin() const;
   bool is_everything() const;
   bool is_nothing() const;
   // The formula in words, e.g. "(height >= 0) and (velocity <= 0)".
@@ -84,6 +90,7 @@ class StateSet {
     std::string name;
     AtomFunction g;
     bool negated = false;
+    bool thin = false;  // one half of an equality g = 0
   };
   enum class Kind { all, none, atom, conjunction, disjunction };
   struct Node {

@@ -1,0 +1,24 @@
+#pragma once
+// `hybridsim plot FILE.csv [...] --kind t|j|3d|phase|logdist --out FIG.png|svg`:
+// HyEQ-style plots (flows solid, jumps dashed with markers) drawn by
+// apps/plot/hybrid_plot.py with Debian's python3-matplotlib.
+#include <CLI/CLI.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace hybridsim {
+
+struct PlotArguments {
+  std::vector<std::string> files;
+  std::string kind = "t", out, components, title;
+};
+
+CLI::App* add_plot_command(CLI::App& app, PlotArguments& a);
+int run_plot(const PlotArguments& a, std::ostream& out);
+// Runs the plot script with these arguments; returns its exit status. The
+// interpreter is $HYBRID_PYTHON, else /usr/bin/python3 (Debian's, which has
+// python3-matplotlib), else python3 from PATH.
+int run_plot_script(const std::vector<std::string>& args, std::ostream& log);
+
+}  // namespace hybridsim
