@@ -14,6 +14,7 @@ HYBRID_DEBIAN_PACKAGES=(
   libbenchmark-dev     # Google Benchmark
   libcli11-dev         # CLI11: hybridsim command-line parsing
   nlohmann-json3-dev   # nlohmann/json: summary JSON output
+  python3-matplotlib   # hybridsim plot / paper figures
 )
 
 hybrid_missing_packages() {

@@ -130,10 +130,18 @@ int run_paper(const PaperArguments& a, std::ostream& out) {
     f13.csv.push_back(rep.csv_path("fig13_" + std::to_string(k) + ".csv"));
     const auto reset = run_to_csv(hybrid::models::ResetPidLoop{}, hybrid::Vec<4>{x0[0], x0[1], x0[2], 0.02}, T, h,
                                   f13.csv.back(), every);
-    const double tp = hybrid::verification::settling_time(pid.simulation.arc, dist_A, 1e-3);
-    const double tr = hybrid::verification::settling_time(reset.simulation.arc, dist_A, 1e-3);
+    (void)pid;
+    // Settling needs long horizons (plain PID settles after ~2000 s from
+    // (2, 0, 0)): separate runs at h = 1e-3, decimated, cheap with prox.
+    const hybrid::MoreauOptions so{.h = 1e-3, .sample_every = 100};
+    const auto pid_long = hybrid::simulate_moreau(hybrid::models::PidLoop{}, x0, hybrid::Horizon{.t = 5000.0}, so);
+    const auto reset_long = hybrid::simulate_moreau(hybrid::models::ResetPidLoop{}, hybrid::Vec<4>{x0[0], x0[1], x0[2], 0.02},
+                                                    hybrid::Horizon{.t = 500.0, .j = 1000000}, so);
+    const double tp = hybrid::verification::settling_time(pid_long.simulation.arc, dist_A, 1e-3);
+    const double tr = hybrid::verification::settling_time(reset_long.simulation.arc, dist_A, 1e-3);
     settle.push_back({{"x0", {x0[0], x0[1], x0[2]}}, {"pid", finite_or_null(tp)}, {"reset_pid", finite_or_null(tr)},
-                      {"resets", reset.simulation.arc.jump_count()}, {"horizon", T}});
+                      {"resets_in_figure_window", reset.simulation.arc.jump_count()}, {"horizon_pid", 5000.0},
+                      {"horizon_reset", 500.0}, {"h", 1e-3}});
   }
   numbers["settling_time_coulomb"] = settle;
   md << "## Coulomb friction: PID (17) and reset PID (30)\n\n";
@@ -141,9 +149,9 @@ int run_paper(const PaperArguments& a, std::ostream& out) {
   rep.figure(f7, "logdist", "");
   rep.figure(f13, "t", "sigma,phi,v");
   rep.figure(f13, "logdist", "");
-  md << "Settling times to |x|_A <= 1e-3 (model pid-coulomb / reset-pid-coulomb, Moreau prox, h = " << h
-     << ", horizon " << T << "; null: not settled within the horizon):\n\n";
-  for (const auto& s : settle) md << "- x0 = " << s["x0"].dump() << ": PID " << s["pid"].dump() << ", reset PID " << s["reset_pid"].dump() << " (" << s["resets"] << " resets)\n";
+  md << "Settling times to |x|_A <= 1e-3 (model pid-coulomb / reset-pid-coulomb, Moreau prox, h = 1e-3, "
+     << "horizons 5000 / 500; null: not settled within the horizon):\n\n";
+  for (const auto& s : settle) md << "- x0 = " << s["x0"].dump() << ": PID " << s["pid"].dump() << ", reset PID " << s["reset_pid"].dump() << "\n";
   md << "\n";
 
   // Resets and inter-reset times along (30) from (2, Fs, 0) (Fig. 14, Conjecture 1).
@@ -197,8 +205,12 @@ int run_paper(const PaperArguments& a, std::ostream& out) {
     f29.csv.push_back(rep.csv_path("fig29_" + n + ".csv"));
     const auto r48 = run_to_csv(hybrid::models::CleggPid{}, hybrid::Vec<4>{s, k * s, 0.0, 0.0}, 100.0, h,
                                 f29.csv.back(), every);
-    // Hunting amplitude and period of s − r = −σ/k_i over the second half.
-    const auto late = hybrid::restrict_t(rp.simulation.arc, T / 2, T);
+    // Hunting amplitude and period of s − r = −σ/k_i over [100, 200] (the
+    // limit cycle; a separate, longer run).
+    (void)rp;
+    const auto hunt = hybrid::simulate_moreau(pid, hybrid::Vec<3>{s, k * s, 0.0}, hybrid::Horizon{.t = 200.0},
+                                              {.h = 1e-3, .sample_every = 10});
+    const auto late = hybrid::restrict_t(hunt.simulation.arc, 100.0, 200.0);
     double amp = 0.0;
     std::vector<double> ups;
     for (std::size_t q = 0; q < late.size(); ++q) {
@@ -224,7 +236,7 @@ int run_paper(const PaperArguments& a, std::ostream& out) {
   rep.figure(f21, "logdist", "");
   rep.figure(f29, "t", "sigma,phi,v");
   rep.figure(f29, "logdist", "");
-  md << "Hunting with plain PID (pid-stribeck, Moreau prox, h = " << h << ", second half of [0, " << T << "]): " << hunting.dump() << "\n\n";
+  md << "Hunting with plain PID (pid-stribeck, Moreau prox, h = 1e-3, over [100, 200]): " << hunting.dump() << "\n\n";
   md << "|x|_A at t = 50 and 100 for (39) (reset-pid-stribeck) and (48) (clegg-pid), Moreau prox, h = " << h << ": " << conv.dump() << "\n\n";
 
   // Moreau orders against the semi-analytic Coulomb solution.

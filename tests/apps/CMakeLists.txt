@@ -1,4 +1,6 @@
-add_executable(app_tests hybridsim_test.cpp)
+# Every *_test.cpp here belongs to app_tests.
+file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(app_tests ${app_test_sources})
 target_link_libraries(app_tests PRIVATE hybridsim_cli hybrid_test_support nlohmann_json::nlohmann_json)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
@@ -8,3 +10,8 @@ set_tests_properties(hybridsim.exit_status_2_on_unknown_model PROPERTIES WILL_FA
 add_test(NAME hybridsim.bouncing_ball_runs
          COMMAND hybridsim run bouncing_ball --x0 1,0 --tspan 0,3 --jspan 0,5)
 set_tests_properties(hybridsim.bouncing_ball_runs PROPERTIES PASS_REGULAR_EXPRESSION "jumps +5")
+# Ctrl-C: a long run interrupted by SIGINT writes what it has and exits 130.
+add_test(NAME hybridsim.sigint_writes_outputs_and_exits_130
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sigint_test.sh $<TARGET_FILE:hybridsim>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(hybridsim.sigint_writes_outputs_and_exits_130 PROPERTIES TIMEOUT 120)
