@@ -98,6 +98,41 @@ struct ParamSpec {
 template <class M>
 concept SelfValidating = requires(const M& m) { m.validate(); };
 
+// The parameter table of a model struct: values read through the specs, and
+// a validated assignment (the model's validate() sees the candidate; a
+// rejected value leaves the model unchanged). Shared by the runnable wrappers.
+template <class M>
+std::vector<ParameterInfo> parameter_infos(const std::vector<ParamSpec<M>>& params, const M& model) {
+  std::vector<ParameterInfo> out;
+  M copy = model;
+  for (const auto& p : params) out.push_back({p.name, p.ref(copy), p.description, p.choices});
+  return out;
+}
+
+template <class M>
+void set_model_parameter(const std::vector<ParamSpec<M>>& params, M& model, const std::string& model_name,
+                         const std::string& pname, double value) {
+  for (const auto& p : params) {
+    if (pname != p.name) continue;
+    if (!std::isfinite(value)) {
+      throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
+    }
+    if (!p.choices.empty() &&
+        (value < 0 || value >= static_cast<double>(p.choices.size()) || value != std::floor(value))) {
+      throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not a valid choice index");
+    }
+    M candidate = model;
+    p.ref(candidate) = value;
+    if constexpr (SelfValidating<M>) candidate.validate();
+    model = candidate;
+    return;
+  }
+  std::string known;
+  for (const auto& p : params) known += (known.empty() ? "" : ", ") + std::string(p.name);
+  throw InvalidArgument("model " + model_name + " has no parameter '" + pname + "'" +
+                        (known.empty() ? " (it has none)" : " (known: " + known + ")"));
+}
+
 template <HybridModel M>
 class RunnableModelT final : public RunnableModel {
  public:
@@ -110,31 +145,9 @@ class RunnableModelT final : public RunnableModel {
   const std::string& summary() const override { return summary_; }
   int dim() const override { return M::dim; }
   std::vector<std::string> component_names() const override { return hybrid::component_names<M>(); }
-  std::vector<ParameterInfo> parameters() const override {
-    std::vector<ParameterInfo> out;
-    M copy = model_;
-    for (const auto& p : params_) out.push_back({p.name, p.ref(copy), p.description, p.choices});
-    return out;
-  }
+  std::vector<ParameterInfo> parameters() const override { return parameter_infos(params_, model_); }
   void set_parameter(const std::string& pname, double value) override {
-    for (const auto& p : params_) {
-      if (pname != p.name) continue;
-      if (!std::isfinite(value)) {
-        throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
-      }
-      if (!p.choices.empty() && (value < 0 || value >= static_cast<double>(p.choices.size()) || value != std::floor(value))) {
-        throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not a valid choice index");
-      }
-      M candidate = model_;
-      p.ref(candidate) = value;
-      if constexpr (SelfValidating<M>) candidate.validate();
-      model_ = candidate;
-      return;
-    }
-    std::string known;
-    for (const auto& p : params_) known += (known.empty() ? "" : ", ") + std::string(p.name);
-    throw InvalidArgument("model " + name_ + " has no parameter '" + pname + "'" +
-                          (known.empty() ? " (it has none)" : " (known: " + known + ")"));
+    set_model_parameter(params_, model_, name_, pname, value);
   }
   std::vector<double> default_initial_state() const override { return x0_; }
   SimulationResult simulate(std::span<const double> x0, const Horizon& horizon, const SimulationOptions& options,

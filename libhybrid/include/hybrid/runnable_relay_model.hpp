@@ -21,25 +21,9 @@ class RunnableRelayModelT final : public RunnableModel {
   const std::string& summary() const override { return summary_; }
   int dim() const override { return M::dim; }
   std::vector<std::string> component_names() const override { return erase_relay(model_).component_names; }
-  std::vector<ParameterInfo> parameters() const override {
-    M copy = model_;
-    std::vector<ParameterInfo> out;
-    for (const auto& p : params_) out.push_back({p.name, p.ref(copy), p.description});
-    return out;
-  }
+  std::vector<ParameterInfo> parameters() const override { return parameter_infos(params_, model_); }
   void set_parameter(const std::string& pname, double value) override {
-    for (const auto& p : params_) {
-      if (pname != p.name) continue;
-      if (!std::isfinite(value)) throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
-      M candidate = model_;
-      p.ref(candidate) = value;
-      if constexpr (SelfValidating<M>) candidate.validate();
-      model_ = candidate;
-      return;
-    }
-    std::string known;
-    for (const auto& p : params_) known += (known.empty() ? "" : ", ") + std::string(p.name);
-    throw InvalidArgument("model " + name_ + " has no parameter '" + pname + "' (known: " + known + ")");
+    set_model_parameter(params_, model_, name_, pname, value);
   }
   std::vector<double> default_initial_state() const override { return x0_; }
   SimulationResult simulate(std::span<const double>, const Horizon&, const SimulationOptions&,

@@ -66,6 +66,20 @@ inline StateSet timer_window(int tau, double lo, double hi) {
   return at_least(tau, lo * (1.0 - slack)) && at_most(tau, hi * (1.0 + slack));
 }
 
+// G at a stick-to-slip transition of (32)/(33): g₁ and g₋₁ (q ← ±1, τ ← 0).
+// Literal reading: both; deterministic: the one whose q agrees with a.
+template <int N>
+std::vector<Vec<N>> stick_to_slip(const Vec<N>& x, int q, int tau, int a, bool literal) {
+  auto g = [&](double new_q) {
+    Vec<N> y = x;
+    y[q] = new_q;
+    y[tau] = 0.0;
+    return y;
+  };
+  if (literal) return {g(1.0), g(-1.0)};
+  return {g(x[a] > 0.0 ? 1.0 : -1.0)};
+}
+
 // Refuses an initial state outside Ξ̄ (with the membership tolerance).
 inline void require_in(const StateSet& xi, const double* x, int n, const char* model) {
   if (xi.contains(x, kJumpTolerance)) return;
@@ -149,16 +163,7 @@ struct HdeltaResetCoulomb {
   }
   // (32c); at q = 0 the literal reading has both g₁ and g₋₁.
   std::vector<Vec<6>> jump(const Vec<6>& x) const {
-    auto g_slip = [&](double new_q) {
-      Vec<6> y = x;
-      y[q] = new_q;
-      y[tau] = 0.0;
-      return y;
-    };
-    if (x[q] == 0.0) {
-      if (literal()) return {g_slip(1.0), g_slip(-1.0)};
-      return {g_slip(x[a] > 0.0 ? 1.0 : -1.0)};
-    }
+    if (x[q] == 0.0) return automaton_sets::stick_to_slip<6>(x, q, tau, a, literal());
     Vec<6> y = x;  // g₀: the reset (30b) and the toggle of a
     y[phi] = -p.alpha * x[phi];
     y[q] = 0.0;
@@ -211,16 +216,7 @@ struct HdeltaResetCoulombShifted {
             timer_rate(x[tau], dwell()), 0.0};
   }
   std::vector<Vec<6>> jump(const Vec<6>& x) const {
-    auto g_slip = [&](double new_q) {
-      Vec<6> y = x;
-      y[q] = new_q;
-      y[tau] = 0.0;
-      return y;
-    };
-    if (x[q] == 0.0) {
-      if (literal()) return {g_slip(1.0), g_slip(-1.0)};
-      return {g_slip(x[a] > 0.0 ? 1.0 : -1.0)};
-    }
+    if (x[q] == 0.0) return automaton_sets::stick_to_slip<6>(x, q, tau, a, literal());
     Vec<6> y = x;  // ĝ₀: φ̂⁺ = (1 − α) a F_s − α φ̂, a⁺ = −a
     y[phihat] = (1.0 - p.alpha) * x[a] * p.Fs - p.alpha * x[phihat];
     y[q] = 0.0;
