@@ -498,6 +498,13 @@ Engine::SegmentEnd Engine::flow_segment() {
         return SegmentEnd::stopped;
       }
       std::copy(new_truth_.begin(), new_truth_.end(), truth_.begin());
+      // A band-start atom that has reached g ≥ 0 is an ordinary atom from
+      // here on: its next crossing is at 0, not at −tol (else a slip that
+      // began a hair below v = 0 would end only at v = −tol, outside D₀).
+      // Applied after this interval's events, which happened before.
+      for (int i = 0; i < nc_; ++i) {
+        if (threshold_[i] < 0.0 && g_[i] >= 0.0 && !m_.flow_set.atom_is_thin(i)) threshold_[i] = 0.0;
+      }
       s_prev = s;
     }
     if (rep.kind == StepReport::Kind::crossing && !crossing_explained) ++r_.stats.ignored_redetections;

@@ -1,0 +1,357 @@
+#include "hybrid/verification/lyapunov_check.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "hybrid/errors.hpp"
+
+namespace hybrid::verification {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Running sup / inf of a violation, with NaN counted as +∞ (never passes).
+struct Tally {
+  CheckReport r;
+  void add(double violation, std::span<const double> x) {
+    if (std::isnan(violation)) violation = kInf;
+    ++r.samples;
+    if (violation > r.worst || r.counterexample.empty()) {
+      if (violation > r.worst) r.worst = violation;
+      r.counterexample.assign(x.begin(), x.end());
+    }
+    r.least = std::min(r.least, violation);
+  }
+  CheckReport finish(double tolerance, const std::string& what) {
+    r.tolerance = tolerance;
+    r.holds = r.worst <= tolerance;
+    r.what = what;
+    return std::move(r);
+  }
+};
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+void require_samples(const StateSamples& s, int dim, const char* check) {
+  if (s.size() == 0) throw InvalidArgument(std::string(check) + ": no samples (a check on nothing is no evidence)");
+  if (s.dim != dim) {
+    throw InvalidArgument(std::string(check) + ": samples have dimension " + std::to_string(s.dim) +
+                          ", the model " + std::to_string(dim));
+  }
+}
+
+void require_member(const StateSet& set, std::span<const double> x, double tol, std::size_t k, const char* check,
+                    const char* set_name) {
+  if (tol < 0.0 || set.contains(x.data(), tol)) return;
+  std::ostringstream os;
+  os.precision(17);
+  os << check << ": sample " << k << " (";
+  for (std::size_t i = 0; i < x.size(); ++i) os << (i ? ", " : "") << x[i];
+  os << ") is not in " << set_name << " (tolerance " << tol << "): " << set.describe();
+  throw InvalidArgument(os.str());
+}
+
+// The vertices of ∂V(x) (one for a smooth V), dim values each.
+class GradientSource {
+ public:
+  GradientSource(const Certificate& c, int dim) : c_(c), dim_(dim), xp_(dim) {
+    if (!c.V) throw InvalidArgument("certificate '" + c.name + "' has no V");
+  }
+  const std::vector<double>& at(std::span<const double> x) {
+    v_.clear();
+    if (c_.generalized_gradient) {
+      c_.generalized_gradient(x, v_);
+      if (v_.empty() || v_.size() % static_cast<std::size_t>(dim_) != 0) {
+        throw InvalidArgument("certificate '" + c_.name + "': generalized_gradient gave " +
+                              std::to_string(v_.size()) + " values (need a positive multiple of " +
+                              std::to_string(dim_) + ")");
+      }
+      return v_;
+    }
+    v_.assign(static_cast<std::size_t>(dim_), 0.0);
+    if (c_.gradient) {
+      c_.gradient(x, std::span<double>(v_));
+      return v_;
+    }
+    xp_.assign(x.begin(), x.end());
+    for (int i = 0; i < dim_; ++i) {
+      const double h = 1e-6 * (1.0 + std::abs(x[i]));
+      xp_[i] = x[i] + h;
+      const double up = c_.V(xp_);
+      xp_[i] = x[i] - h;
+      const double down = c_.V(xp_);
+      xp_[i] = x[i];
+      v_[i] = (up - down) / (2.0 * h);
+    }
+    return v_;
+  }
+  std::string kind() const {
+    if (c_.generalized_gradient) return "Clarke generalized gradient (max over the active pieces' gradients)";
+    if (c_.gradient) return "analytic gradient";
+    return "gradient by central finite differences, step 1e-6 (1 + |x_i|)";
+  }
+
+ private:
+  const Certificate& c_;
+  int dim_;
+  std::vector<double> xp_, v_;
+};
+
+struct FlowData {
+  int dim;
+  const StateSet* C;
+  const void* context;
+  void (*flow)(const void*, const double*, double*);
+  // relay part (F = 0: none)
+  const double* B = nullptr;
+  const double* c = nullptr;
+  double F = 0.0;
+};
+
+CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSamples& samples,
+                       const FlowCheckOptions& o, const char* kind) {
+  require_samples(samples, m.dim, "check_flow");
+  GradientSource grad(cert, m.dim);
+  std::vector<double> f(static_cast<std::size_t>(m.dim));
+  Tally tally;
+  long on_surface = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const auto x = samples[k];
+    require_member(*m.C, x, o.membership_tolerance, k, "check_flow", "C");
+    m.flow(m.context, x.data(), f.data());
+    double s_fixed = 0.0;
+    bool set_valued = false;
+    if (m.B) {
+      double cx = 0.0;
+      for (int i = 0; i < m.dim; ++i) cx += m.c[i] * x[i];
+      if (std::abs(cx) <= o.relay_zero_tolerance) {
+        set_valued = true;
+        ++on_surface;
+      } else {
+        s_fixed = cx > 0.0 ? 1.0 : -1.0;
+      }
+    }
+    const double W = o.rate ? o.rate(x) : 0.0;
+    const auto& Z = grad.at(x);
+    double best = -kInf;
+    for (std::size_t z = 0; z < Z.size(); z += static_cast<std::size_t>(m.dim)) {
+      double a = 0.0, mag = 0.0, zB = 0.0;
+      for (int i = 0; i < m.dim; ++i) {
+        a += Z[z + i] * f[i];
+        mag += std::abs(Z[z + i] * f[i]);
+        if (m.B) zB += Z[z + i] * m.B[i];
+      }
+      // sup over s ∈ Sign(cᵀx) of a − F (ζ·B) s.
+      const double relay = m.B ? (set_valued ? m.F * std::abs(zB) : -m.F * zB * s_fixed) : 0.0;
+      double value = a + relay + W;
+      if (o.relative) value /= 1.0 + mag + m.F * std::abs(zB) + std::abs(W);
+      if (std::isnan(value)) value = kInf;
+      best = std::max(best, value);
+    }
+    tally.add(best, x);
+  }
+  std::ostringstream what;
+  what << "flow condition sup <dV, f> + W <= " << number(o.tolerance) << (o.relative ? " (relative)" : "")
+       << " of '" << cert.name << "' on " << kind << " samples [" << samples.source << "]; " << grad.kind();
+  if (m.B) what << "; " << on_surface << " samples on the switching surface (support function over Sign)";
+  return tally.finish(o.tolerance, what.str());
+}
+
+struct JumpData {
+  int dim;
+  const StateSet* D;
+  std::function<void(const double*, std::vector<double>&)> jump;
+};
+
+CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSamples& samples,
+                       const JumpCheckOptions& o) {
+  require_samples(samples, m.dim, "check_jump");
+  if (!cert.V) throw InvalidArgument("certificate '" + cert.name + "' has no V");
+  Tally tally;
+  std::vector<double> succ;
+  long successors = 0, without = 0;
+  const auto n = static_cast<std::size_t>(m.dim);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const auto x = samples[k];
+    require_member(*m.D, x, o.membership_tolerance, k, "check_jump", "D");
+    succ.clear();
+    m.jump(x.data(), succ);
+    if (succ.empty()) {
+      ++without;
+      continue;
+    }
+    const double Vx = cert.V(x);
+    double best = -kInf;
+    for (std::size_t s = 0; s + n <= succ.size(); s += n) {
+      ++successors;
+      double value = cert.V(std::span<const double>(succ.data() + s, n)) - Vx;
+      if (o.relative) value /= 1.0 + std::abs(Vx);
+      if (std::isnan(value)) value = kInf;
+      best = std::max(best, value);
+    }
+    tally.add(best, x);
+  }
+  std::ostringstream what;
+  what << "jump condition sup V(g) - V(x) <= " << number(o.tolerance) << (o.relative ? " (relative)" : "")
+       << " of '" << cert.name << "' on D samples [" << samples.source << "]; " << successors << " successors";
+  if (without > 0) what << "; " << without << " samples without a successor (skipped)";
+  return tally.finish(o.tolerance, what.str());
+}
+
+}  // namespace
+
+CheckReport check_flow(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
+                       const FlowCheckOptions& options) {
+  if (!model.flow) throw InvalidArgument("check_flow: the model has no flow map");
+  return flow_check({model.dim, &model.flow_set, model.context, model.flow}, V, samples, options, "C");
+}
+
+CheckReport check_flow(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
+                       const FlowCheckOptions& options) {
+  if (!model.smooth_flow) throw InvalidArgument("check_flow: the relay model has no smooth flow");
+  if (model.B.size() != static_cast<std::size_t>(model.dim) || model.c.size() != static_cast<std::size_t>(model.dim)) {
+    throw InvalidArgument("check_flow: relay model B and c must have dim entries");
+  }
+  FlowData d{model.dim, &model.flow_set, model.context, model.smooth_flow, model.B.data(), model.c.data(), model.F};
+  return flow_check(d, V, samples, options, "C (relay inclusion f - B F Sign(c'x))");
+}
+
+CheckReport check_jump(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
+                       const JumpCheckOptions& options) {
+  if (!model.jump) throw InvalidArgument("check_jump: the model has no jump map");
+  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, x, out); };
+  return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
+}
+
+CheckReport check_jump(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
+                       const JumpCheckOptions& options) {
+  if (!model.jump) throw InvalidArgument("check_jump: the relay model has no jump map");
+  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, x, out); };
+  return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
+}
+
+CheckReport check_jump(int dim, const StateSet& D, const JumpFunction& G, const Certificate& V,
+                       const StateSamples& samples, const JumpCheckOptions& options) {
+  if (!G) throw InvalidArgument("check_jump: no jump map");
+  auto g = [&G, dim](const double* x, std::vector<double>& out) {
+    G(std::span<const double>(x, static_cast<std::size_t>(dim)), out);
+  };
+  return jump_check({dim, &D, g}, V, samples, options);
+}
+
+CheckReport check_gradient(const Certificate& V, const StateSamples& samples, const std::vector<int>& components,
+                           double tolerance) {
+  if (samples.size() == 0) throw InvalidArgument("check_gradient: no samples");
+  if (!V.V || !(V.gradient || V.generalized_gradient)) {
+    throw InvalidArgument("check_gradient: certificate '" + V.name + "' has no V or no gradient to check");
+  }
+  const int n = samples.dim;
+  std::vector<int> idx = components;
+  if (idx.empty()) {
+    for (int i = 0; i < n; ++i) idx.push_back(i);
+  }
+  for (int i : idx) {
+    if (i < 0 || i >= n) throw InvalidArgument("check_gradient: component " + std::to_string(i) + " out of range");
+  }
+  GradientSource given(V, n);
+  Certificate fd_only{V.name, V.V, {}, {}};
+  GradientSource fd(fd_only, n);
+  Tally tally;
+  long skipped = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const auto x = samples[k];
+    const std::vector<double> g = given.at(x);
+    if (g.size() != static_cast<std::size_t>(n)) {
+      ++skipped;
+      continue;
+    }
+    const auto& d = fd.at(x);
+    double worst = 0.0;
+    for (int i : idx) {
+      double e = std::abs(g[i] - d[i]) / (1.0 + std::abs(g[i]));
+      if (std::isnan(e)) e = kInf;
+      worst = std::max(worst, e);
+    }
+    tally.add(worst, x);
+  }
+  std::ostringstream what;
+  what << "gradient of '" << V.name << "' against central differences (relative to 1 + |dV/dx_i|, " << idx.size()
+       << " components) on samples [" << samples.source << "]";
+  if (skipped > 0) what << "; " << skipped << " samples with several active pieces skipped";
+  CheckReport r = tally.finish(tolerance, what.str());
+  if (r.samples == 0) r.holds = false;  // nothing compared: no evidence
+  return r;
+}
+
+CheckReport check_positivity(const Certificate& V, const StateSamples& samples, const StateFunction& distance,
+                             double c1, double tolerance) {
+  if (samples.size() == 0) throw InvalidArgument("check_positivity: no samples");
+  if (!V.V || !distance) throw InvalidArgument("check_positivity: V and distance are required");
+  Tally tally;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const auto x = samples[k];
+    const double d = distance(x);
+    tally.add(c1 * d * d - V.V(x), x);
+  }
+  std::ostringstream what;
+  what << "positivity V(x) >= " << number(c1) << " |x|_A^2 of '" << V.name
+       << "' (worst = max of c1 |x|_A^2 - V) on samples [" << samples.source << "]";
+  return tally.finish(tolerance, what.str());
+}
+
+ArcCheckReport check_along_arcs(std::span<const HybridArc> arcs, const StateFunction& V, const ArcCheckOptions& o) {
+  if (!V) throw InvalidArgument("check_along_arcs: V is required");
+  if (!(o.scale > 0.0)) throw InvalidArgument("check_along_arcs: scale = " + number(o.scale) + " must be > 0");
+  Tally flow, jump;
+  ArcCheckReport out;
+  for (std::size_t a = 0; a < arcs.size(); ++a) {
+    const HybridArc& arc = arcs[a];
+    if (arc.size() < 2) continue;
+    if (arc.size() <= o.first_step + 1) continue;
+    double v_prev = V(arc.x(o.first_step));
+    for (std::size_t k = o.first_step; k + 1 < arc.size(); ++k) {
+      const double v_next = V(arc.x(k + 1));
+      const double rise = (v_next - v_prev) / o.scale;
+      const bool is_jump = arc.is_jump(k);
+      Tally& t = is_jump ? jump : flow;
+      const double before = t.r.worst;
+      const bool first = t.r.counterexample.empty();
+      t.add(rise, arc.x(k));
+      if (first || t.r.worst > before) {
+        (is_jump ? out.jump_at : out.flow_at) = ArcStep{a, k, arc.t(k), arc.j(k)};
+      }
+      v_prev = v_next;
+    }
+  }
+  auto what = [&](const char* kind, const Tally& t) {
+    std::ostringstream os;
+    os << "largest increase of V over " << kind << " steps of " << arcs.size() << " arc(s), divided by "
+       << number(o.scale);
+    if (o.first_step > 0) os << ", steps before sample " << o.first_step << " of each arc skipped";
+    if (t.r.samples == 0) os << ": no " << kind << " steps (vacuous)";
+    return os.str();
+  };
+  const std::string wf = what("flow", flow), wj = what("jump", jump);
+  out.flow = flow.finish(o.flow_tolerance, wf);
+  out.jump = jump.finish(o.jump_tolerance, wj);
+  return out;
+}
+
+std::string describe(const CheckReport& r) {
+  std::ostringstream os;
+  os.precision(6);
+  os << r.what << ": worst = " << r.worst << ", least = " << r.least << ", at (";
+  os.precision(10);
+  for (std::size_t i = 0; i < r.counterexample.size(); ++i) os << (i ? ", " : "") << r.counterexample[i];
+  os.precision(6);
+  os << "), samples " << r.samples << ", tolerance " << r.tolerance << ", " << (r.holds ? "holds" : "FAILS");
+  return os.str();
+}
+
+}  // namespace hybrid::verification
