@@ -2,6 +2,7 @@
 
 add_library(hybridsim_cli STATIC
   hybridsim/arc_command.cpp
+  hybridsim/check_command.cpp
   hybridsim/cli_values.cpp
   hybridsim/compare_command.cpp
   hybridsim/paper_command.cpp

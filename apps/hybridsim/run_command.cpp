@@ -23,6 +23,7 @@
 #include "hybrid/solvers/odeint_integrator.hpp"
 #include "hybridsim/arc_command.hpp"
 #include "hybridsim/cli_values.hpp"
+#include "hybridsim/check_command.hpp"
 #include "hybridsim/compare_command.hpp"
 #include "hybridsim/paper_command.hpp"
 #include "hybridsim/plot_command.hpp"
@@ -397,8 +398,8 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
     return kBadInput;
   }
   if (args[0] != "list" && args[0] != "run" && args[0] != "arc" && args[0] != "compare" &&
-      args[0] != "plot" && args[0] != "paper" && args[0] != "describe" && args[0].rfind('-', 0) != 0) {
-    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, describe, run, compare, plot, paper, arc)\n";
+      args[0] != "plot" && args[0] != "paper" && args[0] != "describe" && args[0] != "check" && args[0].rfind('-', 0) != 0) {
+    err << "hybridsim: error: unknown command '" << args[0] << "' (commands: list, describe, run, check, compare, plot, paper, arc)\n";
     return kBadInput;
   }
   if (args[0] == "arc") {
@@ -419,6 +420,8 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   auto* plot = add_plot_command(app, plot_args);
   PaperArguments paper_args;
   auto* paper = add_paper_command(app, paper_args);
+  CheckArguments check_args;
+  auto* check = add_check_command(app, check_args);
   CompareArguments compare_args;
   auto* compare = add_compare_command(app, compare_args);
   ArcArguments arc_args;
@@ -438,6 +441,7 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
     }
     if (run_arc_command(arc_commands, arc_args, out)) return 0;
     if (compare->parsed()) return run_compare(compare_args, out);
+    if (check->parsed()) return run_check(check_args, out);
     if (describe->parsed()) return describe_model(describe_name, out);
     if (plot->parsed()) return run_plot(plot_args, out);
     if (paper->parsed()) return run_paper(paper_args, out);

@@ -1,0 +1,25 @@
+#pragma once
+// `hybridsim check MODEL --lyapunov NAME [--samples N] [--seed S] [--rate c]`:
+// the paper's named certificates (V25, Vbar27, Vhat35, Vinf37, Ve47) checked
+// on seeded samples of the model's C and D (verification/lyapunov_check.hpp).
+// JSON on stdout; exit 0 when the certificate holds, 1 when it fails.
+#include <CLI/CLI.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace hybridsim {
+
+struct CheckArguments {
+  std::string model, lyapunov;
+  std::vector<std::string> params;
+  long samples = 100000;
+  unsigned long seed = 1;
+  double rate = -1.0;        // c in ⟨∇V, f⟩ ≤ −c v²; negative: 2 (kp kd − ki), the paper's c
+  double tolerance = 1e-9;   // relative to the size of the terms that cancel
+};
+
+CLI::App* add_check_command(CLI::App& app, CheckArguments& a);
+int run_check(const CheckArguments& a, std::ostream& out);
+
+}  // namespace hybridsim

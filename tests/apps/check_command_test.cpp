@@ -1,0 +1,57 @@
+// `hybridsim check`: the paper's certificates from the command line. The
+// verdicts are the paper's: (27) and (47) hold on their automata (Props. 2,
+// 4), (37) fails in the stick band F_inf < |phi| < F_s (Fig. 19), (25)
+// fails along the Stribeck plant (hunting).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hybridsim/run_command.hpp"
+
+namespace {
+
+struct Result {
+  int status;
+  nlohmann::json json;
+  std::string err;
+};
+
+Result check(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  const int status = hybridsim::hybridsim_main(args, out, err);
+  Result r{status, nullptr, err.str()};
+  if (status <= 1) r.json = nlohmann::json::parse(out.str());
+  return r;
+}
+
+TEST(CheckCommand, VerdictsOfThePaper) {
+  const auto holds = check({"check", "hdelta-coulomb", "--lyapunov", "Vbar27", "--samples", "5000"});
+  ASSERT_EQ(holds.status, 0) << holds.err;
+  for (const char* key : {"flow_max", "jump_max", "flow_counterexample", "jump_counterexample", "samples", "verdict"}) {
+    EXPECT_TRUE(holds.json.contains(key)) << key;
+  }
+  EXPECT_EQ(holds.json["verdict"], "holds");
+  EXPECT_EQ(check({"check", "hdelta-reset-stribeck", "--lyapunov", "Ve47", "--samples", "5000"}).status, 0);
+
+  const auto band = check({"check", "hdelta-stribeck-limit", "--lyapunov", "Vinf37", "--samples", "5000"});
+  ASSERT_EQ(band.status, 1) << band.err;
+  EXPECT_EQ(band.json["verdict"], "fails");
+  const auto& x = band.json["flow_counterexample"];
+  const double phi = std::abs(x[1].get<double>());
+  EXPECT_EQ(x[2].get<double>(), 0.0);  // in stick (v = 0)
+  EXPECT_GT(phi, 1.0 / 3.0);           // F_inf < |phi| < F_s
+  EXPECT_LT(phi, 1.0);
+
+  EXPECT_EQ(check({"check", "pid-stribeck", "--lyapunov", "V25", "--samples", "5000"}).status, 1);
+  EXPECT_EQ(check({"check", "reset-pid-coulomb", "--lyapunov", "V25", "--samples", "5000"}).status, 0);
+}
+
+TEST(CheckCommand, BadInputIsStatus2) {
+  EXPECT_EQ(check({"check", "pid-coulomb", "--lyapunov", "Vbar27"}).status, 2);  // not stated for that model
+  EXPECT_EQ(check({"check", "pid-coulomb", "--lyapunov", "V99"}).status, 2);
+  EXPECT_EQ(check({"check", "pid-coulomb", "--lyapunov", "V25", "--samples", "0"}).status, 2);
+}
+
+}  // namespace
