@@ -10,6 +10,7 @@
 #include "hybrid/arc_operations.hpp"
 #include "hybrid/errors.hpp"
 #include "hybrid/models/hdelta_automata.hpp"
+#include "hybrid/models/paper_certificates.hpp"
 #include "hybrid/models/pid_loops.hpp"
 #include "hybrid/simulate.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
@@ -177,6 +178,55 @@ int run_paper(const PaperArguments& a, std::ostream& out) {
     numbers["decay_rate_log_distA_30"] = finite_or_null(rate);
     md << "Along (30) from (2, Fs, 0): " << jt.size() << " resets, inter-reset times "
        << gaps.dump() << "; decay rate of log |x|_A between resets " << rate << " per unit time (reset-pid-coulomb, Moreau prox, h = " << h << ").\n\n";
+  }
+
+  // Lyapunov functions along solutions (Figs. 10, 14, 19, 24).
+  rep.progress("Lyapunov functions along solutions (Figs. 10, 14, 19, 24)");
+  {
+    namespace md_ = hybrid::models;
+    const md_::FrictionPidParameters p;
+    auto v_arc = [&](const hybrid::HybridArc& arc, auto&& V, const std::string& path) {
+      const auto out_arc = hybrid::transform(arc, 1, {"V"}, [&](std::span<const double> x, std::span<double> y) { y[0] = V(x); });
+      out_arc.write_csv(path);
+      return path;
+    };
+    const md_::PidLyapunov25 v25{p};
+    const md_::HdeltaLyapunov27 v27{p}, v37{p, true};
+    const md_::ResetStribeckLyapunov47 v47{p};
+    hybrid::SimulationOptions ao{.priority = hybrid::Priority::model, .rtol = 1e-10, .atol = 1e-12, .max_step = 1e-2};
+    Figure f10{"fig10_V_pid_and_Vbar_automaton", "Fig. 10: V (25) along (17) (Moreau) and Vbar (27) along (23) (event-driven)", {}};
+    Figure f14{"fig14_V_reset_pid", "Fig. 14: V (25) along (30)", {}};
+    Figure f19{"fig19_Vinf_stribeck_limit", "Fig. 19: Vbar_inf (37) along (23)+(36)", {}};
+    Figure f24{"fig24_Ve_reset_stribeck", "Fig. 24: Vbar_e (47) along (44)", {}};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto& x0 = coulomb_x0[i];
+      const std::string n = std::to_string(i);
+      const auto pid = hybrid::simulate_moreau(md_::PidLoop{}, x0, hybrid::Horizon{.t = T}, {.h = h, .sample_every = every});
+      f10.csv.push_back(v_arc(pid.simulation.arc, [&](std::span<const double> x) { return v25.value(hybrid::Vec<3>(x[0], x[1], x[2])); },
+                              rep.csv_path("fig10_V25_" + n + ".csv")));
+      const double q0 = x0[2] > 0 ? 1.0 : (x0[2] < 0 ? -1.0 : 0.0);
+      const auto aut = hybrid::simulate(md_::HdeltaCoulomb{}, hybrid::Vec<5>{x0[0], x0[1], x0[2], q0, 0.02}, hybrid::Horizon{.t = T}, ao);
+      f10.csv.push_back(v_arc(aut.arc, [&](std::span<const double> x) { return v27.value(Eigen::Map<const hybrid::Vec<5>>(x.data())); },
+                              rep.csv_path("fig10_Vbar27_" + n + ".csv")));
+      const auto rst = hybrid::simulate_moreau(md_::ResetPidLoop{}, hybrid::Vec<4>{x0[0], x0[1], x0[2], 0.02}, hybrid::Horizon{.t = T, .j = 1000000},
+                                               {.h = h, .sample_every = every});
+      f14.csv.push_back(v_arc(rst.simulation.arc, [&](std::span<const double> x) { return v25.value(hybrid::Vec<3>(x[0], x[1], x[2])); },
+                              rep.csv_path("fig14_V25_" + n + ".csv")));
+      md_::HdeltaCoulomb limit;
+      limit.slip_friction_is_Finf = true;
+      const auto lim = hybrid::simulate(limit, hybrid::Vec<5>{x0[0], x0[1], x0[2], q0, 0.02}, hybrid::Horizon{.t = T}, ao);
+      f19.csv.push_back(v_arc(lim.arc, [&](std::span<const double> x) { return v37.value(Eigen::Map<const hybrid::Vec<5>>(x.data())); },
+                              rep.csv_path("fig19_Vinf37_" + n + ".csv")));
+      const double s0 = x0[0];
+      const auto r44 = hybrid::simulate(md_::HdeltaResetStribeck{}, hybrid::Vec<6>{s0, 0.75 * s0, 0.0, 1.0, 0.0, 0.02}, hybrid::Horizon{.t = T}, ao);
+      f24.csv.push_back(v_arc(r44.arc, [&](std::span<const double> x) { return v47.value(Eigen::Map<const hybrid::Vec<6>>(x.data())); },
+                              rep.csv_path("fig24_Ve47_" + n + ".csv")));
+    }
+    md << "## Lyapunov functions along solutions\n\n";
+    rep.figure(f10, "logdist", "V");
+    rep.figure(f14, "logdist", "V");
+    rep.figure(f19, "t", "V");
+    rep.figure(f24, "logdist", "V");
   }
 
   // Stribeck: PID hunting (Figs. 5, 8), (38) (Fig. 20), (39) (Fig. 21), (48) (Figs. 29-32).
