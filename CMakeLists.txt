@@ -12,6 +12,7 @@ endif()
 option(HYBRID_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HYBRID_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(HYBRID_BUILD_APPS "Build the hybridsim program" ON)
+option(HYBRID_BUILD_FUZZ "Build the libFuzzer target of hybridsim's command line (clang only; fuzz/)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -44,6 +45,9 @@ if(HYBRID_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
   add_subdirectory(docs/examples)
+endif()
+if(HYBRID_BUILD_FUZZ AND HYBRID_BUILD_APPS)
+  add_subdirectory(fuzz)
 endif()
 
 # Installation: headers, libraries, and a package config so that an outside

@@ -1,4 +1,7 @@
 # Google Benchmark suite: speed is measured here, never asserted in tests.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 add_executable(hybrid_bench ${bench_sources})
-target_link_libraries(hybrid_bench PRIVATE hybrid::solvers hybrid::models benchmark::benchmark benchmark::benchmark_main)
+# SUNDIALS directly: cvode_vs_raw_bench.cpp drives the CVODE C API by hand
+# as the baseline for hybrid::simulate.
+target_link_libraries(hybrid_bench PRIVATE hybrid::solvers hybrid::models benchmark::benchmark benchmark::benchmark_main
+                      SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -394,7 +394,8 @@ int hybridsim_main(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--summary", a.summary, "write a JSON summary");
 
   if (args.empty()) {
-    err << "hybridsim: error: a command is required (commands: list, run, compare, arc; see --help)\n";
+    err << "hybridsim: error: a command is required "
+           "(commands: list, describe, run, check, compare, plot, paper, arc; see --help)\n";
     return kBadInput;
   }
   if (args[0] != "list" && args[0] != "run" && args[0] != "arc" && args[0] != "compare" &&

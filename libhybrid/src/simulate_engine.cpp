@@ -397,6 +397,17 @@ Engine::SegmentEnd Engine::flow_segment() {
   const int k = o_.interior_samples;
   for (;;) {
     StepReport rep = integ_.advance();
+    if (rep.kind == StepReport::Kind::failure &&
+        (rep.message.find("RHSFUNC") != std::string::npos || rep.message.find("RHS_NOT_FINITE") != std::string::npos)) {
+      // The integrators flag a non-finite f(x) (CVODE: the rhs returns a
+      // recoverable error until it gives up; Odeint: the wrapper stops): the
+      // flow map is not finite there, a state_not_finite, not a solver bug.
+      std::ostringstream os;
+      os.precision(10);
+      os << "the flow map returned a non-finite value near t = " << rep.t << " (" << rep.message << ")";
+      failure_ = os.str();
+      return SegmentEnd::not_finite;
+    }
     if (rep.kind == StepReport::Kind::failure) {
       std::ostringstream os;
       os.precision(10);

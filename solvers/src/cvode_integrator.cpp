@@ -38,6 +38,7 @@ struct CvodeIntegrator::Impl {
   std::vector<int> crossed;
   std::string last_error;
   SolverStats carried;  // counters of this segment before an internal restart
+  bool nonfinite_rhs = false;  // f(x) was not finite at some evaluation of this segment
 
   ~Impl() { release(); }
 
@@ -85,10 +86,13 @@ struct CvodeIntegrator::Impl {
   }
 
   static int rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user) {
-    const auto* self = static_cast<Impl*>(user);
+    auto* self = static_cast<Impl*>(user);
     self->problem.rhs(self->problem.rhs_context, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
     for (int i = 0; i < self->dim; ++i) {
-      if (!std::isfinite(N_VGetArrayPointer(dxdt)[i])) return 1;  // recoverable: CVODE cuts the step
+      if (!std::isfinite(N_VGetArrayPointer(dxdt)[i])) {
+        self->nonfinite_rhs = true;  // remembered: CVODE's final flag may be a convergence failure
+        return 1;                    // recoverable: CVODE cuts the step
+      }
     }
     return 0;
   }
@@ -168,6 +172,7 @@ void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions&
   s.max_steps = options.max_internal_steps;
   s.steps_this_segment = 0;
   s.carried = SolverStats{};
+  s.nonfinite_rhs = false;
   s.t_stop = t_stop;
   s.t_start = t0;
   s.t_last = t0;
@@ -233,6 +238,7 @@ StepReport CvodeIntegrator::advance() {
     r.kind = StepReport::Kind::failure;
     r.message = CVodeGetReturnFlagName(flag);
     if (!s.last_error.empty()) r.message += " (" + s.last_error + ")";
+    if (s.nonfinite_rhs) r.message += "; RHSFUNC: the flow map returned a non-finite value during the step";
   }
   return r;
 }

@@ -60,11 +60,11 @@ Subsystem make_subsystem(std::string name, const S& s) {
   }
   out.flow = [s](const double* x, const double* u, double* dx) {
     Eigen::Map<Vec<n>> d(dx);
-    d = s.flow(Eigen::Map<const Vec<n>>(x), m > 0 ? U(Eigen::Map<const U>(u)) : U());
+    d = s.flow(Eigen::Map<const Vec<n>>(x), S::inputs > 0 ? U(Eigen::Map<const U>(u)) : U());
   };
   out.jump = [s](const double* x, const double* u, double* xp) {
     Eigen::Map<Vec<n>> d(xp);
-    d = s.jump(Eigen::Map<const Vec<n>>(x), m > 0 ? U(Eigen::Map<const U>(u)) : U());
+    d = s.jump(Eigen::Map<const Vec<n>>(x), S::inputs > 0 ? U(Eigen::Map<const U>(u)) : U());
   };
   out.output = [s](const double* x, double* y) {
     if constexpr (p > 0) {
