@@ -7,6 +7,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -15,6 +16,17 @@
 #include "hybrid/solvers/sundials_compat.hpp"
 
 namespace hybrid {
+
+namespace {
+// CVodeGetReturnFlagName returns a malloc'ed string the caller must free
+// (SUNDIALS 6.4); a leak under LeakSanitizer otherwise.
+std::string flag_name(long flag) {
+  char* p = CVodeGetReturnFlagName(flag);
+  std::string s = p ? p : "unknown CVODE flag";
+  std::free(p);
+  return s;
+}
+}  // namespace
 
 struct CvodeIntegrator::Impl {
   SUNContext ctx = nullptr;
@@ -111,7 +123,7 @@ struct CvodeIntegrator::Impl {
   void check(int flag, const char* call) {
     if (flag < 0) {
       throw std::runtime_error(std::string("CVODE set-up failed in ") + call + ": " +
-                               CVodeGetReturnFlagName(flag) + (last_error.empty() ? "" : " — " + last_error));
+                               flag_name(flag) + (last_error.empty() ? "" : " — " + last_error));
     }
   }
 
@@ -236,7 +248,7 @@ StepReport CvodeIntegrator::advance() {
     r.kind = StepReport::Kind::step;
   } else {
     r.kind = StepReport::Kind::failure;
-    r.message = CVodeGetReturnFlagName(flag);
+    r.message = flag_name(flag);
     if (!s.last_error.empty()) r.message += " (" + s.last_error + ")";
     if (s.nonfinite_rhs) r.message += "; RHSFUNC: the flow map returned a non-finite value during the step";
   }
@@ -247,7 +259,7 @@ void CvodeIntegrator::interpolate(double t, double* x) {
   Impl& s = *impl_;
   const int flag = CVodeGetDky(s.mem, t, 0, s.ytmp);
   if (flag < 0) {
-    throw std::runtime_error(std::string("CVodeGetDky outside the last step: ") + CVodeGetReturnFlagName(flag));
+    throw std::runtime_error(std::string("CVodeGetDky outside the last step: ") + flag_name(flag));
   }
   const double* v = N_VGetArrayPointer(s.ytmp);
   std::copy(v, v + s.dim, x);
