@@ -6,7 +6,10 @@ function(hybrid_add_library part)
   set(target hybrid_${part})
   add_library(${target} ${ARG_SOURCES})
   add_library(hybrid::${part} ALIAS ${target})
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${part} OUTPUT_NAME ${target})
+  # PIC: the installed static libraries are also linked into user plugins
+  # (shared libraries loaded by `hybridsim --plugin`).
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${part} OUTPUT_NAME ${target}
+                                             POSITION_INDEPENDENT_CODE ON)
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -13,7 +13,8 @@ HYBRID_DEBIAN_PACKAGES=(
   libgtest-dev         # GoogleTest
   libbenchmark-dev     # Google Benchmark
   libcli11-dev         # CLI11: hybridsim command-line parsing
-  nlohmann-json3-dev   # nlohmann/json: summary JSON output
+  nlohmann-json3-dev   # nlohmann/json: summary JSON output, run --config FILE.json
+  libtomlplusplus-dev  # toml++ 3: run --config FILE.toml
   python3-matplotlib   # hybridsim plot / paper figures
 )
 

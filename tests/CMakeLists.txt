@@ -23,5 +23,6 @@ hybrid_test_suite(allocation_tests allocation hybrid::models hybrid::solvers)
 
 if(HYBRID_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(plugins)
 endif()
 add_subdirectory(install_consumer)

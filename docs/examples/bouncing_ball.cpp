@@ -23,4 +23,5 @@ int main() {
   int k = 0;
   for (double t : sol.arc.jump_times()) std::printf("impact %d at t = %.6f\n", ++k, t);
   std::printf("ended: %s (%s)\n", std::string(to_string(sol.cause)).c_str(), sol.message.c_str());
+  sol.arc.write_csv("ball.csv");  // t, j, height, velocity: hybridsim plot reads it
 }

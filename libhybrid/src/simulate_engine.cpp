@@ -28,20 +28,8 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // Root-time resolution, as CVODE's (NUMERICS.md): it degrades with |t|.
 double time_resolution(double t, double width) { return 100.0 * kEps * (std::abs(t) + std::abs(width)); }
 
-struct GuardContext {
-  const ErasedModel* model = nullptr;
-  int flow_atoms = 0;
-  std::vector<double> scale;  // per guard, for the integrator only
-};
-
 double guard_value(const ErasedModel& m, int flow_atoms, int i, const double* x) {
   return i < flow_atoms ? m.flow_set.atom_value(i, x) : m.jump_set.atom_value(i - flow_atoms, x);
-}
-
-void scaled_guards(const void* ctx, const double* x, double* g) {
-  const auto& c = *static_cast<const GuardContext*>(ctx);
-  const int n = static_cast<int>(c.scale.size());
-  for (int i = 0; i < n; ++i) g[i] = c.scale[i] * guard_value(*c.model, c.flow_atoms, i, x);
 }
 
 bool finite_and_bounded(std::span<const double> x, double bound) {
@@ -82,16 +70,12 @@ class Engine {
       : m_(m), h_(h), o_(o), integ_(integ), n_(m.dim), plan_(plan), rng_(o.seed) {
     nc_ = m.flow_set.atom_count();
     ng_ = nc_ + m.jump_set.atom_count();
-    guard_ctx_.model = &m_;
-    guard_ctx_.flow_atoms = nc_;
-    guard_ctx_.scale.assign(ng_, 1.0);
-    directions_.resize(ng_);
-    for (int i = 0; i < ng_; ++i) directions_[i] = i < nc_ ? -1 : +1;
     g_.resize(ng_);
     truth_.resize(ng_);
     threshold_.assign(ng_, 0.0);
-    c_truth_.resize(nc_ + 1);
+    c_truth_.resize(std::max(nc_, ng_ - nc_) + 1);  // scratch truths of C's or D's atoms
     new_truth_.resize(ng_);
+    g_prev_.resize(ng_);
     xs_.resize(n_);
     xhi_.resize(n_);
   }
@@ -143,6 +127,25 @@ class Engine {
   bool relevant_change(int i, bool before, bool after) const {
     return i < nc_ ? (before && !after) : (!before && after);
   }
+  // Atom i alone changed truth between the last checkpoint (g_prev_) and this
+  // one (g_, new_truth_). Under the engine's one-crossing-per-interval rule
+  // every other atom keeps its truth over the interval, so just past the
+  // change (where locate() would put x) C holds iff it holds here, from the
+  // same truths. D is tested there with the tolerance (atoms relaxed to
+  // g ≥ −tol), so its relaxed truths must not change either: a D atom in
+  // the band at one end only could be relaxed-true at the located point.
+  // If C holds and relaxed D does not, the located change would be dropped
+  // ("in C, not in D: flow on"), so it need not be located at all.
+  bool change_cannot_matter(int i) {
+    const double tol = o_.set_tolerance;
+    for (int k = nc_; k < ng_; ++k) {
+      const bool relaxed = g_[k] >= -tol;
+      if (k != i && relaxed != (g_prev_[k] >= -tol)) return false;
+      c_truth_[k - nc_] = relaxed || k == i;  // a D atom that turned true is relaxed-true past the change
+    }
+    if (m_.jump_set.contains_truths(c_truth_.data())) return false;
+    return m_.flow_set.contains_truths(new_truth_.data());
+  }
   // Equal up to a few ulps per component: the flow has not moved x.
   bool same_state(const double* a, const double* b) const {
     for (int i = 0; i < n_; ++i) {
@@ -177,9 +180,7 @@ class Engine {
   std::mt19937_64 rng_;
   bool visit_flows_ = false;  // Priority::random: this visit of C ∩ D chose to flow
   int nc_ = 0, ng_ = 0;
-  GuardContext guard_ctx_;
-  std::vector<int> directions_;
-  std::vector<double> g_;
+  std::vector<double> g_, g_prev_;  // atom values at this and at the previous checkpoint
   std::vector<char> truth_, new_truth_, c_truth_;
   std::vector<double> threshold_;
   std::vector<double> xs_, xhi_;
@@ -369,12 +370,11 @@ bool Engine::report_progress() {
 Engine::SegmentEnd Engine::flow_segment() {
   const double tol = o_.set_tolerance;
   const double t_start = t_;
-  // Guard scaling for the integrator (NUMERICS.md: 6.4.1 tests glo*ghi < 0,
-  // which underflows for tiny guard values): bring |g(x0)| to order one.
+  // The engine decides on g ≥ threshold, never on a product glo·ghi, so tiny
+  // guard values (NUMERICS.md: CVODE 6.4.1's test underflows for them) need
+  // no scaling.
   eval_guards(x_.data());
   for (int i = 0; i < ng_; ++i) {
-    const double a = std::abs(g_[i]);
-    guard_ctx_.scale[i] = (a > 0.0 && a < 1.0) ? std::min(1.0 / a, 1e100) : 1.0;
     // Atoms of C inside the tolerance band count as true: the state is on the
     // boundary of C (see the file comment).
     // C atoms inside the band at the start, and the atoms of C's thin sets
@@ -383,15 +383,20 @@ Engine::SegmentEnd Engine::flow_segment() {
     threshold_[i] = (i < nc_ && (thin || (g_[i] < 0.0 && g_[i] >= -tol))) ? -tol : 0.0;
     truth_[i] = atom_truth(i, g_[i]);
   }
+  // The guards are not handed to the integrator's own root finder. The
+  // engine compares every atom's truth at each step end (and at the interior
+  // samples) and brackets a change on the dense output itself, which is all
+  // CVODE's rootfinding does too (it compares g at step ends: a double
+  // crossing inside one step escapes both); with it, every crossing was
+  // located twice, and the apex atom v ≤ 0 of a bouncing ball (irrelevant
+  // there: the ball is in C and not in D) once more by CVODE.
   FlowProblem p;
   p.dim = n_;
-  p.guard_count = ng_;
+  p.guard_count = 0;
   p.rhs_context = m_.context;
   p.rhs = m_.flow;
-  p.guard_context = &guard_ctx_;
-  p.guards = &scaled_guards;
-  p.directions = directions_.data();
   integ_.start(p, o_, t_, x_.data(), h_.t);
+  std::copy(g_.begin(), g_.end(), g_prev_.begin());
 
   double prev_t = t_;
   const int k = o_.interior_samples;
@@ -453,8 +458,18 @@ Engine::SegmentEnd Engine::flow_segment() {
       eval_guards(xs);
       struct Change { int guard; double lo, hi; bool lo_moved; };
       std::vector<Change> changes;
+      int changed = 0, last_changed = -1;
       for (int i = 0; i < ng_; ++i) {
         new_truth_[i] = atom_truth(i, g_[i]);
+        if (new_truth_[i] != truth_[i]) {
+          ++changed;
+          last_changed = i;
+        }
+      }
+      const bool skip = changed == 1 && relevant_change(last_changed, truth_[last_changed], new_truth_[last_changed]) &&
+                        change_cannot_matter(last_changed);
+      if (skip) visit_flows_ = false;  // as the skipped test would: x just past the change is not in D
+      for (int i = 0; i < ng_ && !skip; ++i) {
         if (new_truth_[i] != truth_[i] && relevant_change(i, truth_[i], new_truth_[i])) {
           const Bracket b = locate(i, s_prev, s, truth_[i]);
           changes.push_back({i, b.lo, b.hi, b.lo_moved});
@@ -516,6 +531,7 @@ Engine::SegmentEnd Engine::flow_segment() {
       for (int i = 0; i < nc_; ++i) {
         if (threshold_[i] < 0.0 && g_[i] >= 0.0 && !m_.flow_set.atom_is_thin(i)) threshold_[i] = 0.0;
       }
+      std::copy(g_.begin(), g_.end(), g_prev_.begin());
       s_prev = s;
     }
     if (rep.kind == StepReport::Kind::crossing && !crossing_explained) ++r_.stats.ignored_redetections;
@@ -541,10 +557,14 @@ Engine::SegmentEnd Engine::flow_segment() {
 }
 
 Engine::Bracket Engine::locate(int i, double lo, double hi, bool before) {
-  // Illinois (modified regula falsi) on the dense output, keeping the
-  // invariant truth(lo) == before, truth(hi) == !before; falls back to
-  // bisection when a value is exactly zero or the bracket stops shrinking.
-  // Returns hi: the after-crossing end (NUMERICS.md).
+  // Anderson–Björck (regula falsi that scales the retained end's value by
+  // m = 1 − g_new/g_replaced when the same end is retained twice, so both
+  // ends converge superlinearly) on the dense output, keeping the invariant
+  // truth(lo) == before, truth(hi) == !before. Bisection only when a value is
+  // exactly zero or not finite, or when two iterations did not halve the
+  // bracket (Illinois with a forced bisection every fourth step spent about
+  // 36 dense-output evaluations per event). Returns hi: the after-crossing
+  // end (NUMERICS.md).
   const double res = time_resolution(hi, hi - lo);
   auto value_at = [&](double t) {  // relative to the atom's threshold, so 0 is the boundary
     integ_.interpolate(t, xs_.data());
@@ -552,12 +572,16 @@ Engine::Bracket Engine::locate(int i, double lo, double hi, bool before) {
   };
   double ghi = value_at(hi);
   double glo = value_at(lo);
-  int side = 0;
+  int side = 0;  // which end the last iteration replaced: −1 lo, +1 hi
   bool lo_moved = false;
+  // Bracket widths one and two iterations back.
+  double width1 = std::numeric_limits<double>::infinity(), width2 = width1;
   for (int it = 0; it < 200 && hi - lo > res; ++it) {
+    const double width = hi - lo;
     double t = 0.5 * (lo + hi);
-    const bool secant_ok = std::isfinite(glo) && std::isfinite(ghi) && glo != 0.0 && ghi != 0.0 &&
-                           (glo < 0.0) != (ghi < 0.0) && it % 4 != 3;
+    const bool stalled = width > 0.5 * width2;
+    const bool secant_ok = !stalled && std::isfinite(glo) && std::isfinite(ghi) && glo != 0.0 && ghi != 0.0 &&
+                           (glo < 0.0) != (ghi < 0.0);
     if (secant_ok) {
       t = hi - ghi * (hi - lo) / (ghi - glo);
       const double margin = 0.5 * res;
@@ -565,17 +589,25 @@ Engine::Bracket Engine::locate(int i, double lo, double hi, bool before) {
     }
     const double gt = value_at(t);
     if ((gt >= 0.0) == before) {
+      if (side == -1) {  // lo replaced again: scale the retained g(hi)
+        const double m = 1.0 - gt / glo;
+        ghi *= m > 0.0 ? m : 0.5;
+      }
       lo = t;
       glo = gt;
       lo_moved = true;
-      if (side == -1) ghi *= 0.5;  // Illinois: halve the retained end
       side = -1;
     } else {
+      if (side == +1) {
+        const double m = 1.0 - gt / ghi;
+        glo *= m > 0.0 ? m : 0.5;
+      }
       hi = t;
       ghi = gt;
-      if (side == +1) glo *= 0.5;
       side = +1;
     }
+    width2 = width1;
+    width1 = width;
   }
   return {lo, hi, lo_moved};
 }

@@ -12,6 +12,7 @@ StateSet StateSet::everything() { return StateSet(); }
 StateSet StateSet::nothing() {
   StateSet s;
   s.nodes_[0].kind = Kind::none;
+  s.compile();
   return s;
 }
 
@@ -19,7 +20,33 @@ StateSet StateSet::atom(std::string name, AtomFunction g) {
   StateSet s;
   s.atoms_.push_back(Atom{std::move(name), std::move(g), false});
   s.nodes_[0] = Node{Kind::atom, 0};
+  s.compile();
   return s;
+}
+
+int StateSet::compile(int node, int if_true, int if_false) {
+  const Node& n = nodes_[node];
+  switch (n.kind) {
+    case Kind::all: return if_true;
+    case Kind::none: return if_false;
+    case Kind::atom:
+      program_.push_back(Step{n.atom, if_true, if_false});
+      return static_cast<int>(program_.size()) - 1;
+    case Kind::conjunction: {  // a && b: b only when a holds
+      const int rhs = compile(n.rhs, if_true, if_false);
+      return compile(n.lhs, rhs, if_false);
+    }
+    case Kind::disjunction: {  // a || b: b only when a fails
+      const int rhs = compile(n.rhs, if_true, if_false);
+      return compile(n.lhs, if_true, rhs);
+    }
+  }
+  return if_false;
+}
+
+void StateSet::compile() {
+  program_.clear();
+  entry_ = compile(root_, kTrue, kFalse);
 }
 
 int StateSet::append(const StateSet& other) {
@@ -51,6 +78,7 @@ StateSet StateSet::combine(Kind kind, const StateSet& a, const StateSet& b) {
   s.nodes_[0].lhs = lhs;
   s.nodes_[0].rhs = rhs;
   s.root_ = 0;
+  s.compile();
   return s;
 }
 
@@ -77,28 +105,24 @@ StateSet operator!(const StateSet& a) {
       case StateSet::Kind::atom: break;
     }
   }
+  s.compile();
   return s;
 }
 
 double StateSet::atom_value(int i, const double* x) const {
   const Atom& a = atoms_[i];
-  const double g = a.g(x);
+  const double g = a.component < 0 ? a.g(x) : a.upper ? a.bound - x[a.component] : x[a.component] - a.bound;
   return a.negated ? -g : g;
 }
 
-bool StateSet::eval(int node, const double* x, double tol) const {
-  const Node& n = nodes_[node];
-  switch (n.kind) {
-    case Kind::all: return true;
-    case Kind::none: return false;
-    case Kind::atom: return atom_value(n.atom, x) >= -tol;
-    case Kind::conjunction: return eval(n.lhs, x, tol) && eval(n.rhs, x, tol);
-    case Kind::disjunction: return eval(n.lhs, x, tol) || eval(n.rhs, x, tol);
+bool StateSet::contains(const double* x, double tol) const {
+  int pc = entry_;
+  while (pc >= 0) {
+    const Step& s = program_[pc];
+    pc = atom_value(s.atom, x) >= -tol ? s.if_true : s.if_false;
   }
-  return false;
+  return pc == kTrue;
 }
-
-bool StateSet::contains(const double* x, double tol) const { return eval(root_, x, tol); }
 
 bool StateSet::eval_truths(int node, const char* truth) const {
   const Node& n = nodes_[node];
@@ -143,6 +167,7 @@ StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, c
   StateSet s = *this;
   for (Atom& a : s.atoms_) {
     a.name = prefix + a.name;
+    a.component = -1;  // the bound reads z = map(X), not X: go through g
     a.g = [g = a.g, map, z_dim](const double* X) {
       // A stack buffer for the usual small subsystems; nested
       // interconnections call this recursively, so no shared scratch space.
@@ -170,13 +195,24 @@ std::string bound_name(int component, const char* op, double value) {
 }  // namespace
 
 StateSet at_least(int component, double value) {
-  return StateSet::atom(bound_name(component, ">=", value),
-                        [component, value](const double* x) { return x[component] - value; });
+  StateSet s = StateSet::atom(bound_name(component, ">=", value),
+                              [component, value](const double* x) { return x[component] - value; });
+  s.mark_bound(component, value, false);
+  return s;
 }
 
 StateSet at_most(int component, double value) {
-  return StateSet::atom(bound_name(component, "<=", value),
-                        [component, value](const double* x) { return value - x[component]; });
+  StateSet s = StateSet::atom(bound_name(component, "<=", value),
+                              [component, value](const double* x) { return value - x[component]; });
+  s.mark_bound(component, value, true);
+  return s;
+}
+
+void StateSet::mark_bound(int component, double value, bool upper) {
+  Atom& a = atoms_.front();
+  a.component = component;
+  a.bound = value;
+  a.upper = upper;
 }
 
 StateSet equal_to(int component, double value) {

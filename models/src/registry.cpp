@@ -1,5 +1,6 @@
 #include "hybrid/models/registry.hpp"
 
+#include <algorithm>
 #include <functional>
 
 #include "hybrid/models/bouncing_ball.hpp"
@@ -147,7 +148,8 @@ const std::vector<Entry>& entries() {
                  [] {
                    return std::make_unique<RunnableInterconnection>(
                        "fireflies", "two coupled fireflies (interconnection)",
-                       std::vector<ParameterInfo>{{"eps", 0.3, "coupling: a flash pushes the other timer to (1+eps) tau (> 0)"}},
+                       std::vector<ParameterInfo>{
+                           {"eps", 0.3, "coupling: a flash pushes the other timer to (1+eps) tau (> 0)", {}}},
                        std::vector<double>{0.5, 0.0}, [](const std::map<std::string, double>& p) {
                          const double eps = p.at("eps");
                          if (!(eps > 0.0)) throw InvalidArgument("eps = " + std::to_string(eps) + " is invalid: must be > 0");
@@ -159,11 +161,22 @@ const std::vector<Entry>& entries() {
   return list;
 }
 
+// Filled once at start-up by the program's plugin loader, read afterwards.
+std::vector<plugin::ModelEntry>& plugin_models() {
+  static std::vector<plugin::ModelEntry> m;
+  return m;
+}
+std::vector<plugin::CertificateEntry>& plugin_certificate_list() {
+  static std::vector<plugin::CertificateEntry> c;
+  return c;
+}
+
 }  // namespace
 
 std::vector<CatalogueEntry> catalogue() {
   std::vector<CatalogueEntry> out;
   for (const auto& e : entries()) out.push_back({e.name, e.summary});
+  for (const auto& e : plugin_models()) out.push_back({e.name, e.summary});
   return out;
 }
 
@@ -171,9 +184,42 @@ std::unique_ptr<RunnableModel> make_model(std::string_view name) {
   for (const auto& e : entries()) {
     if (name == e.name) return e.make();
   }
+  for (const auto& e : plugin_models()) {
+    if (name == e.name) return e.make();
+  }
   std::string known;
-  for (const auto& e : entries()) known += (known.empty() ? "" : ", ") + std::string(e.name);
+  for (const auto& e : catalogue()) known += (known.empty() ? "" : ", ") + e.name;
   throw InvalidArgument("unknown model '" + std::string(name) + "' (known: " + known + ")");
 }
+
+void add_plugin_entries(const plugin::Registrar& r, const std::string& origin) {
+  std::vector<std::string> taken;
+  for (const auto& e : catalogue()) taken.push_back(e.name);
+  for (const auto& c : plugin_certificate_list()) taken.push_back(c.name);
+  auto claim = [&](const std::string& name, const char* what) {
+    if (name.empty()) throw InvalidArgument("plugin " + origin + ": a " + what + " has an empty name");
+    if (std::find(taken.begin(), taken.end(), name) != taken.end()) {
+      throw InvalidArgument("plugin " + origin + ": " + what + " name '" + name + "' is already taken");
+    }
+    taken.push_back(name);
+  };
+  for (const auto& m : r.models) {
+    claim(m.name, "model");
+    if (!m.make) throw InvalidArgument("plugin " + origin + ": model '" + m.name + "' has no factory");
+  }
+  for (const auto& c : r.certificates) {
+    claim(c.name, "certificate");
+    if (!c.bind || c.dim <= 0) throw InvalidArgument("plugin " + origin + ": certificate '" + c.name + "' has no value function");
+    if (c.models.empty()) throw InvalidArgument("plugin " + origin + ": certificate '" + c.name + "' names no model");
+    if (c.domain.lo.size() != static_cast<std::size_t>(c.dim) || c.domain.hi.size() != static_cast<std::size_t>(c.dim)) {
+      throw InvalidArgument("plugin " + origin + ": certificate '" + c.name + "' needs a sampling box with " +
+                            std::to_string(c.dim) + " intervals");
+    }
+  }
+  plugin_models().insert(plugin_models().end(), r.models.begin(), r.models.end());
+  plugin_certificate_list().insert(plugin_certificate_list().end(), r.certificates.begin(), r.certificates.end());
+}
+
+const std::vector<plugin::CertificateEntry>& plugin_certificates() { return plugin_certificate_list(); }
 
 }  // namespace hybrid::models

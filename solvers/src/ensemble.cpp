@@ -15,8 +15,8 @@
 // const members (dim, B, c, F, A, pid, the StateSets) and calls its function
 // pointers and std::function atoms, which are const and, for the catalogue
 // models, pure. All mutable state of a run (MoreauStepper's scratch vectors
-// f_, w_, rhs_, Ax_, its first-step flag, the state buffers and the result)
-// is created inside that call, and moreau_solver.cpp has no static or global
+// and first-step flag, the state buffers and the result; moreau_stepper.hpp,
+// moreau_loop.hpp) is created inside that call, and moreau_solver.cpp has no static or global
 // mutable state. So runs are independent, and results[i] depends only on
 // initial_states[i]: any partition over threads gives the same bits.
 

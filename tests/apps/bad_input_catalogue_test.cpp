@@ -175,6 +175,26 @@ const std::vector<BadInput>& catalogue() {
       {"CompareUnknownParameter",
        {"compare", "--inclusion", "pid-coulomb", "--automaton", "hdelta-coulomb", "--x0", "2,0,0", "--param", "mass=3"},
        "neither model has a parameter 'mass'"},
+      // --- several initial states ---
+      {"EnsembleX0Components", {"run", "bouncing_ball", "--x0", "1,0", "--x0", "1,0,3"},
+       "the model has 2 components, got 3 values"},
+      {"ThreadsNegative", {"run", "bouncing_ball", "--x0", "1,0", "--x0", "2,0", "--threads", "-1"},
+       "--threads = -1 is invalid: must be >= 0"},
+      {"ExploreWithSeveralX0", {"run", "branching_reset", "--explore", "--x0", "0", "--x0", "1"},
+       "--explore takes one initial state, got 2"},
+      // --- config files (written by SetUpTestSuite; tests/apps/run_config_test.cpp has more) ---
+      {"ConfigSyntaxError", {"run", "--config", "bad_cfg_syntax.toml"}, "bad_cfg_syntax.toml:3:8: TOML syntax error"},
+      {"ConfigJsonSyntaxError", {"run", "--config", "bad_cfg_syntax.json"}, "bad_cfg_syntax.json:3:24: JSON syntax error"},
+      {"ConfigUnknownKey", {"run", "--config", "bad_cfg_key.toml"}, "bad_cfg_key.toml:3:1: unknown key 'solver.rtoll'"},
+      {"ConfigWrongType", {"run", "--config", "bad_cfg_type.toml"},
+       "bad_cfg_type.toml:4:1: horizon.t must be a number, got string"},
+      {"ConfigBadValue", {"run", "--config", "bad_cfg_value.json"},
+       "bad_cfg_value.json:3:14: solver.rtol: rtol = -1 is invalid"},
+      {"ConfigMissingModel", {"run", "--config", "bad_cfg_nomodel.toml"}, "bad_cfg_nomodel.toml:1:1: missing key 'model'"},
+      {"ConfigUnknownModel", {"run", "--config", "bad_cfg_model.toml"},
+       "bad_cfg_model.toml:1:1: model: unknown model 'no_such_model'"},
+      {"ConfigWrongExtension", {"run", "--config", "bad_cfg.yaml"}, "'bad_cfg.yaml' must end in .toml or .json"},
+      {"ConfigMissingFile", {"run", "--config", "no_such_config.toml"}, "cannot open 'no_such_config.toml'"},
       // --- arc (solution files) ---
       {"ArcUnknownCommand", {"arc", "frob"}, "unknown arc command 'frob'"},
       {"ArcWithoutCommand", {"arc"}, "arc needs a command"},
@@ -206,6 +226,14 @@ class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {
     write_file("bad_input_header.csv", "time,x\n0,1\n");
     write_file("bad_input_empty.csv", "");
     write_file("bad_input_backwards.csv", "t,j,x\n1,0,1\n0,0,2\n");
+    write_file("bad_cfg_syntax.toml", "model = \"bouncing_ball\"\n[solver]\nrtol = = 1\n");
+    write_file("bad_cfg_syntax.json", "{\n  \"model\": \"bouncing_ball\",\n  \"solver\": {\"rtol\": 1,}\n}\n");
+    write_file("bad_cfg_key.toml", "model = \"bouncing_ball\"\n[solver]\nrtoll = 1e-6\n");
+    write_file("bad_cfg_type.toml", "model = \"bouncing_ball\"\n\n[horizon]\nt = \"ten\"\n");
+    write_file("bad_cfg_value.json", "{\n  \"model\": \"bouncing_ball\",\n  \"solver\": {\"rtol\": -1}\n}\n");
+    write_file("bad_cfg_nomodel.toml", "[horizon]\nt = 3\n");
+    write_file("bad_cfg_model.toml", "model = \"no_such_model\"\n");
+    write_file("bad_cfg.yaml", "model: bouncing_ball\n");
   }
 };
 

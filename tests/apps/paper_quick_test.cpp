@@ -1,5 +1,7 @@
-// `hybridsim paper --quick`: every figure the report links exists and every
-// number in numbers.json is finite (a null would mean "not computed").
+// `hybridsim paper --quick`: every figure of the paper's list has its PNGs
+// and CSVs, report.md links only existing figures, every key of
+// numbers.json is there, every number is finite (a null would mean "not
+// computed"), every verdict is "holds" or "fails".
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,49 +9,176 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "hybridsim/run_command.hpp"
 
 namespace {
 
-void expect_finite(const nlohmann::json& v, const std::string& path) {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+void expect_finite(const json& v, const std::string& path, const std::string& key = "") {
   if (v.is_object()) {
-    for (const auto& [k, x] : v.items()) expect_finite(x, path + "." + k);
+    for (const auto& [k, x] : v.items()) expect_finite(x, path + "." + k, k);
   } else if (v.is_array()) {
-    for (std::size_t i = 0; i < v.size(); ++i) expect_finite(v[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < v.size(); ++i) expect_finite(v[i], path + "[" + std::to_string(i) + "]", key);
   } else if (v.is_number()) {
     EXPECT_TRUE(std::isfinite(v.get<double>())) << path;
+  } else if (key == "verdict") {
+    ASSERT_TRUE(v.is_string()) << path;
+    EXPECT_TRUE(v == "holds" || v == "fails") << path << " = " << v.dump();
   } else {
     EXPECT_FALSE(v.is_null()) << path << " is null";
   }
 }
 
-TEST(PaperQuick, WritesEveryFigureAndFiniteNumbers) {
-  namespace fs = std::filesystem;
+bool is_finite_number(const json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
+
+void EveryKeyPresentAndEveryNumberFinite(const json& numbers_, [[maybe_unused]] const std::string& report_) {
+  for (const char* key : {"eigenvalues_A", "settling_time_coulomb", "resets_30", "resets_30_fig13", "decay_rate_log_distA_30",
+                          "decay_rate_log_V", "hunting_pid_stribeck", "distA_39_48", "resets_gains_bc",
+                          "moreau_orders_pid_coulomb", "lyapunov_checks", "lyapunov_along_solutions", "representation",
+                          "figures", "run"}) {
+    EXPECT_TRUE(numbers_.contains(key)) << key;
+  }
+  expect_finite(numbers_, "numbers");
+  // Table 2 (a): -6.01, -0.19 ± 0.79i (NOTES.md "Checked identities").
+  double min_re = 0.0;
+  for (const auto& e : numbers_["eigenvalues_A"]["a"]) min_re = std::min(min_re, e["re"].get<double>());
+  EXPECT_NEAR(min_re, -6.01, 0.01);
+  for (const char* g : {"a", "b", "c"}) EXPECT_EQ(numbers_["eigenvalues_A"][g].size(), 3u) << g;
+}
+
+void EveryFigureOfThePaperHasItsFiles(const json& numbers_, [[maybe_unused]] const std::string& report_) {
+  for (const char* id : {"fig04", "fig05", "fig07", "fig08", "fig10", "fig12", "fig13", "fig14", "fig16", "fig19", "fig20",
+                         "fig21", "fig24", "fig29", "fig30", "fig31", "fig32"}) {
+    ASSERT_TRUE(numbers_["figures"].contains(id)) << id;
+    const auto& f = numbers_["figures"][id];
+    EXPECT_FALSE(f["png"].empty()) << id;
+    for (const auto& p : f["png"]) {
+      const fs::path png = fs::path("paper_quick") / p.get<std::string>();
+      EXPECT_TRUE(fs::exists(png) && fs::file_size(png) > 1000) << png;
+      EXPECT_NE(report_.find("(" + p.get<std::string>() + ")"), std::string::npos) << p << " not linked in report.md";
+    }
+    EXPECT_FALSE(f["csv"].empty()) << id;
+    for (const auto& c : f["csv"]) EXPECT_TRUE(fs::exists(fs::path("paper_quick") / c.get<std::string>())) << c;
+    // Five initial conditions per figure (Fig. 12: two pairs).
+    EXPECT_EQ(f["initial_conditions"].size(), std::string(id) == "fig12" ? 2u : 5u) << id;
+    EXPECT_FALSE(f["model"].get<std::string>().empty()) << id;
+    EXPECT_FALSE(f["solver"].get<std::string>().empty()) << id;
+  }
+  const std::regex image(R"(\]\((figures/[^)]+)\))");
+  int linked = 0;
+  for (std::sregex_iterator it(report_.begin(), report_.end(), image), end; it != end; ++it, ++linked) {
+    const fs::path f = fs::path("paper_quick") / (*it)[1].str();
+    EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 1000) << f;
+  }
+  EXPECT_GE(linked, 30);
+}
+
+void EveryCertificateOfCheckIsReported(const json& numbers_, [[maybe_unused]] const std::string& report_) {
+  const auto& checks = numbers_["lyapunov_checks"];
+  std::set<std::string> certificates;
+  for (const auto& c : checks) {
+    certificates.insert(c["certificate"].get<std::string>());
+    EXPECT_TRUE(c["verdict"] == "holds" || c["verdict"] == "fails") << c.dump();
+    EXPECT_TRUE(is_finite_number(c["flow_worst"])) << c.dump();
+    EXPECT_TRUE(c["flow_counterexample"].is_array()) << c.dump();
+    EXPECT_GT(c["flow_samples"].get<long>(), 0) << c.dump();
+    EXPECT_TRUE(c.contains("seed") && c.contains("samples_per_set")) << c.dump();
+    if (c["jump_samples"].get<long>() > 0) EXPECT_TRUE(is_finite_number(c["jump_worst"])) << c.dump();
+    for (const char* k : {"paper_statement", "paper_expects", "agrees_with_paper"}) EXPECT_TRUE(c.contains(k)) << k;
+  }
+  EXPECT_EQ(certificates, (std::set<std::string>{"V25", "Vbar27", "Vhat35", "Vinf37", "Ve47"}));
+  // The statements the paper proves, on their sets (Props. 1-4), hold; (37)
+  // fails where Section 6.1 says it does.
+  for (const auto& c : checks) {
+    const std::string name = c["certificate"].get<std::string>() + "/" + c["model"].get<std::string>();
+    if (name == "V25/pid-coulomb" || name == "V25/reset-pid-coulomb" || name == "Vbar27/hdelta-coulomb" ||
+        name == "Ve47/hdelta-reset-stribeck") {
+      EXPECT_EQ(c["verdict"], "holds") << c.dump();
+    }
+    if (name == "Vinf37/hdelta-stribeck-limit") {
+      EXPECT_EQ(c["verdict"], "fails") << c.dump();
+      EXPECT_TRUE(c["counterexample_in_stated_exception"].get<bool>()) << c.dump();
+    }
+  }
+  for (const auto& c : numbers_["lyapunov_along_solutions"]) {
+    EXPECT_TRUE(c["verdict"] == "holds" || c["verdict"] == "fails") << c.dump();
+    EXPECT_TRUE(c.contains("flow_worst_relative_increase") || c.contains("jump_worst_relative_increase")) << c.dump();
+  }
+  EXPECT_NE(report_.find("## Lyapunov checks on samples"), std::string::npos);
+  EXPECT_NE(report_.find("| Ve47 | hdelta-reset-stribeck |"), std::string::npos);
+}
+
+void EveryRepresentationDistanceIsReported(const json& numbers_, [[maybe_unused]] const std::string& report_) {
+  const auto& r = numbers_["representation"];
+  for (const char* lemma : {"lemma3", "lemma7"}) {
+    ASSERT_GE(r[lemma].size(), 5u) << lemma;
+    for (const auto& e : r[lemma]) {
+      EXPECT_TRUE(is_finite_number(e["sup_distance"])) << e.dump();
+      EXPECT_TRUE(is_finite_number(e["tau_eps"])) << e.dump();
+      EXPECT_GT(e["complete_solutions"].get<long>(), 0) << e.dump();
+      for (const char* k : {"h", "moreau_variant", "cvode_rtol", "cvode_atol", "inclusion", "automaton"}) {
+        EXPECT_TRUE(e.contains(k)) << k;
+      }
+      // Lemmas 3 and 7 are exact: what is left is the O(h) time-stepping error.
+      EXPECT_LT(e["tau_eps"].get<double>(), 50.0 * e["h"].get<double>()) << e.dump();
+    }
+  }
+  EXPECT_EQ(r["lemma3"][0]["inclusion"], "pid-coulomb");
+  EXPECT_EQ(r["lemma3"][0]["automaton"], "hdelta-coulomb");
+  EXPECT_EQ(r["lemma7"][0]["inclusion"], "reset-pid-stribeck");
+  EXPECT_EQ(r["lemma7"][0]["automaton"], "hdelta-reset-stribeck");
+  ASSERT_EQ(r["conjecture1_33_vs_30"].size(), 5u);
+  for (const auto& e : r["conjecture1_33_vs_30"]) EXPECT_TRUE(is_finite_number(e["tau_eps"])) << e.dump();
+}
+
+void ResetsAndFitsCarryTheirProvenance(const json& numbers_, [[maybe_unused]] const std::string& report_) {
+  for (const auto& e : numbers_["resets_30_fig13"]) {
+    for (const char* k : {"model", "solver", "h", "count", "inter_reset_times"}) EXPECT_TRUE(e.contains(k)) << k;
+  }
+  for (const auto& e : numbers_["decay_rate_log_V"]) {
+    // Fig. 14: log V decreases (linearly, Conjecture 1); Fig. 16: the same for log Vhat.
+    EXPECT_LT(e["V25_along_30"]["rate_per_unit_time"].get<double>(), 0.0) << e.dump();
+    EXPECT_LT(e["Vhat35_along_33"]["rate_per_unit_time"].get<double>(), 0.0) << e.dump();
+  }
+  for (const char* g : {"b", "c"}) EXPECT_EQ(numbers_["resets_gains_bc"][g]["runs"].size(), 5u) << g;
+}
+
+// One test, one run: gtest_discover_tests runs each TEST in its own process
+// (and in parallel), so several TESTs would each regenerate the folder.
+TEST(PaperQuick, WritesEveryFigureEveryKeyAndFiniteNumbers) {
   fs::remove_all("paper_quick");
   std::ostringstream out, err;
   ASSERT_EQ(hybridsim::hybridsim_main({"paper", "--out", "paper_quick", "--quick"}, out, err), 0) << err.str() << out.str();
   std::ifstream nf("paper_quick/numbers.json");
-  const auto numbers = nlohmann::json::parse(nf);
-  for (const char* key : {"eigenvalues_A", "settling_time_coulomb", "resets_30", "decay_rate_log_distA_30",
-                          "hunting_pid_stribeck", "distA_39_48", "moreau_orders_pid_coulomb", "representation_lemma3"}) {
-    EXPECT_TRUE(numbers.contains(key)) << key;
-  }
-  expect_finite(numbers, "numbers");
-  // Table 2 (a): -6.01, -0.19 ± 0.79i (NOTES.md "Checked identities").
-  double min_re = 0.0;
-  for (const auto& e : numbers["eigenvalues_A"]["a"]) min_re = std::min(min_re, e["re"].get<double>());
-  EXPECT_NEAR(min_re, -6.01, 0.01);
+  ASSERT_TRUE(nf.good());
+  const json numbers = json::parse(nf);
   std::ifstream rf("paper_quick/report.md");
   const std::string report((std::istreambuf_iterator<char>(rf)), std::istreambuf_iterator<char>());
-  const std::regex image(R"(\]\((figures/[^)]+)\))");
-  int figures = 0;
-  for (std::sregex_iterator it(report.begin(), report.end(), image), end; it != end; ++it, ++figures) {
-    const fs::path f = fs::path("paper_quick") / (*it)[1].str();
-    EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 1000) << f;
+  {
+    SCOPED_TRACE("EveryKeyPresentAndEveryNumberFinite");
+    EveryKeyPresentAndEveryNumberFinite(numbers, report);
   }
-  EXPECT_GE(figures, 10);
+  {
+    SCOPED_TRACE("EveryFigureOfThePaperHasItsFiles");
+    EveryFigureOfThePaperHasItsFiles(numbers, report);
+  }
+  {
+    SCOPED_TRACE("EveryCertificateOfCheckIsReported");
+    EveryCertificateOfCheckIsReported(numbers, report);
+  }
+  {
+    SCOPED_TRACE("EveryRepresentationDistanceIsReported");
+    EveryRepresentationDistanceIsReported(numbers, report);
+  }
+  {
+    SCOPED_TRACE("ResetsAndFitsCarryTheirProvenance");
+    ResetsAndFitsCarryTheirProvenance(numbers, report);
+  }
 }
 
 }  // namespace

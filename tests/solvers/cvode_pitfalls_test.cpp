@@ -134,8 +134,9 @@ TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsFoundWithInteriorSampling) {
 // --- tiny guard values -----------------------------------------------------
 
 // D = {1e-200 (x − 1) ≥ 0}: CVODE 6.4.1 tests glo·ghi < 0, which underflows
-// to −0 for values this small. The engine scales guards to order one for the
-// integrator, so CVODE's own rootfinding reports every crossing.
+// to −0 for values this small. The engine does not use CVODE's rootfinding:
+// it compares each atom with its threshold (g ≥ 0, no product) at step ends
+// and brackets the change itself, so every crossing is located.
 struct TinyGuard {
   static constexpr int dim = 1;
   Vec<1> flow(const Vec<1>&) const { return Vec<1>::Ones(); }
@@ -146,7 +147,7 @@ struct TinyGuard {
   }
 };
 
-TEST(CvodePitfalls, TinyGuardValuesAreLocatedByTheIntegrator) {
+TEST(CvodePitfalls, TinyGuardValuesAreLocated) {
   // set_tolerance is absolute in guard units: with guards of size 1e-200 the
   // default 1e-9 band would contain every x, so this model needs 0.
   const auto r = simulate(TinyGuard{}, Vec<1>{0.0}, Horizon{.t = 10.0, .j = 4},
@@ -154,9 +155,9 @@ TEST(CvodePitfalls, TinyGuardValuesAreLocatedByTheIntegrator) {
   ASSERT_EQ(r.arc.jump_count(), 4) << r.message;
   const auto times = r.arc.jump_times();
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(times[k], k + 1.0, 1e-9);
-  // Each crossing seen by CVODE itself: four jumps plus the fifth crossing,
+  // Each crossing located by the engine: four jumps plus the fifth crossing,
   // at which the jump due at J = 4 ends the solution.
-  EXPECT_EQ(r.stats.integrator_roots, 5);
+  EXPECT_EQ(r.stats.located_events, 5);
   testing::expect_arc_invariants(r, TinyGuard{}, Priority::jump, 0.0);
 }
 

@@ -3,6 +3,7 @@
 // command line or a report can configure and run without knowing its type.
 // The flow integrator is passed in, so models/ (the catalogue) needs no
 // solver and the program chooses the back end.
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -21,6 +22,14 @@
 
 namespace hybrid {
 
+// The shortest text that reads back as the same double (6.4, not
+// 6.4000000000000004): exact and readable.
+inline std::string number_text(double value) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  return std::string(buffer, end);
+}
+
 struct ParameterInfo {
   std::string name;
   double value = 0.0;
@@ -28,10 +37,7 @@ struct ParameterInfo {
   std::vector<std::string> choices;  // a named choice (value = index), e.g. reading=literal
   std::string text() const {
     if (!choices.empty()) return choices.at(static_cast<std::size_t>(value));
-    std::ostringstream os;
-    os.precision(17);
-    os << value;
-    return os.str();
+    return number_text(value);
   }
 };
 

@@ -91,7 +91,23 @@ class StateSet {
     AtomFunction g;
     bool negated = false;
     bool thin = false;  // one half of an equality g = 0
+    // A component bound (at_least / at_most): g(x) = x[component] − bound, or
+    // bound − x[component] when upper, evaluated inline (the same formula as
+    // g, without the std::function call). −1: a general atom, call g.
+    int component = -1;
+    double bound = 0.0;
+    bool upper = false;
   };
+  // The formula compiled to short-circuit code, so membership is a loop
+  // instead of a recursive walk: step k tests its atom and continues at
+  // if_true or if_false, a step index or one of kTrue / kFalse. The atoms are
+  // tested in the same order as the recursive && / || would test them.
+  struct Step {
+    int atom;
+    int if_true;
+    int if_false;
+  };
+  static constexpr int kTrue = -1, kFalse = -2;
   enum class Kind { all, none, atom, conjunction, disjunction };
   struct Node {
     Kind kind = Kind::all;
@@ -100,8 +116,13 @@ class StateSet {
     int rhs = -1;
   };
 
+  friend StateSet at_least(int component, double value);
+  friend StateSet at_most(int component, double value);
+  void mark_bound(int component, double value, bool upper);  // of the single atom of *this
+
   static StateSet combine(Kind kind, const StateSet& a, const StateSet& b);
-  bool eval(int node, const double* x, double tol) const;
+  int compile(int node, int if_true, int if_false);  // emits node's code, returns its entry
+  void compile();                                      // rebuilds program_ from nodes_
   bool eval_truths(int node, const char* truth) const;
   std::string describe(int node) const;
   int append(const StateSet& other);  // returns the root of `other` in *this
@@ -109,6 +130,8 @@ class StateSet {
   std::vector<Atom> atoms_;
   std::vector<Node> nodes_;
   int root_ = 0;
+  std::vector<Step> program_;
+  int entry_ = kTrue;
 };
 
 template <int N>

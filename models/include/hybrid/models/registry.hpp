@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hybrid/models/plugin.hpp"
 #include "hybrid/runnable_model.hpp"
 
 namespace hybrid::models {
@@ -19,5 +20,16 @@ std::vector<CatalogueEntry> catalogue();
 // A fresh instance with default parameters; throws InvalidArgument naming the
 // unknown model and listing the known ones.
 std::unique_ptr<RunnableModel> make_model(std::string_view name);
+
+// The sets and maps in words with the paper's equation numbers (several
+// lines); empty for a model without one (a plugin's).
+std::string model_description(std::string_view name);
+
+// A plugin's models join the catalogue (after the built-in ones) and its
+// certificates the list below. Throws InvalidArgument, naming `origin` (the
+// library's path), when a name is empty or already taken; then nothing of
+// that plugin is added.
+void add_plugin_entries(const plugin::Registrar& entries, const std::string& origin);
+const std::vector<plugin::CertificateEntry>& plugin_certificates();
 
 }  // namespace hybrid::models

@@ -20,6 +20,13 @@
 
 namespace hybrid {
 
+// options.progress, when set, is passed to every run unchanged: it is called
+// from the worker threads, concurrently (so it must be thread-safe), with
+// the progress of the run that calls it, and returning false cancels that
+// run only (its result ends with TerminationCause::cancelled). A caller who
+// wants to stop the whole ensemble returns false from every call once it
+// has decided to, e.g. from an std::atomic<bool> flag.
+//
 // threads: number of worker threads; 0 selects
 // std::thread::hardware_concurrency() (1 when unknown). More threads than
 // runs are not started. threads == 1 runs everything on the calling thread.

@@ -26,12 +26,14 @@
 // Time-stepping sees C only through D: a step is never refused because it
 // ends outside C (the count is reported as steps_outside_C).
 // No heap allocation per step: all buffers are sized before the first step.
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "hybrid/horizon.hpp"
 #include "hybrid/relay_model.hpp"
+#include "hybrid/simulation_options.hpp"
 #include "hybrid/simulation_result.hpp"
 
 namespace hybrid {
@@ -60,6 +62,12 @@ struct MoreauOptions {
   // Setpoint r of Algorithm 1's physical coordinates (the x coordinates of
   // (16) do not depend on it).
   double setpoint = 0.0;
+  // As SimulationOptions::progress: returning false cancels the run
+  // (TerminationCause::cancelled; the arc ends with the state reached, a
+  // prefix of the uncancelled run's arc). Called after every 4096th step
+  // (not per step: it would cost more than a step), with t_fraction in
+  // [0, 1], nondecreasing. Empty: no callback.
+  std::function<bool(const SimulationProgress&)> progress{};
 
   void validate() const;
 };

@@ -1,0 +1,156 @@
+#include "hybridsim/ensemble_run.hpp"
+
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "hybrid/errors.hpp"
+#include "hybrid/solvers/cvode_integrator.hpp"
+#include "hybrid/solvers/moreau_solver.hpp"
+#include "hybrid/solvers/odeint_integrator.hpp"
+#include "hybridsim/ensemble_progress.hpp"
+#include "hybridsim/output_paths.hpp"
+#include "hybridsim/parallel_runs.hpp"
+#include "hybridsim/run_setup.hpp"
+#include "hybridsim/sigint_scope.hpp"
+#include "hybridsim/summary_json.hpp"
+
+namespace hybridsim {
+
+namespace {
+
+// What is kept of solution k once its CSV is written (the arc is not: an
+// ensemble of long runs must not hold every arc in memory).
+struct Finished {
+  nlohmann::json entry;  // its element of the summary's "solutions"
+  std::string line;      // its line on stdout
+};
+
+nlohmann::json named_state(const std::vector<std::string>& names, const std::vector<double>& x) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < names.size(); ++i) j[names[i]] = x[i];
+  return j;
+}
+
+}  // namespace
+
+int run_ensemble(const RunArguments& a, const std::vector<std::vector<double>>& states, std::ostream& out,
+                 std::ostream& err) {
+  const std::size_t n = states.size();
+  if (a.explore) {
+    throw hybrid::InvalidArgument("--explore takes one initial state, got " + std::to_string(n) +
+                                  " (run the states one by one)");
+  }
+  const int threads = worker_threads(a.threads, n);
+  const hybrid::Horizon horizon = run_horizon(a);
+  horizon.validate();
+  // One model instance per solution, made here on the calling thread (the
+  // catalogue is not promised to be safe to use from several threads).
+  std::vector<std::unique_ptr<hybrid::RunnableModel>> models;
+  for (std::size_t k = 0; k < n; ++k) models.push_back(configured_model(a));
+  const hybrid::RunnableModel& model = *models[0];
+  hybrid::SimulationOptions options = simulation_options(a, model);
+  // SIGINT (Ctrl-C) cancels the running solutions through the callback;
+  // the scheduler starts no new ones.
+  options.progress = [](const hybrid::SimulationProgress&) { return !interrupted(); };
+  options.validate();
+  const bool moreau = a.solver == "moreau";
+  std::optional<hybrid::MoreauOptions> mo;
+  if (moreau) {
+    mo = moreau_options(a);
+    mo->progress = options.progress;  // SIGINT cancels running Moreau solutions too
+    mo->validate();
+    if (!model.relay()) {
+      throw hybrid::InvalidArgument("--solver moreau needs a relay inclusion; " + model.name() +
+                                    " has a single-valued flow (use cvode or odeint)");
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) check_initial_state(model, a, states[k], "x0[" + std::to_string(k) + "]", err);
+  for (std::size_t k = 0; k < n && !a.out_csv.empty(); ++k) check_writable("--out", numbered_path(a.out_csv, k));
+
+  const auto names = model.component_names();
+  std::string integrator_name = "moreau";
+  if (!moreau) integrator_name = a.solver == "odeint" ? hybrid::OdeintIntegrator{}.name() : hybrid::CvodeIntegrator{}.name();
+  std::vector<std::optional<Finished>> finished(n);
+
+  auto solve = [&](std::size_t k) {
+    const hybrid::RunnableModel& m = *models[k];
+    hybrid::SimulationResult result;
+    std::optional<long> steps_outside_C;
+    if (moreau) {
+      auto r = hybrid::simulate_moreau(*m.relay(), states[k], horizon, *mo);
+      steps_outside_C = r.steps_outside_C;
+      result = std::move(r.simulation);
+    } else if (a.solver == "odeint") {
+      hybrid::OdeintIntegrator odeint;
+      result = m.simulate(states[k], horizon, options, odeint);
+    } else {
+      hybrid::CvodeIntegrator cvode;
+      result = m.simulate(states[k], horizon, options, cvode);
+    }
+    nlohmann::json e = summary_json(m, result, a.settle_threshold);
+    // Said once for the whole ensemble, at the top of the summary.
+    e.erase("model");
+    e.erase("parameters");
+    e["index"] = k;
+    e["x0"] = named_state(names, states[k]);
+    if (steps_outside_C) e["steps_outside_C"] = *steps_outside_C;
+    if (!a.out_csv.empty()) {
+      const std::string path = numbered_path(a.out_csv, k);
+      result.arc.write_csv(path);
+      e["csv"] = path;
+    } else {
+      e["csv"] = nullptr;
+    }
+    std::ostringstream line;
+    line << std::setprecision(12) << "  " << k << ": " << hybrid::to_string(result.cause) << ", "
+         << result.arc.jump_count() << " jumps, ends at (t, j) = (" << result.arc.end_time().t << ", "
+         << result.arc.end_time().j << ")\n";
+    finished[k] = Finished{std::move(e), line.str()};
+  };
+
+  SigintScope sigint;
+  EnsembleProgress progress(a.progress, err, n);
+  run_in_parallel(n, threads, solve,
+                  {.on_done = [&progress](std::size_t done) { progress.done(done); }, .stop = [] { return interrupted(); }});
+
+  nlohmann::json summary;
+  summary["model"] = model.name();
+  summary["parameters"] = nlohmann::json::object();
+  for (const auto& p : model.parameters()) {
+    summary["parameters"][p.name] = p.choices.empty() ? nlohmann::json(p.value) : nlohmann::json(p.text());
+  }
+  summary["solver"] = solver_json(a, integrator_name);
+  summary["solutions"] = nlohmann::json::array();
+  std::vector<std::size_t> not_run;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (finished[k]) {
+      summary["solutions"].push_back(finished[k]->entry);
+    } else {
+      not_run.push_back(k);
+    }
+  }
+  if (!not_run.empty()) summary["not_run"] = not_run;  // after Ctrl-C: never started
+  if (!a.summary.empty()) {
+    std::ofstream f(a.summary);
+    if (!f) throw hybrid::InvalidArgument("--summary: cannot write '" + a.summary + "'");
+    f << summary.dump(2) << "\n";
+  }
+  out << "model        " << model.name() << "\n";
+  out << "solutions    " << n << "\n";
+  for (std::size_t k = 0; k < n; ++k) out << (finished[k] ? finished[k]->line : "  " + std::to_string(k) + ": not run\n");
+  std::size_t cancelled = 0;
+  for (const auto& f : finished) cancelled += f && f->entry["termination"] == "cancelled";
+  // As for one run: 130 only when Ctrl-C actually cut the work short.
+  if (interrupted() && (cancelled > 0 || !not_run.empty())) {
+    err << "hybridsim: interrupted (SIGINT): wrote " << n - not_run.size() << " of " << n << " solutions (" << cancelled
+        << " cancelled, " << not_run.size() << " not started)\n";
+    return kInterrupted;
+  }
+  return 0;
+}
+
+}  // namespace hybridsim

@@ -1,0 +1,23 @@
+#pragma once
+// Where `hybridsim run` writes: checks done before a run (so that a long
+// run never ends with nothing written), the output folder, and the names of
+// the files of several solutions.
+#include <string>
+
+namespace hybridsim {
+
+// The directory of `path` must exist and be writable, and `path` must not be
+// a directory; `option` names the option (or config key) in the message.
+// "" and "-" pass.
+void check_writable(const std::string& option, const std::string& path);
+
+// --out-dir DIR: relative `out_csv` / `summary` go inside DIR; when neither
+// is given they default to DIR/solution.csv and DIR/summary.json. DIR is
+// created (with its parents) here. No DIR: nothing changes.
+void apply_output_dir(const std::string& dir, std::string& out_csv, std::string& summary);
+
+// The k-th of several solution files: FILE.csv → FILE.<k>.csv (FILE without
+// .csv: FILE.<k>.csv too); the names --explore has always used.
+std::string numbered_path(const std::string& path, std::size_t k);
+
+}  // namespace hybridsim

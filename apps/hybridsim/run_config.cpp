@@ -1,0 +1,436 @@
+#include "hybridsim/run_config.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "hybrid/errors.hpp"
+#include "hybrid/explore.hpp"
+#include "hybrid/models/registry.hpp"
+#include "hybrid/solvers/moreau_solver.hpp"
+#include "hybridsim/config_document.hpp"
+#include "hybridsim/output_paths.hpp"
+
+namespace hybridsim {
+
+namespace {
+
+using Kind = ConfigNode::Kind;
+
+// The keys of each table, in the order docs/config.md lists them.
+const std::vector<std::string> kTopKeys = {"model", "parameters", "x0",     "threads", "progress",
+                                           "horizon", "solver",    "explore", "output"};
+const std::vector<std::string> kHorizonKeys = {"t0", "t", "j0", "j"};
+const std::vector<std::string> kSolverKeys = {"name",     "method",           "rtol",   "atol",
+                                              "max_step", "interior_samples", "priority", "jump_probability",
+                                              "seed",     "jump_selection",   "h",      "variant",
+                                              "theta",    "sample_every"};
+const std::vector<std::string> kExploreKeys = {"enabled", "branch_on_priority", "max_solutions"};
+const std::vector<std::string> kOutputKeys = {"dir", "csv", "summary", "settle_threshold"};
+
+struct TableSpec {
+  const char* name;  // "" for the top level
+  const std::vector<std::string>* keys;
+};
+const TableSpec kTables[] = {{"", &kTopKeys},          {"horizon", &kHorizonKeys}, {"solver", &kSolverKeys},
+                             {"explore", &kExploreKeys}, {"output", &kOutputKeys}};
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string joined(const std::vector<std::string>& keys) {
+  std::string s;
+  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+// Shortest round-trip text of a double: the command line's parser
+// (strtod) reads back the very same value, so a file and its command line
+// give the same bits.
+std::string exact_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Reads the tree against the schema; every failure names file, place and key.
+class Schema {
+ public:
+  explicit Schema(const std::string& file) : file_(file) {}
+
+  RunArguments read(const ConfigNode& root) {
+    if (root.kind != Kind::table) fail(root.pos, "the file must hold a table of keys, got " + kind_name(root));
+    check_key_names(root);
+    RunArguments a;
+    read_model(root, a);
+    if (const auto* t = root.find("threads")) {
+      const long n = integer(*t, "threads", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+      if (n < 0) fail(t->pos, "threads = " + std::to_string(n) + " is invalid: must be >= 0 (0: one per core)");
+      a.threads = static_cast<int>(n);
+    }
+    if (const auto* p = root.find("progress")) {
+      a.progress = boolean(*p, "progress") ? ProgressMode::always : ProgressMode::never;
+    }
+    if (const auto* h = root.find("horizon")) read_horizon(table(*h, "horizon"), a);
+    if (const auto* s = root.find("solver")) read_solver(table(*s, "solver"), a);
+    if (const auto* e = root.find("explore")) read_explore(table(*e, "explore"), a);
+    if (const auto* o = root.find("output")) read_output(table(*o, "output"), a);
+    return a;
+  }
+
+ private:
+  [[noreturn]] void fail(SourcePos pos, const std::string& message) const {
+    // Keys and strings from the file are in the message: keep it one line.
+    throw hybrid::InvalidArgument(location_prefix(file_, pos) + one_line(message));
+  }
+  [[noreturn]] void wrong_type(const ConfigNode& n, const std::string& key, const std::string& expected) const {
+    fail(n.pos, key + " must be " + expected + ", got " + kind_name(n));
+  }
+  // A library check (SimulationOptions::validate(), ...): its message, the
+  // command line's, with the key's place in front.
+  template <class F>
+  void check(const ConfigNode& n, const std::string& key, F&& f) const {
+    try {
+      f();
+    } catch (const hybrid::InvalidArgument& e) {
+      fail(n.pos, key + ": " + e.what());
+    }
+  }
+
+  template <class F>
+  void located(const ConfigNode& n, F&& f) const {
+    try {
+      f();
+    } catch (const hybrid::InvalidArgument& e) {
+      fail(n.pos, e.what());
+    }
+  }
+
+  // ----- key names: every table, before any value is read -----
+
+  void check_key_names(const ConfigNode& root) const {
+    check_table_keys(root, kTables[0]);
+    for (const auto& spec : kTables) {
+      if (*spec.name == '\0') continue;
+      if (const auto* t = root.find(spec.name); t && t->kind == Kind::table) check_table_keys(*t, spec);
+    }
+  }
+  void check_table_keys(const ConfigNode& table, const TableSpec& spec) const {
+    for (const auto& [key, node] : table.entries) {
+      if (std::find(spec.keys->begin(), spec.keys->end(), key) != spec.keys->end()) continue;
+      const std::string where = *spec.name ? std::string(spec.name) + "." : "";
+      std::string hint;
+      std::size_t best = 3;  // suggest a key at most 2 edits away
+      for (const auto& k : *spec.keys) {
+        const std::size_t d = edit_distance(key, k);
+        if (d < best) {
+          best = d;
+          hint = "did you mean '" + where + k + "'? ";
+        }
+      }
+      for (const auto& other : kTables) {
+        if (!hint.empty() || other.name == spec.name) continue;
+        if (std::find(other.keys->begin(), other.keys->end(), key) != other.keys->end()) {
+          hint = *other.name ? "it belongs in [" + std::string(other.name) + "]; " : "it belongs at the top level; ";
+        }
+      }
+      fail(node.pos, "unknown key '" + where + key + "' (" + hint + "keys" +
+                         (*spec.name ? " of [" + std::string(spec.name) + "]" : std::string(" at the top level")) +
+                         ": " + joined(*spec.keys) + ")");
+    }
+  }
+
+  // ----- typed values -----
+
+  const ConfigNode& table(const ConfigNode& n, const std::string& key) const {
+    if (n.kind != Kind::table) wrong_type(n, key, "a table");
+    return n;
+  }
+  std::string string(const ConfigNode& n, const std::string& key) const {
+    if (n.kind != Kind::string) wrong_type(n, key, "a string");
+    return n.text;
+  }
+  bool boolean(const ConfigNode& n, const std::string& key) const {
+    if (n.kind != Kind::boolean) wrong_type(n, key, "true or false");
+    return n.boolean;
+  }
+  // An integer or a float (TOML and JSON write 10 and 10.0 differently).
+  // NaN is refused here, like on the command line; infinities pass to the
+  // checks that know whether they make sense (t = inf does).
+  double number(const ConfigNode& n, const std::string& key) const {
+    if (n.kind == Kind::integer && !n.out_of_range) return static_cast<double>(n.integer);
+    if (n.kind == Kind::integer) return std::strtod(n.text.c_str(), nullptr);
+    if (n.kind != Kind::floating) wrong_type(n, key, "a number");
+    if (std::isnan(n.number)) fail(n.pos, key + ": NaN is not allowed");
+    return n.number;
+  }
+  long integer(const ConfigNode& n, const std::string& key, long lo = std::numeric_limits<long>::min(),
+               long hi = std::numeric_limits<long>::max()) const {
+    if (n.kind != Kind::integer) wrong_type(n, key, "an integer");
+    if (n.out_of_range || n.integer < lo || n.integer > hi) {
+      fail(n.pos, key + ": '" + (n.out_of_range ? n.text : std::to_string(n.integer)) + "' is out of range");
+    }
+    return static_cast<long>(n.integer);
+  }
+  std::string choice(const ConfigNode& n, const std::string& key, const std::vector<std::string>& choices) const {
+    const std::string v = string(n, key);
+    if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      fail(n.pos, key + ": '" + v + "' is not one of " + joined(choices));
+    }
+    return v;
+  }
+
+  // ----- the sections -----
+
+  void read_model(const ConfigNode& root, RunArguments& a) {
+    const ConfigNode* m = root.find("model");
+    if (!m) fail(root.pos, "missing key 'model' (the model to run; see 'hybridsim list')");
+    a.model = string(*m, "model");
+    check(*m, "model", [&] { model_ = hybrid::models::make_model(a.model); });
+    if (const auto* p = root.find("parameters")) {
+      for (const auto& entry : table(*p, "parameters").entries) {
+        // (Not a structured binding: clang 14 cannot capture one in the lambda below.)
+        const std::string& name = entry.key;
+        const ConfigNode& value = entry.value;
+        const std::string key = "parameters." + name;
+        std::string text;
+        if (value.kind == Kind::string) {
+          text = value.text;
+          if (text == "nan" || text == "NaN" || text == "NAN") fail(value.pos, key + ": NaN is not allowed");
+        } else if (value.kind == Kind::integer || value.kind == Kind::floating) {
+          text = exact_text(number(value, key));
+        } else {
+          wrong_type(value, key, "a number or a string");
+        }
+        check(value, key, [&] { model_->set_parameter_text(name, text); });
+        a.params.push_back(name + "=" + text);
+      }
+    }
+    if (const auto* x = root.find("x0")) read_x0(*x, a);
+  }
+
+  // x0 = [v1, v2, ...] or {name = v, ...}: one state; a list of those:
+  // several solutions.
+  void read_x0(const ConfigNode& x, RunArguments& a) {
+    const bool one = x.kind == Kind::table ||
+                     (x.kind == Kind::array && !x.items.empty() && x.items[0].kind != Kind::array &&
+                      x.items[0].kind != Kind::table);
+    if (x.kind != Kind::array && x.kind != Kind::table) {
+      wrong_type(x, "x0", "an array of numbers, a table {component = number}, or a list of those");
+    }
+    if (x.kind == Kind::array && x.items.empty()) fail(x.pos, "x0 is empty: give a state, or leave x0 out for the model's");
+    if (one) {
+      a.x0.push_back(state_text(x, "x0"));
+      return;
+    }
+    for (std::size_t k = 0; k < x.items.size(); ++k) {
+      const ConfigNode& s = x.items[k];
+      const std::string key = "x0[" + std::to_string(k) + "]";
+      if (s.kind != Kind::array && s.kind != Kind::table) {
+        wrong_type(s, key, "an array of numbers or a table {component = number} (x0 is a list of states)");
+      }
+      a.x0.push_back(state_text(s, key));
+    }
+  }
+  // One state, checked against the model, as the text --x0 takes.
+  std::string state_text(const ConfigNode& s, const std::string& key) const {
+    const auto names = model_->component_names();
+    auto component = [&](const ConfigNode& v, const std::string& vkey, const std::string& name) {
+      if (v.kind == Kind::floating && std::isnan(v.number)) fail(v.pos, vkey + ": component " + name + ": NaN is not allowed");
+      const double x = number(v, vkey);
+      if (!std::isfinite(x)) fail(v.pos, vkey + ": x0 component " + name + " = " + exact_text(x) + " is not finite");
+      return x;
+    };
+    std::vector<double> x = model_->default_initial_state();
+    std::string text;
+    if (s.kind == Kind::array) {
+      if (s.items.size() != names.size()) {
+        fail(s.pos, key + ": the model has " + std::to_string(names.size()) + " components, got " +
+                        std::to_string(s.items.size()) + " values");
+      }
+      for (std::size_t i = 0; i < s.items.size(); ++i) {
+        x[i] = component(s.items[i], key + "[" + std::to_string(i) + "]", names[i]);
+        text += (i ? "," : "") + exact_text(x[i]);
+      }
+    } else {
+      if (s.entries.empty()) fail(s.pos, key + " is empty: name at least one component");
+      for (const auto& [name, v] : s.entries) {
+        const auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) fail(v.pos, key + ": unknown component '" + name + "' (components: " + joined(names) + ")");
+        const auto i = static_cast<std::size_t>(it - names.begin());
+        x[i] = component(v, key + "." + name, name);
+        text += (text.empty() ? "" : ",") + name + "=" + exact_text(x[i]);
+      }
+    }
+    // The model's own refusal (an automaton's Ξ̄), as `run` checks it.
+    if (!model_->relay()) {
+      const auto erased = model_->erased();
+      if (erased.check_initial) check(s, key, [&] { erased.check_initial(erased.context, x.data()); });
+    }
+    return text;
+  }
+
+  void read_horizon(const ConfigNode& h, RunArguments& a) const {
+    hybrid::Horizon hz{.t0 = 0, .t = 10, .j0 = 0, .j = 1000};
+    const ConfigNode* t0 = h.find("t0");
+    const ConfigNode* t = h.find("t");
+    const ConfigNode* j0 = h.find("j0");
+    const ConfigNode* j = h.find("j");
+    if (t0) hz.t0 = number(*t0, "horizon.t0");
+    if (t) hz.t = number(*t, "horizon.t");
+    if (j0) hz.j0 = integer(*j0, "horizon.j0");
+    if (j) hz.j = integer(*j, "horizon.j");
+    try {
+      hz.validate();
+    } catch (const hybrid::InvalidArgument& e) {
+      // Which key to point at: the one the message is about.
+      const std::string m = e.what();
+      const ConfigNode* at = m.rfind("tspan start", 0) == 0 ? t0
+                             : m.rfind("jspan start", 0) == 0 ? j0
+                             : m.rfind("jspan", 0) == 0       ? (j ? j : j0)
+                                                              : (t ? t : t0);
+      const std::string key = at == t0 ? "t0" : at == t ? "t" : at == j0 ? "j0" : "j";
+      fail(at ? at->pos : h.pos, "horizon" + (at ? "." + key : std::string()) + ": " + m);
+    }
+    a.tspan = exact_text(hz.t0) + "," + exact_text(hz.t);
+    a.jspan = std::to_string(hz.j0) + "," + std::to_string(hz.j);
+  }
+
+  void read_solver(const ConfigNode& s, RunArguments& a) const {
+    for (const auto& [name, v] : s.entries) {
+      const std::string key = "solver." + name;
+      hybrid::SimulationOptions so;
+      hybrid::MoreauOptions mo;
+      if (name == "name") {
+        a.solver = choice(v, key, {"cvode", "odeint", "moreau"});
+      } else if (name == "method") {
+        a.method = choice(v, key, {"bdf", "adams"});
+      } else if (name == "rtol") {
+        so.rtol = a.rtol = number(v, key);
+        check(v, key, [&] { so.validate(); });
+      } else if (name == "atol") {
+        so.atol = a.atol = number(v, key);
+        check(v, key, [&] { so.validate(); });
+      } else if (name == "max_step") {
+        so.max_step = a.max_step = number(v, key);
+        check(v, key, [&] { so.validate(); });
+      } else if (name == "interior_samples") {
+        so.interior_samples = a.interior_samples =
+            static_cast<int>(integer(v, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+        check(v, key, [&] { so.validate(); });
+      } else if (name == "priority") {
+        a.priority = choice(v, key, {"jump", "flow", "random", "model"});
+      } else if (name == "jump_probability") {
+        so.jump_probability = a.jump_probability = number(v, key);
+        check(v, key, [&] { so.validate(); });
+      } else if (name == "seed") {
+        const long seed = integer(v, key);
+        if (seed < 0) fail(v.pos, key + ": must be an integer >= 0, got " + std::to_string(seed));
+        a.seed = static_cast<std::uint64_t>(seed);
+      } else if (name == "jump_selection") {
+        a.jump_selection = choice(v, key, {"first", "random"});
+      } else if (name == "h") {
+        mo.h = a.dt = number(v, key);
+        check(v, key, [&] { mo.validate(); });
+      } else if (name == "variant") {
+        a.moreau_variant = choice(v, key, {"algorithm1", "prox", "theta"});
+      } else if (name == "theta") {
+        mo.theta = a.theta = number(v, key);
+        check(v, key, [&] { mo.validate(); });
+      } else if (name == "sample_every") {
+        mo.sample_every = a.sample_every = integer(v, key);
+        check(v, key, [&] { mo.validate(); });
+      }
+    }
+  }
+
+  void read_explore(const ConfigNode& e, RunArguments& a) const {
+    if (const auto* v = e.find("enabled")) a.explore = boolean(*v, "explore.enabled");
+    if (const auto* v = e.find("branch_on_priority")) a.explore_priority = boolean(*v, "explore.branch_on_priority");
+    if (const auto* v = e.find("max_solutions")) {
+      a.max_solutions = integer(*v, "explore.max_solutions");
+      check(*v, "explore.max_solutions", [&] { hybrid::ExploreLimits{.max_solutions = a.max_solutions}.validate(); });
+    }
+  }
+
+  void read_output(const ConfigNode& o, RunArguments& a) const {
+    const ConfigNode* dir = o.find("dir");
+    const ConfigNode* csv = o.find("csv");
+    const ConfigNode* summary = o.find("summary");
+    if (dir) a.out_dir = string(*dir, "output.dir");
+    if (csv) a.out_csv = string(*csv, "output.csv");
+    if (summary) a.summary = string(*summary, "output.summary");
+    if (dir) {
+      // The folder is created just before the run; here only what can
+      // already be known to fail.
+      std::error_code ec;
+      if (std::filesystem::exists(a.out_dir, ec) && !std::filesystem::is_directory(a.out_dir, ec)) {
+        fail(dir->pos, "output.dir: '" + a.out_dir + "' exists and is not a directory");
+      }
+    } else {
+      // check_writable's message starts with the key it is given.
+      if (csv) located(*csv, [&] { check_writable("output.csv", a.out_csv); });
+      if (summary) located(*summary, [&] { check_writable("output.summary", a.summary); });
+    }
+    if (const auto* v = o.find("settle_threshold")) {
+      a.settle_threshold = number(*v, "output.settle_threshold");
+      if (!(a.settle_threshold > 0.0) || !std::isfinite(a.settle_threshold)) {
+        fail(v->pos, "output.settle_threshold: settle_threshold = " + exact_text(a.settle_threshold) +
+                         " is invalid: must be a finite number > 0");
+      }
+    }
+  }
+
+  const std::string& file_;
+  std::unique_ptr<hybrid::RunnableModel> model_;  // the file's model, with the file's parameters
+};
+
+}  // namespace
+
+ConfigFormat config_format_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".toml") return ConfigFormat::toml;
+  if (ext == ".json") return ConfigFormat::json;
+  throw hybrid::InvalidArgument("--config: '" + path + "' must end in .toml or .json (the extension says the format)");
+}
+
+RunArguments parse_run_config(std::string_view text, ConfigFormat format, const std::string& file) {
+  const ConfigNode root =
+      format == ConfigFormat::toml ? parse_toml_document(text, file) : parse_json_document(text, file);
+  return Schema(file).read(root);
+}
+
+RunArguments load_run_config(const std::string& path) {
+  const ConfigFormat format = config_format_of(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw hybrid::InvalidArgument("--config: '" + path + "' is a directory");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw hybrid::InvalidArgument("--config: cannot open '" + path + "' for reading");
+  const std::string text{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  if (f.bad()) throw hybrid::InvalidArgument("--config: cannot read '" + path + "'");
+  RunArguments a = parse_run_config(text, format, path);
+  a.config = path;
+  return a;
+}
+
+}  // namespace hybridsim

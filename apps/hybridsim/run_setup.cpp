@@ -1,0 +1,107 @@
+#include "hybridsim/run_setup.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hybrid/errors.hpp"
+#include "hybrid/models/registry.hpp"
+#include "hybridsim/cli_values.hpp"
+
+namespace hybridsim {
+
+std::unique_ptr<hybrid::RunnableModel> configured_model(const RunArguments& a) {
+  auto model = hybrid::models::make_model(a.model);
+  for (const auto& p : a.params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
+    const std::string name = p.substr(0, eq), text = p.substr(eq + 1);
+    if (text == "nan" || text == "NaN" || text == "NAN") throw hybrid::InvalidArgument("--param " + name + ": NaN is not allowed");
+    model->set_parameter_text(name, text);
+  }
+  return model;
+}
+
+std::vector<std::vector<double>> initial_states(const RunArguments& a, const hybrid::RunnableModel& model) {
+  if (a.x0.empty()) return {model.default_initial_state()};
+  std::vector<std::vector<double>> states;
+  for (const auto& text : a.x0) {
+    states.push_back(parse_initial_state(text, model.component_names(), model.default_initial_state()));
+  }
+  return states;
+}
+
+hybrid::Horizon run_horizon(const RunArguments& a) {
+  const auto [t0, t1] = parse_time_span(a.tspan);
+  const auto [j0, j1] = parse_jump_span(a.jspan);
+  return {.t0 = t0, .t = t1, .j0 = j0, .j = j1};
+}
+
+hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model) {
+  hybrid::SimulationOptions options;
+  options.rtol = a.rtol;
+  options.atol = a.atol;
+  options.max_step = a.max_step;
+  options.interior_samples = a.interior_samples;
+  options.priority = a.priority == "flow"     ? hybrid::Priority::flow
+                     : a.priority == "random" ? hybrid::Priority::random
+                     : a.priority == "model"  ? hybrid::Priority::model
+                                              : hybrid::Priority::jump;
+  if (a.priority.empty()) options.priority = model.default_priority().value_or(hybrid::Priority::jump);
+  options.seed = a.seed;
+  options.jump_probability = a.jump_probability;
+  options.jump_selection = a.jump_selection == "random" ? hybrid::JumpSelection::random : hybrid::JumpSelection::first;
+  options.method = a.method == "adams" ? hybrid::FlowMethod::adams : hybrid::FlowMethod::bdf;
+  return options;
+}
+
+hybrid::MoreauOptions moreau_options(const RunArguments& a) {
+  hybrid::MoreauOptions o;
+  o.h = a.dt;
+  o.variant = hybrid::moreau_variant_from_string(a.moreau_variant);
+  o.theta = a.theta;
+  o.sample_every = a.sample_every;
+  return o;
+}
+
+namespace {
+
+void warn_outside_C_and_D(const hybrid::StateSet& C, const hybrid::StateSet& D, double tol,
+                          const std::vector<std::string>& names, const std::vector<double>& x0,
+                          const std::string& label, std::ostream& err) {
+  if (C.contains(x0.data(), tol) || D.contains(x0.data(), tol)) return;
+  std::ostringstream os;
+  os << std::setprecision(12) << "(";
+  for (std::size_t i = 0; i < x0.size(); ++i) os << (i ? ", " : "") << names[i] << " = " << x0[i];
+  os << ")";
+  err << "hybridsim: warning: " << label << " " << os.str()
+      << " is outside C and D: the solution is the single point x0 (left_C_and_D)\n";
+}
+
+}  // namespace
+
+void check_initial_state(const hybrid::RunnableModel& model, const RunArguments& a, const std::vector<double>& x0,
+                         const std::string& label, std::ostream& err) {
+  if (a.solver == "moreau") {
+    if (const auto relay = model.relay()) {
+      warn_outside_C_and_D(relay->flow_set, relay->jump_set, hybrid::MoreauOptions{}.set_tolerance,
+                           model.component_names(), x0, label, err);
+    }
+    return;
+  }
+  if (model.relay()) return;
+  const hybrid::ErasedModel erased = model.erased();
+  // The model's own refusal comes first: an error, not a warning.
+  if (erased.check_initial) erased.check_initial(erased.context, x0.data());
+  warn_outside_C_and_D(erased.flow_set, erased.jump_set, hybrid::SimulationOptions{}.set_tolerance,
+                       model.component_names(), x0, label, err);
+}
+
+nlohmann::json solver_json(const RunArguments& a, const std::string& integrator_name) {
+  if (a.solver != "moreau") return {{"name", integrator_name}};
+  return {{"name", "moreau"}, {"variant", a.moreau_variant}, {"dt", a.dt}, {"theta", a.theta},
+          {"sample_every", a.sample_every}};
+}
+
+}  // namespace hybridsim

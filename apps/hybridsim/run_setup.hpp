@@ -1,0 +1,41 @@
+#pragma once
+// From RunArguments to what the simulators take, with the command line's
+// checks and messages: shared by one run (run_command.cpp) and several
+// (ensemble_run.cpp), so that solution k of an ensemble is exactly the
+// single run from the same x0.
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hybrid/runnable_model.hpp"
+#include "hybrid/solvers/moreau_solver.hpp"
+#include "hybridsim/run_options.hpp"
+
+namespace hybridsim {
+
+// make_model(a.model) with a.params applied in order.
+std::unique_ptr<hybrid::RunnableModel> configured_model(const RunArguments& a);
+
+// One state per --x0 (the model's default state when there is none).
+std::vector<std::vector<double>> initial_states(const RunArguments& a, const hybrid::RunnableModel& model);
+
+hybrid::Horizon run_horizon(const RunArguments& a);
+
+// Without a progress callback (the caller adds its own).
+hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model);
+hybrid::MoreauOptions moreau_options(const RunArguments& a);
+
+// Before a run from x0: the model's own refusal (an automaton's Ξ̄) is an
+// error; x0 outside C ∪ D is a one-line warning on `err` (HyEQ: the
+// solution is the single point x0; legitimate, but almost always a
+// mistake on the command line). `label` names the state ("x0", "x0[3]").
+void check_initial_state(const hybrid::RunnableModel& model, const RunArguments& a, const std::vector<double>& x0,
+                         const std::string& label, std::ostream& err);
+
+// The "solver" object of a summary.
+nlohmann::json solver_json(const RunArguments& a, const std::string& integrator_name);
+
+}  // namespace hybridsim

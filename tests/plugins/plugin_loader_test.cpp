@@ -1,0 +1,79 @@
+// hybridsim --plugin, in-process: a one-line plugin is a model like the
+// built-in ones; every library the loader refuses gets a one-line error
+// naming it and exit status 2. Expected jump times: the counter plugin's
+// closed form t_k = k / rate.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "hybridsim/run_command.hpp"
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+
+Outcome hybridsim(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int status = hybridsim::hybridsim_main(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+TEST(Plugin, OneLinePluginIsListedDescribedAndRun) {
+  const auto list = hybridsim({"--plugin", COUNTER_PLUGIN, "list"});
+  ASSERT_EQ(list.status, 0) << list.err;
+  EXPECT_NE(list.out.find("test-counter"), std::string::npos);
+  EXPECT_NE(list.out.find("bouncing_ball"), std::string::npos);  // the built-in ones stay
+
+  const auto describe = hybridsim({"describe", "test-counter"});  // loaded once, stays loaded
+  ASSERT_EQ(describe.status, 0) << describe.err;
+  EXPECT_NE(describe.out.find("rate"), std::string::npos);
+
+  // rate = 4: jumps at 0.25, 0.5, 0.75 (rtol 1e-10; printed to 12 digits).
+  const auto run = hybridsim({"run", "test-counter", "--param", "rate=4", "--tspan", "0,0.9", "--rtol", "1e-10"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("jumps        3"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("at t = 0.25"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("at t = 0.75"), std::string::npos) << run.out;
+
+  // The model's own validate() reaches the user through the plugin.
+  const auto bad = hybridsim({"run", "test-counter", "--param", "rate=-1"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("rate must be > 0"), std::string::npos) << bad.err;
+}
+
+TEST(Plugin, LoadingTheSameLibraryTwiceIsANameClash) {
+  const auto r = hybridsim({"--plugin", COUNTER_PLUGIN, "--plugin=" COUNTER_PLUGIN, "list"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'test-counter' is already taken"), std::string::npos) << r.err;
+}
+
+struct Refused {
+  std::vector<std::string> args;
+  std::string message;
+};
+
+class PluginRefused : public ::testing::TestWithParam<Refused> {};
+
+TEST_P(PluginRefused, ExitsTwoWithOneLineNamingTheProblem) {
+  const auto r = hybridsim(GetParam().args);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, PluginRefused,
+    ::testing::Values(Refused{{"--plugin", "/no/such/libplugin.so", "list"}, "cannot load"},
+                      Refused{{"--plugin", NOT_A_PLUGIN, "list"}, "not a libhybrid plugin"},
+                      Refused{{"--plugin", WRONG_ABI_PLUGIN, "list"}, "built for plugin ABI 999"},
+                      Refused{{"--plugin", THROWING_PLUGIN, "list"}, "registration failed: no licence server"},
+                      Refused{{"--plugin", NAME_CLASH_PLUGIN, "list"}, "model name 'bouncing_ball' is already taken"},
+                      Refused{{"--plugin", EMPTY_PLUGIN, "list"}, "registers no model"},
+                      Refused{{"list", "--plugin"}, "--plugin needs the path of a shared library"},
+                      Refused{{"--plugin=", "list"}, "--plugin needs the path of a shared library"}));
+
+}  // namespace
