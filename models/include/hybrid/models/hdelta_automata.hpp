@@ -58,12 +58,22 @@ inline StateSet product_at_most(int i, int k, double c, const char* name) {
   return StateSet::atom(name, [i, k, c](const double* x) { return c - x[i] * x[k]; });
 }
 // τ ∈ [lo, hi] with a relative slack of 1e-9 (NOTES.md: compare timers with
-// a relative tolerance). τ' = 2 − τ/δ rests on 2δ, and the integrator's
-// rounding can put τ an ulp above it; without the slack the flow would "leave
-// C" there.
+// a relative tolerance: ten steps of 0.001 sum to 0.009999999999999998).
 inline StateSet timer_window(int tau, double lo, double hi) {
   constexpr double slack = 1e-9;
   return at_least(tau, lo * (1.0 - slack)) && at_most(tau, hi * (1.0 + slack));
+}
+// The timer constraint in C and D: τ ≥ lo only. The bound τ ≤ 2δ of Ξ̄ is
+// forward invariant (τ' = 1 − dz₁(τ/δ) is 0 at 2δ and negative above, and
+// jumps set τ to 0 or keep it), so on exact solutions it never binds; but
+// τ rests on 2δ, and a numerical τ sits above it by the integration error
+// (rtol·2δ + atol ≈ 3e-10 at the defaults, far beyond the 1e-9 relative
+// slack): with the bound in C such a solution "left C" and ended
+// (hdelta-coulomb from (2, 0, 0, 0, 2δ) ended at t = 0.76 with
+// left_C_and_D). The bound stays in the initial-state check (Ξ̄).
+inline StateSet timer_from(int tau, double lo) {
+  constexpr double slack = 1e-9;
+  return at_least(tau, lo * (1.0 - slack));
 }
 
 // G at a stick-to-slip transition of (32)/(33): g₁ and g₋₁ (q ← ±1, τ ← 0).
@@ -118,9 +128,9 @@ struct HdeltaCoulomb {
     }
     return y;
   }
-  StateSet xi() const {  // (23a)
+  StateSet xi(bool initial = false) const {  // (23a)
     using namespace automaton_sets;
-    return one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell());
+    return one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0));
   }
   StateSet flow_set() const {
     using namespace automaton_sets;
@@ -130,7 +140,7 @@ struct HdeltaCoulomb {
   }
   StateSet jump_set() const {
     using namespace automaton_sets;
-    const StateSet window = timer_window(tau, dwell(), 2.0 * dwell());
+    const StateSet window = timer_from(tau, dwell());
     const StateSet d1 = equal_to(q, 0.0) && equal_to(v, 0.0) && at_least(phi, p.Fs) && window;    // (23h)
     const StateSet dm1 = equal_to(q, 0.0) && equal_to(v, 0.0) && at_most(phi, -p.Fs) && window;   // (23i)
     const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) &&
@@ -141,7 +151,7 @@ struct HdeltaCoulomb {
   // Flow on C ∩ D: every jump of (23) is due only when the flow cannot go on.
   bool prefers_jump(const Vec<5>&) const { return false; }
   void check_initial_state(const Vec<5>& x) const {
-    automaton_sets::require_in(xi(), x.data(), dim, slip_friction_is_Finf ? "hdelta-stribeck-limit" : "hdelta-coulomb");
+    automaton_sets::require_in(xi(true), x.data(), dim, slip_friction_is_Finf ? "hdelta-stribeck-limit" : "hdelta-coulomb");
   }
   void validate() const { p.validate(); }
 };
@@ -170,9 +180,9 @@ struct HdeltaResetCoulomb {
     y[a] = -x[a];
     return {y};
   }
-  StateSet xi() const {  // (32a)
+  StateSet xi(bool initial = false) const {  // (32a)
     using namespace automaton_sets;
-    return one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell()) && one_of(a, {-1.0, 1.0}) &&
+    return one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0)) && one_of(a, {-1.0, 1.0}) &&
            product_at_least(a, phi, 0.0, "a phi >= 0") && product_at_least(a, v, 0.0, "a v >= 0");
   }
   StateSet flow_set() const {
@@ -184,7 +194,7 @@ struct HdeltaResetCoulomb {
   StateSet jump_set() const {
     using namespace automaton_sets;
     const StateSet to_slip = equal_to(q, 0.0) && equal_to(v, 0.0) && product_at_least(a, phi, p.Fs, "a phi >= Fs") &&
-                             timer_window(tau, dwell(), 2.0 * dwell());                                   // (32f), (32g)
+                             timer_from(tau, dwell());                                   // (32f), (32g)
     const StateSet d_slip = literal() ? to_slip : (to_slip && (equal_to(a, 1.0) || equal_to(a, -1.0)));
     const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) && product_at_most(a, phi, p.Fs, "a phi <= Fs");  // (32h)
     return xi() && (d_slip || d0);
@@ -192,7 +202,7 @@ struct HdeltaResetCoulomb {
   static constexpr Priority default_priority = Priority::model;
   bool prefers_jump(const Vec<6>&) const { return false; }  // as (23)
   void check_initial_state(const Vec<6>& x) const {
-    automaton_sets::require_in(xi(), x.data(), dim, "hdelta-reset-coulomb");
+    automaton_sets::require_in(xi(true), x.data(), dim, "hdelta-reset-coulomb");
   }
   void validate() const { p.validate(); }
 };
@@ -223,9 +233,9 @@ struct HdeltaResetCoulombShifted {
     y[a] = -x[a];
     return {y};
   }
-  StateSet xi() const {
+  StateSet xi(bool initial = false) const {
     using namespace automaton_sets;
-    return one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell()) && one_of(a, {-1.0, 1.0}) &&
+    return one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0)) && one_of(a, {-1.0, 1.0}) &&
            product_at_least(a, v, 0.0, "a v >= 0");
   }
   StateSet flow_set() const {
@@ -238,14 +248,14 @@ struct HdeltaResetCoulombShifted {
     using namespace automaton_sets;
     const StateSet to_slip = equal_to(q, 0.0) && equal_to(v, 0.0) &&
                              product_at_least(a, phihat, 0.0, "a phihat >= 0") &&
-                             timer_window(tau, dwell(), 2.0 * dwell());                                      // (33f)
+                             timer_from(tau, dwell());                                      // (33f)
     const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) && product_at_most(a, phihat, 0.0, "a phihat <= 0");  // (33g)
     return xi() && (to_slip || d0);
   }
   static constexpr Priority default_priority = Priority::model;
   bool prefers_jump(const Vec<6>&) const { return false; }  // as (23)
   void check_initial_state(const Vec<6>& x) const {
-    automaton_sets::require_in(xi(), x.data(), dim, "hdelta-reset-coulomb-shifted");
+    automaton_sets::require_in(xi(true), x.data(), dim, "hdelta-reset-coulomb-shifted");
   }
   void validate() const { p.validate(); }
 };
@@ -276,10 +286,10 @@ struct HdeltaResetStribeck {
     if (d_m1().contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], -1.0, 0.0});
     return out;
   }
-  StateSet xi() const {  // (44a)
+  StateSet xi(bool initial = false) const {  // (44a)
     using namespace automaton_sets;
     const double k = kpki();
-    return one_of(b, {-1.0, 1.0}) && one_of(q, {-1.0, 0.0, 1.0}) && timer_window(tau, 0.0, 2.0 * dwell()) &&
+    return one_of(b, {-1.0, 1.0}) && one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0)) &&
            product_at_least(q, v, 0.0, "q v >= 0") &&
            StateSet::atom("b q sigma >= 0", [](const double* y) { return y[b] * y[q] * y[sigma]; }) &&
            StateSet::atom("sigma phi - (kp/ki) sigma^2 >= 0",
@@ -293,11 +303,11 @@ struct HdeltaResetStribeck {
   StateSet d_0() const { return xi() && equal_to(v, 0.0) && automaton_sets::one_of(q, {-1.0, 1.0}); }
   StateSet d_1() const {
     return xi() && equal_to(v, 0.0) && at_least(phi, p.Fs) && equal_to(b, 1.0) && equal_to(q, 0.0) &&
-           automaton_sets::timer_window(tau, dwell(), 2.0 * dwell());
+           automaton_sets::timer_from(tau, dwell());
   }
   StateSet d_m1() const {
     return xi() && equal_to(v, 0.0) && at_most(phi, -p.Fs) && equal_to(b, 1.0) && equal_to(q, 0.0) &&
-           automaton_sets::timer_window(tau, dwell(), 2.0 * dwell());
+           automaton_sets::timer_from(tau, dwell());
   }
   StateSet flow_set() const {  // (44f)
     const StateSet slip = automaton_sets::one_of(q, {-1.0, 1.0});
@@ -312,7 +322,7 @@ struct HdeltaResetStribeck {
     return d_sigma().contains(x.data(), kJumpTolerance) || d_v().contains(x.data(), kJumpTolerance);
   }
   void check_initial_state(const Vec<6>& x) const {
-    automaton_sets::require_in(xi(), x.data(), dim, "hdelta-reset-stribeck");
+    automaton_sets::require_in(xi(true), x.data(), dim, "hdelta-reset-stribeck");
   }
   void validate() const { p.validate(); }
 };
