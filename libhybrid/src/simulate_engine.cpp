@@ -78,6 +78,21 @@ class Engine {
     g_prev_.resize(ng_);
     xs_.resize(n_);
     xhi_.resize(n_);
+    band_.reserve(nc_);
+    // The evaluation plan of eval_guards: every atom that is a component or
+    // product bound is evaluated inline, and once for all its copies (the
+    // automata repeat q = 0, v = 0, ... in several parts of C and D, and Ξ̄
+    // in both); the others go through atom_value.
+    source_.assign(ng_, -1);
+    for (int i = 0; i < ng_; ++i) {
+      StateSet::BoundForm f;
+      const bool bound = i < nc_ ? m.flow_set.bound_form(i, f) : m.jump_set.bound_form(i - nc_, f);
+      if (!bound) continue;
+      const auto same = std::find(forms_.begin(), forms_.end(), f);
+      source_[i] = static_cast<int>(same - forms_.begin());
+      if (same == forms_.end()) forms_.push_back(f);
+    }
+    form_values_.resize(forms_.size());
   }
 
   SimulationResult run(std::span<const double> x0);
@@ -153,8 +168,18 @@ class Engine {
     }
     return true;
   }
+  // g_[i] = guard_value(i, x) for every atom, bounds inline (the formula of
+  // StateSet::atom_value, so the values are the same doubles).
   void eval_guards(const double* x) {
-    for (int i = 0; i < ng_; ++i) g_[i] = guard_value(m_, nc_, i, x);
+    const std::size_t nf = forms_.size();
+    for (std::size_t u = 0; u < nf; ++u) {
+      const StateSet::BoundForm& f = forms_[u];
+      double y = x[f.component];
+      if (f.factor >= 0) y = x[f.component] * x[f.factor];
+      const double g = f.upper ? f.bound - y : y - f.bound;
+      form_values_[u] = f.negated ? -g : g;
+    }
+    for (int i = 0; i < ng_; ++i) g_[i] = source_[i] >= 0 ? form_values_[source_[i]] : guard_value(m_, nc_, i, x);
   }
   std::string readable(const std::string& atom) const { return readable_atom_name(atom, m_.component_names); }
   void end(TerminationCause c, std::string msg) {
@@ -183,6 +208,10 @@ class Engine {
   std::vector<double> g_, g_prev_;  // atom values at this and at the previous checkpoint
   std::vector<char> truth_, new_truth_, c_truth_;
   std::vector<double> threshold_;
+  std::vector<int> band_;  // atoms of C (not thin) that started this segment inside their band (threshold −tol)
+  std::vector<StateSet::BoundForm> forms_;  // distinct bound atoms (eval_guards)
+  std::vector<double> form_values_;
+  std::vector<int> source_;  // atom i's entry in forms_, or −1 for a general atom
   std::vector<double> xs_, xhi_;
 
   SimulationResult r_;
@@ -383,6 +412,10 @@ Engine::SegmentEnd Engine::flow_segment() {
     threshold_[i] = (i < nc_ && (thin || (g_[i] < 0.0 && g_[i] >= -tol))) ? -tol : 0.0;
     truth_[i] = atom_truth(i, g_[i]);
   }
+  band_.clear();
+  for (int i = 0; i < nc_; ++i) {
+    if (threshold_[i] < 0.0 && !m_.flow_set.atom_is_thin(i)) band_.push_back(i);
+  }
   // The guards are not handed to the integrator's own root finder. The
   // engine compares every atom's truth at each step end (and at the interior
   // samples) and brackets a change on the dense output itself, which is all
@@ -469,7 +502,7 @@ Engine::SegmentEnd Engine::flow_segment() {
       const bool skip = changed == 1 && relevant_change(last_changed, truth_[last_changed], new_truth_[last_changed]) &&
                         change_cannot_matter(last_changed);
       if (skip) visit_flows_ = false;  // as the skipped test would: x just past the change is not in D
-      for (int i = 0; i < ng_ && !skip; ++i) {
+      for (int i = 0; i < ng_ && changed > 0 && !skip; ++i) {
         if (new_truth_[i] != truth_[i] && relevant_change(i, truth_[i], new_truth_[i])) {
           const Bracket b = locate(i, s_prev, s, truth_[i]);
           changes.push_back({i, b.lo, b.hi, b.lo_moved});
@@ -523,15 +556,17 @@ Engine::SegmentEnd Engine::flow_segment() {
         }
         return SegmentEnd::stopped;
       }
-      std::copy(new_truth_.begin(), new_truth_.end(), truth_.begin());
+      // new_truth_ and g_ are rewritten in full at the next checkpoint:
+      // swapping is the copy.
+      truth_.swap(new_truth_);
       // A band-start atom that has reached g ≥ 0 is an ordinary atom from
       // here on: its next crossing is at 0, not at −tol (else a slip that
       // began a hair below v = 0 would end only at v = −tol, outside D₀).
       // Applied after this interval's events, which happened before.
-      for (int i = 0; i < nc_; ++i) {
-        if (threshold_[i] < 0.0 && g_[i] >= 0.0 && !m_.flow_set.atom_is_thin(i)) threshold_[i] = 0.0;
+      for (const int i : band_) {
+        if (threshold_[i] < 0.0 && g_[i] >= 0.0) threshold_[i] = 0.0;
       }
-      std::copy(g_.begin(), g_.end(), g_prev_.begin());
+      g_prev_.swap(g_);
       s_prev = s;
     }
     if (rep.kind == StepReport::Kind::crossing && !crossing_explained) ++r_.stats.ignored_redetections;

@@ -29,9 +29,11 @@ int StateSet::compile(int node, int if_true, int if_false) {
   switch (n.kind) {
     case Kind::all: return if_true;
     case Kind::none: return if_false;
-    case Kind::atom:
-      program_.push_back(Step{n.atom, if_true, if_false});
+    case Kind::atom: {
+      const Atom& a = atoms_[n.atom];
+      program_.push_back(Step{n.atom, if_true, if_false, a.component, a.factor, a.bound, a.upper != a.negated ? -1.0 : 1.0});
       return static_cast<int>(program_.size()) - 1;
+    }
     case Kind::conjunction: {  // a && b: b only when a holds
       const int rhs = compile(n.rhs, if_true, if_false);
       return compile(n.lhs, rhs, if_false);
@@ -111,17 +113,14 @@ StateSet operator!(const StateSet& a) {
 
 double StateSet::atom_value(int i, const double* x) const {
   const Atom& a = atoms_[i];
-  const double g = a.component < 0 ? a.g(x) : a.upper ? a.bound - x[a.component] : x[a.component] - a.bound;
-  return a.negated ? -g : g;
-}
-
-bool StateSet::contains(const double* x, double tol) const {
-  int pc = entry_;
-  while (pc >= 0) {
-    const Step& s = program_[pc];
-    pc = atom_value(s.atom, x) >= -tol ? s.if_true : s.if_false;
+  double g;
+  if (a.component < 0) {
+    g = a.g(x);
+  } else {
+    const double y = a.factor < 0 ? x[a.component] : x[a.component] * x[a.factor];
+    g = a.upper ? a.bound - y : y - a.bound;
   }
-  return pc == kTrue;
+  return a.negated ? -g : g;
 }
 
 bool StateSet::eval_truths(int node, const char* truth) const {
@@ -168,6 +167,7 @@ StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, c
   for (Atom& a : s.atoms_) {
     a.name = prefix + a.name;
     a.component = -1;  // the bound reads z = map(X), not X: go through g
+    a.factor = -1;
     a.g = [g = a.g, map, z_dim](const double* X) {
       // A stack buffer for the usual small subsystems; nested
       // interconnections call this recursively, so no shared scratch space.
@@ -183,6 +183,7 @@ StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, c
       return g(z);
     };
   }
+  s.compile();  // the steps must go through the pulled-back g
   return s;
 }
 
@@ -208,11 +209,25 @@ StateSet at_most(int component, double value) {
   return s;
 }
 
-void StateSet::mark_bound(int component, double value, bool upper) {
+void StateSet::mark_bound(int component, double value, bool upper, int factor) {
   Atom& a = atoms_.front();
   a.component = component;
+  a.factor = factor;
   a.bound = value;
   a.upper = upper;
+  compile();  // the steps carry the bound
+}
+
+StateSet product_at_least(int i, int k, double value, std::string name) {
+  StateSet s = StateSet::atom(std::move(name), [i, k, value](const double* x) { return x[i] * x[k] - value; });
+  s.mark_bound(i, value, false, k);
+  return s;
+}
+
+StateSet product_at_most(int i, int k, double value, std::string name) {
+  StateSet s = StateSet::atom(std::move(name), [i, k, value](const double* x) { return value - x[i] * x[k]; });
+  s.mark_bound(i, value, true, k);
+  return s;
 }
 
 StateSet equal_to(int component, double value) {

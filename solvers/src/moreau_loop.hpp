@@ -82,13 +82,16 @@ MoreauResult run_moreau(const ErasedRelayModel& model, std::span<const double> x
   long until_progress = kProgressEvery;
   const bool has_progress = static_cast<bool>(options.progress);
 
+  // t_k = t0 + k h is formed only where it is used (jumps, the end, a
+  // sample): the same expression, so the same double.
+  auto time_of = [&](long k) { return horizon.t0 + static_cast<double>(k) * options.h; };
   double t = horizon.t0;
   for (long k = 0;; ++k) {
-    t = horizon.t0 + static_cast<double>(k) * options.h;
     // Remark 5: resets at the start of the step.
     long jumps_here = 0;
     bool ended = false;
     while (in_D.contains(x)) {
+      t = time_of(k);
       if (j >= horizon.j) {
         r.cause = TerminationCause::j_reached;
         r.message = "a jump was due at t = " + std::to_string(t) + " but j is the end of JSPAN";
@@ -127,7 +130,10 @@ MoreauResult run_moreau(const ErasedRelayModel& model, std::span<const double> x
       }
     }
     if (ended) break;
-    if (k >= steps) break;
+    if (k >= steps) {
+      t = time_of(k);
+      break;
+    }
     if (!in_C.contains(x)) ++out.steps_outside_C;
     last_lambda = stepper.step(x, xn, out.fixed_point_iterations);
     ++r.stats.steps;
@@ -136,22 +142,23 @@ MoreauResult run_moreau(const ErasedRelayModel& model, std::span<const double> x
     double poison = 0.0;
     for (int i = 0; i < n; ++i) poison += xn[i] * 0.0;
     if (poison != poison) {
+      t = time_of(k);
       r.cause = TerminationCause::state_not_finite;
       r.message = "state not finite after the step at t = " + std::to_string(t);
       break;
     }
     std::swap(x, xn);
     const bool last = k + 1 >= steps;
-    const double t_next = horizon.t0 + static_cast<double>(k + 1) * options.h;
     stored = false;
     if (--until_sample == 0 || last) {
       until_sample = options.sample_every;
-      r.arc.push_back(t_next, j, x);
+      r.arc.push_back(time_of(k + 1), j, x);
       out.multiplier.push_back(last_lambda);
       stored = true;
     }
     if (has_progress && --until_progress == 0) {
       until_progress = kProgressEvery;
+      const double t_next = time_of(k + 1);
       if (!options.progress(moreau_progress(horizon, t_next, j))) {
         // As the event-driven engine: the arc ends at the state reached.
         if (!stored) {

@@ -63,24 +63,47 @@ class MoreauStepper {
     if (m.pid) {
       const auto& p = *m.pid;
       if (p.v != unit_ || p.v < 0) throw InvalidArgument("PID loop: the relay must act on v alone (c = B = e_v)");
-      // σ, φ and v are overwritten by Algorithm 1's update; only the other
-      // components (timers, logic variables) need the smooth flow.
-      pid_needs_flow_ = n() > 3;
+      // σ, φ and v are overwritten by Algorithm 1's update, a declared dwell
+      // timer is advanced inline; only the other components (logic
+      // variables, undeclared timers) need the smooth flow.
+      if (p.timer >= 0 && (p.timer == p.sigma || p.timer == p.phi || p.timer == p.v || p.timer >= n() ||
+                           !(p.timer_delta > 0.0))) {
+        throw InvalidArgument("PID loop: the dwell timer must be a component other than sigma, phi, v, with delta > 0");
+      }
+      timer_ = p.timer;
+      timer_delta_ = p.timer_delta;
       other_.resize(n_);
       for (int i = 0; i < n(); ++i) {
-        if (i != p.sigma && i != p.phi && i != p.v) other_[others_++] = i;
+        if (i != p.sigma && i != p.phi && i != p.v && i != p.timer) other_[others_++] = i;
       }
+      pid_needs_flow_ = others_ > 0;
       has_psi_ = static_cast<bool>(p.psi);
       prepare_physical();
+    }
+    // The variant decided once: step() is one switch on kind_. "standard":
+    // the PID steps in the catalogue's layout σ, φ, v = x[0], x[1], x[2]
+    // and setpoint r = +0, with the indices and r as constants (y − (+0) is
+    // y for every y, so the compiler drops those subtractions; same doubles).
+    const bool standard = m.pid && m.pid->sigma == 0 && m.pid->phi == 1 && m.pid->v == 2 && o.setpoint == 0.0 &&
+                          !std::signbit(o.setpoint);
+    switch (o.variant) {
+      case MoreauVariant::theta: kind_ = Kind::theta; break;
+      case MoreauVariant::algorithm1: kind_ = standard ? Kind::algorithm1_standard : Kind::algorithm1; break;
+      case MoreauVariant::prox:
+        kind_ = !m.pid ? Kind::prox : standard ? Kind::prox_pid_standard : Kind::prox_pid;
+        break;
     }
   }
 
   // One step from x into x_next; returns the multiplier λ.
   double step(const double* x, double* x_next, long& fp_iterations) {
-    switch (o_.variant) {
-      case MoreauVariant::theta: return step_theta(x, x_next);
-      case MoreauVariant::algorithm1: return step_physical(x, x_next, true, fp_iterations);
-      case MoreauVariant::prox: return m_.pid ? step_physical(x, x_next, false, fp_iterations) : step_prox(x, x_next);
+    switch (kind_) {
+      case Kind::theta: return step_theta(x, x_next);
+      case Kind::algorithm1: return step_physical<true, false>(x, x_next, fp_iterations);
+      case Kind::algorithm1_standard: return step_physical<true, true>(x, x_next, fp_iterations);
+      case Kind::prox_pid: return step_physical<false, false>(x, x_next, fp_iterations);
+      case Kind::prox_pid_standard: return step_physical<false, true>(x, x_next, fp_iterations);
+      case Kind::prox: return step_prox(x, x_next);
     }
     return std::numeric_limits<double>::quiet_NaN();
   }
@@ -117,14 +140,20 @@ class MoreauStepper {
   // coordinates (s, v, x_c) of (5)-(6) with un-normalized gains (14). The
   // constants (k̄ = m k, Δt/m, ...) are the products the formulas name,
   // formed once in prepare_physical() (the same doubles as formed per step).
-  double step_physical(const double* x, double* xn, bool fixed_point, long& fp_iterations) {
+  // Not inlined into the loop: inlined (GCC 12, -O3) the same code ran ~40%
+  // slower on pid-coulomb prox (4.4 ms against 3.2 ms for 2e5 steps)
+  // although it executed fewer instructions.
+  template <bool fixed_point, bool standard>
+  [[gnu::noinline]] double step_physical(const double* x, double* xn, long& fp_iterations) {
     const Physical& c = phys_;
-    const double r = c.r;
+    const double r = standard ? 0.0 : c.r;
+    // The component indices: constants in the standard layout.
+    const int i_sigma = standard ? 0 : c.sigma, i_phi = standard ? 1 : c.phi, i_v = standard ? 2 : c.v;
     // Inverse of (16): s − r = −σ/k_i, x_c = ((k_p/k_i) σ − φ)/k_i. The φ of a
     // sample holds x_c[k] of line 5 (the running sum through that sample).
-    const double sA = r - x[c.sigma] / c.ki;
-    const double vA = x[c.v];
-    double xc = (c.kp_ki * x[c.sigma] - x[c.phi]) / c.ki;
+    const double sA = r - over_ki(x[i_sigma]);
+    const double vA = x[i_v];
+    double xc = over_ki(c.kp_ki * x[i_sigma] - x[i_phi]);
     if (first_step_) {
       xc += c.half_dt * ((sA - r) + (sA - r));  // line 5 at k = 1, s_A[0] = s_A[1] = s_0
       first_step_ = false;
@@ -132,7 +161,7 @@ class MoreauStepper {
     const double hv = has_psi_ ? c.m * m_.pid->psi(vA) : 0.0;  // h(v) = ψ̄(v) − ᾱ_v v; ᾱ_v is folded into k_d (7)
     const double free_v = vA + c.dt_m * (hv - c.kp_bar * (sA - r) - c.kd_bar * vA - c.ki_bar * xc);  // line 9, λ = 0
     double lambda = 0.0;
-    if (fixed_point) {
+    if constexpr (fixed_point) {
       lambda = fixed_point_multiplier(free_v, fp_iterations);
     } else {
       // The fixed point's limit: v_E = w + (Δt/m) λ with λ ∈ −F̄_s Sign(v_E).
@@ -146,6 +175,10 @@ class MoreauStepper {
     // Line 5 of the next step needs only s_A[k] and s_A[k+1] = s_E[k]: the
     // running sum through the end of this step, stored in φ.
     const double xc_next = xc + c.half_dt * ((sA - r) + (sE - r));
+    if (timer_ >= 0) {  // τ' = 1 − dz₁(τ/δ), explicit Euler (models::timer_rate, operation for operation)
+      const double rate = 1.0 - std::max(0.0, x[timer_] / timer_delta_ - 1.0);
+      xn[timer_] = x[timer_] + c.dt * rate;
+    }
     if (pid_needs_flow_) {
       m_.smooth_flow(m_.context, x, f_.data());
       for (int k = 0; k < others_; ++k) {  // timers, logic variables: explicit Euler
@@ -153,10 +186,25 @@ class MoreauStepper {
         xn[i] = x[i] + c.dt * f_[i];
       }
     }
-    xn[c.sigma] = -c.ki * (sE - r);
-    xn[c.phi] = -c.kp * (sE - r) - c.ki * xc_next;
-    xn[c.v] = vE;
-    return lambda / c.m;  // normalized multiplier: v' = ... + λ/m
+    xn[i_sigma] = -c.ki * (sE - r);
+    xn[i_phi] = -c.kp * (sE - r) - c.ki * xc_next;
+    xn[i_v] = vE;
+    // normalized multiplier: v' = ... + λ/m (m = 1 or any power of two: exact product)
+    return c.m_power_of_two ? lambda * c.inv_m : lambda / c.m;
+  }
+
+  // y / k_i. When k_i is a power of two (Table 1: k_i = 4), 1/k_i is exact
+  // and y · (1/k_i) is the same double as y / k_i (both are the correctly
+  // rounded value of the same real number): a multiplication instead of a
+  // division on the step's critical path, as a compiler does for a constant.
+  double over_ki(double y) const { return phys_.ki_power_of_two ? y * phys_.inv_ki : y / phys_.ki; }
+  // Whether 1/a is a normal double exactly (a = ±2^k), so y / a == y · (1/a).
+  static bool exact_inverse(double a, double& inv) {
+    int exponent = 0;
+    const double mantissa = std::frexp(a, &exponent);
+    inv = 1.0 / a;
+    return std::isfinite(a) && std::abs(mantissa) == 0.5 && std::isfinite(inv) &&
+           std::abs(inv) >= std::numeric_limits<double>::min();
   }
 
   // Lines 6-13 of Algorithm 1: λ̃[i] = min(max(−F̄_s, λ̃[i−1] − μ ṽ_E[i]), F̄_s).
@@ -185,6 +233,8 @@ class MoreauStepper {
     double dt = 0, m = 1, r = 0, kp = 0, ki = 1, kd = 0;
     double kp_bar = 0, ki_bar = 0, kd_bar = 0, Fs_bar = 0;
     double dt_m = 0, half_dt = 0, kp_ki = 0, mu = 0;
+    double inv_ki = 0, inv_m = 0;  // 1 / k_i, 1 / m, used only when exact
+    bool ki_power_of_two = false, m_power_of_two = false;
     int sigma = 0, phi = 1, v = 2;
   };
 
@@ -196,6 +246,8 @@ class MoreauStepper {
     c.r = o_.setpoint;
     c.kp = p.kp;
     c.ki = p.ki;
+    c.ki_power_of_two = exact_inverse(p.ki, c.inv_ki);
+    c.m_power_of_two = exact_inverse(p.m, c.inv_m);
     c.kd = p.kd;
     c.kp_bar = p.m * p.kp;
     c.ki_bar = p.m * p.ki;
@@ -237,6 +289,7 @@ class MoreauStepper {
     rhs_.resize(n_);
     Ax_.resize(n_);
     h_explicit_ = o_.h * (1.0 - o_.theta);  // the explicit weight h (1 − θ) of A x
+    linear_ = m_.linear;
   }
 
   // y = M q, summed over columns in order (the dynamic GEMV's order).
@@ -250,10 +303,16 @@ class MoreauStepper {
 
   double step_theta(const double* x, double* xn) {
     const double h = o_.h;
-    m_.smooth_flow(m_.context, x, f_.data());
     multiply(A_, x, Ax_.data(), n());
-    // r(x) = f(x) − A x is explicit; A splits θ (implicit) / 1 − θ (explicit).
-    for (int i = 0; i < n(); ++i) rhs_[i] = x[i] + h_explicit_ * Ax_[i] + h * (f_[i] - Ax_[i]);
+    if (linear_) {
+      // f = A x (the model says so): r = f − A x would be exactly ±0, and
+      // adding it changes at most the sign of a zero.
+      for (int i = 0; i < n(); ++i) rhs_[i] = x[i] + h_explicit_ * Ax_[i];
+    } else {
+      // r(x) = f(x) − A x is explicit; A splits θ (implicit) / 1 − θ (explicit).
+      m_.smooth_flow(m_.context, x, f_.data());
+      for (int i = 0; i < n(); ++i) rhs_[i] = x[i] + h_explicit_ * Ax_[i] + h * (f_[i] - Ax_[i]);
+    }
     multiply(M_, rhs_.data(), xn, n());
     double w = cM_[0] * rhs_[0];
     for (int i = 1; i < n(); ++i) w += cM_[i] * rhs_[i];
@@ -269,7 +328,11 @@ class MoreauStepper {
   const int n_;
   int unit_ = -1;
   double cB_ = 0.0;
+  enum class Kind { theta, algorithm1, algorithm1_standard, prox_pid, prox_pid_standard, prox };
+  Kind kind_ = Kind::prox;
   bool pid_needs_flow_ = true, has_psi_ = false;
+  int timer_ = -1;  // a declared dwell timer (PidLoopCoordinates::timer)
+  double timer_delta_ = 0.0;
   VecN f_, w_, B_, c_;
   bool first_step_ = true;
   Physical phys_;
@@ -279,6 +342,7 @@ class MoreauStepper {
   VecN MB_, cM_, rhs_, Ax_;
   double cMB_ = 0.0;
   double h_explicit_ = 0.0;
+  bool linear_ = false;  // f = A x: no r term
 };
 
 }  // namespace hybrid::detail

@@ -18,6 +18,10 @@
 // and, detected when present:
 //   Eigen::Matrix<double, n, n> linear_part() const;   A with f(x) = A x + r(x)
 //                                    (the θ-method is implicit in A only)
+//   bool smooth_flow_is_linear() const;                 true when f(x) = A x
+//                                    exactly (r ≡ 0: smooth_flow computes A x
+//                                    with the same roundings), so the θ step
+//                                    skips r = f − A x
 //   PidLoopCoordinates pid_loop() const;               the physical
 //                                    coordinates Algorithm 1 of the paper works in
 //   components                                          names
@@ -40,6 +44,12 @@ struct PidLoopCoordinates {
   double Fs = 0.0;                       // normalized static friction
   std::function<double(double v)> psi;   // normalized velocity-weakening ψ (empty: 0)
   int sigma = 0, phi = 1, v = 2;         // component indices in x
+  // A dwell timer τ = x[timer] whose smooth flow is τ' = 1 − dz₁(τ/δ) with
+  // δ = timer_delta (the reset laws' regularization; models::timer_rate):
+  // the PID steps advance it inline, by the same formula, instead of
+  // calling smooth_flow for it. −1: none.
+  int timer = -1;
+  double timer_delta = 0.0;
 };
 
 template <class M>
@@ -63,6 +73,7 @@ struct ErasedRelayModel {
   std::vector<double> B, c;
   double F = 0.0;
   std::vector<double> A;  // row-major n×n linear part; empty when the model has none
+  bool linear = false;    // f(x) = A x exactly (smooth_flow_is_linear()): θ needs no r = f − A x
   std::optional<PidLoopCoordinates> pid;
   const void* context = nullptr;
   void (*smooth_flow)(const void* context, const double* x, double* f) = nullptr;
@@ -88,6 +99,7 @@ ErasedRelayModel erase_relay(const M& model) {
   if constexpr (requires { model.linear_part(); }) {
     const Eigen::Matrix<double, n, n, Eigen::RowMajor> A = model.linear_part();
     e.A.assign(A.data(), A.data() + n * n);
+    if constexpr (requires { model.smooth_flow_is_linear(); }) e.linear = model.smooth_flow_is_linear();
   }
   if constexpr (requires { model.pid_loop(); }) e.pid = model.pid_loop();
   e.context = &model;

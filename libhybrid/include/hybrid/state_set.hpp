@@ -49,8 +49,16 @@ class StateSet {
   friend StateSet operator||(const StateSet& a, const StateSet& b);
   friend StateSet operator!(const StateSet& a);
 
-  // Membership with every atom relaxed to g(x) >= -tol.
-  bool contains(const double* x, double tol) const;
+  // Membership with every atom relaxed to g(x) >= -tol. Inline: the
+  // time-stepping loop asks it twice per step.
+  bool contains(const double* x, double tol) const {
+    int pc = entry_;
+    while (pc >= 0) {
+      const Step& s = program_[pc];
+      pc = step_value(s, x) >= -tol ? s.if_true : s.if_false;
+    }
+    return pc == kTrue;
+  }
   template <class Derived>
   bool contains(const Eigen::MatrixBase<Derived>& x, double tol = 0.0) const {
     const Eigen::Matrix<double, Derived::RowsAtCompileTime, 1> copy = x;
@@ -65,6 +73,23 @@ class StateSet {
   // Value of atom i at x, with the atom's sign as it stands in the formula
   // (a negated atom reports −g).
   double atom_value(int i, const double* x) const;
+  // Atom i as a component or product bound, for callers that evaluate all
+  // atoms at once (the simulator, at every step): with y = x[component], or
+  // x[component]·x[factor] when factor ≥ 0, atom_value(i, x) is
+  // g = upper ? bound − y : y − bound, negated when `negated`. False for a
+  // general atom (its value is only available through atom_value).
+  struct BoundForm {
+    int component = -1, factor = -1;
+    double bound = 0.0;
+    bool upper = false, negated = false;
+    bool operator==(const BoundForm&) const = default;
+  };
+  bool bound_form(int i, BoundForm& out) const {
+    const Atom& a = atoms_[i];
+    if (a.component < 0) return false;
+    out = BoundForm{a.component, a.factor, a.bound, a.upper, a.negated};
+    return true;
+  }
   // The atom as it stands in the formula ("not(...)" for a negated one).
   std::string atom_name(int i) const;
   // True for the two atoms of an equality (equal_to): the simulator gives
@@ -94,7 +119,10 @@ class StateSet {
     // A component bound (at_least / at_most): g(x) = x[component] − bound, or
     // bound − x[component] when upper, evaluated inline (the same formula as
     // g, without the std::function call). −1: a general atom, call g.
+    // With factor ≥ 0, a product bound (product_at_least / product_at_most):
+    // x[component] · x[factor] in place of x[component].
     int component = -1;
+    int factor = -1;
     double bound = 0.0;
     bool upper = false;
   };
@@ -102,11 +130,27 @@ class StateSet {
   // instead of a recursive walk: step k tests its atom and continues at
   // if_true or if_false, a step index or one of kTrue / kFalse. The atoms are
   // tested in the same order as the recursive && / || would test them.
+  // A component or product bound is copied into its step, so membership
+  // reads no Atom and calls no std::function for it; component < 0: a
+  // general atom, through atom_value. The bound's orientation and negation
+  // are one sign: sign·(y − bound) is atom_value's g (bound − y for an upper
+  // bound: IEEE subtraction is exactly antisymmetric) up to the sign of a
+  // zero, which g ≥ −tol does not see.
   struct Step {
     int atom;
     int if_true;
     int if_false;
+    int component = -1;
+    int factor = -1;
+    double bound = 0.0;
+    double sign = 1.0;
   };
+  double step_value(const Step& s, const double* x) const {
+    if (s.component < 0) return atom_value(s.atom, x);
+    double y = x[s.component];
+    if (s.factor >= 0) y = x[s.component] * x[s.factor];
+    return s.sign * (y - s.bound);
+  }
   static constexpr int kTrue = -1, kFalse = -2;
   enum class Kind { all, none, atom, conjunction, disjunction };
   struct Node {
@@ -118,7 +162,9 @@ class StateSet {
 
   friend StateSet at_least(int component, double value);
   friend StateSet at_most(int component, double value);
-  void mark_bound(int component, double value, bool upper);  // of the single atom of *this
+  friend StateSet product_at_least(int i, int k, double value, std::string name);
+  friend StateSet product_at_most(int i, int k, double value, std::string name);
+  void mark_bound(int component, double value, bool upper, int factor = -1);  // of the single atom of *this
 
   static StateSet combine(Kind kind, const StateSet& a, const StateSet& b);
   int compile(int node, int if_true, int if_false);  // emits node's code, returns its entry
@@ -165,6 +211,12 @@ StateSet StateSet::atom(std::string name, F g) {
 StateSet at_least(int component, double value);
 StateSet at_most(int component, double value);
 StateSet equal_to(int component, double value);
+// Products of two components, x[i]·x[k] >= c and x[i]·x[k] <= c (the
+// friction loops' φσ ≥ 0, the automata's q v ≥ 0): g(x) = x[i]·x[k] − c and
+// c − x[i]·x[k], evaluated inline like the component bounds. `name` is the
+// atom's name in descriptions and event logs ("phi sigma >= 0").
+StateSet product_at_least(int i, int k, double value, std::string name);
+StateSet product_at_most(int i, int k, double value, std::string name);
 inline StateSet everywhere() { return StateSet::everything(); }
 inline StateSet nowhere() { return StateSet::nothing(); }
 

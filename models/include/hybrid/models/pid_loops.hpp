@@ -33,9 +33,21 @@ inline double timer_rate(double tau, double delta) {
   return 1.0 - std::max(0.0, r - 1.0);
 }
 
+// The PID coordinates with x[tau] declared as the dwell timer of
+// timer_rate (the Moreau PID steps advance it inline, same formula).
+inline PidLoopCoordinates with_timer(PidLoopCoordinates c, int tau, double delta) {
+  c.timer = tau;
+  c.timer_delta = delta;
+  return c;
+}
+
 struct PidLoop : FrictionLoopBase<3> {
   static constexpr std::array<std::string_view, 3> components{"sigma", "phi", "v"};
   Vec<3> smooth_flow(const Vec<3>& x) const { return loop_flow(x); }
+  // Coulomb (ψ ≡ 0): f(x) = A x, and loop_flow computes each row as the
+  // column-order product A x does (the zero entries of A add ±0), so
+  // f − A x is exactly 0 and the θ step may skip it.
+  bool smooth_flow_is_linear() const { return !stribeck; }
   Vec<3> jump(const Vec<3>& x) const { return x; }
   StateSet flow_set() const { return everywhere(); }
   StateSet jump_set() const { return nowhere(); }
@@ -49,15 +61,14 @@ struct ResetPidLoop : FrictionLoopBase<4> {
     return f;
   }
   Vec<4> jump(const Vec<4>& x) const { return {x[0], -p.alpha * x[1], x[2], 0.0}; }
+  PidLoopCoordinates pid_loop() const { return with_timer(FrictionLoopBase<4>::pid_loop(), 3, p.delta); }
   StateSet flow_set() const {
-    return StateSet::atom("phi sigma >= 0", [](const Vec<4>& x) { return x[1] * x[0]; }) ||
-           StateSet::atom("phi v >= 0", [](const Vec<4>& x) { return x[1] * x[2]; }) ||
+    return product_at_least(1, 0, 0.0, "phi sigma >= 0") || product_at_least(1, 2, 0.0, "phi v >= 0") ||
            (at_least(3, 0.0) && at_most(3, p.delta));
   }
   StateSet jump_set() const {
-    return StateSet::atom("phi sigma <= 0", [](const Vec<4>& x) { return -x[1] * x[0]; }) &&
-           StateSet::atom("phi v <= 0", [](const Vec<4>& x) { return -x[1] * x[2]; }) && at_least(3, p.delta) &&
-           at_most(3, 2.0 * p.delta);
+    return product_at_most(1, 0, 0.0, "phi sigma <= 0") && product_at_most(1, 2, 0.0, "phi v <= 0") &&
+           at_least(3, p.delta) && at_most(3, 2.0 * p.delta);
   }
 };
 
@@ -85,10 +96,8 @@ struct TwoStepResetPid : FrictionLoopBase<4> {
   }
   // (41) ∪ (42).
   StateSet jump_set() const {
-    const StateSet d_sigma = StateSet::atom("sigma phi <= 0", [](const Vec<4>& x) { return -x[0] * x[1]; }) &&
-                             equal_to(3, 1.0);
-    const StateSet d_v = StateSet::atom("v phi >= 0", [](const Vec<4>& x) { return x[2] * x[1]; }) &&
-                         equal_to(3, -1.0);
+    const StateSet d_sigma = product_at_most(0, 1, 0.0, "sigma phi <= 0") && equal_to(3, 1.0);
+    const StateSet d_v = product_at_least(2, 1, 0.0, "v phi >= 0") && equal_to(3, -1.0);
     return d_sigma || d_v;
   }
 };
@@ -103,6 +112,7 @@ struct CleggPid : FrictionLoopBase<4> {
   }
   double kpki() const { return p.kp / p.ki; }
   Vec<4> jump(const Vec<4>& x) const { return {x[0], kpki() * x[0], x[2], 0.0}; }
+  PidLoopCoordinates pid_loop() const { return with_timer(FrictionLoopBase<4>::pid_loop(), 3, p.delta); }
   StateSet flow_set() const {
     const double k = kpki();
     return StateSet::atom("(s-r) x_c >= 0", [k](const Vec<4>& x) { return x[0] * x[1] - k * x[0] * x[0]; }) ||
