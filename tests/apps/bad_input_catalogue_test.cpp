@@ -25,20 +25,13 @@
 #include "hybrid/solvers/cvode_integrator.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/odeint_integrator.hpp"
+#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-CliRun hybridsim(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int status = hybridsim::hybridsim_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
+using hybrid::testing::CliRun;
+using hybrid::testing::hybridsim;
 
 // The message without the "hybridsim: error: " prefix and the newline.
 std::string message_of(const CliRun& r) {

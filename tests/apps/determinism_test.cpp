@@ -12,15 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
 
 namespace {
 
-std::string file_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  EXPECT_TRUE(f.good()) << "missing " << path;
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
+using hybrid::testing::file_bytes;
 
 // Runs `args` twice, the k-th time with --out PREFIX.k.csv --summary
 // PREFIX.k.json, and compares the two runs' files byte by byte.

@@ -12,26 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-CliRun hybridsim(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int status = hybridsim::hybridsim_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
-
-std::string file_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  EXPECT_TRUE(f.good()) << "missing " << path;
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
+using hybrid::testing::CliRun;
+using hybrid::testing::hybridsim;
+using hybrid::testing::file_bytes;
 
 // Runs `base` with every state of `states` at once (--threads 2), then
 // from each state alone, and compares the CSVs byte by byte.

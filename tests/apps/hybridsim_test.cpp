@@ -7,20 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-CliRun hybridsim(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  const int status = hybridsim::hybridsim_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
+using hybrid::testing::CliRun;
+using hybrid::testing::hybridsim;
 
 void expect_bad_input(const std::vector<std::string>& args, const std::string& mentions) {
   const CliRun r = hybridsim(args);

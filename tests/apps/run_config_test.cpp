@@ -14,21 +14,15 @@
 #include <unistd.h>
 #include <vector>
 
+#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
 #include "hybridsim/run_config.hpp"
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out, err;
-};
-
-CliRun hybridsim(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int status = hybridsim::hybridsim_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
+using hybrid::testing::CliRun;
+using hybrid::testing::hybridsim;
+using hybrid::testing::file_bytes;
 
 // Atomic (temporary name, then rename): CTest runs the cases of this
 // executable as parallel processes sharing the working directory.
@@ -39,12 +33,6 @@ void write_file(const std::string& path, const std::string& content) {
     f << content;
   }
   std::rename(tmp.c_str(), path.c_str());
-}
-
-std::string file_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  EXPECT_TRUE(f.good()) << "missing " << path;
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
 void remove_files(const std::vector<std::string>& paths) {

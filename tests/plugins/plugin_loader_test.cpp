@@ -6,20 +6,13 @@
 
 #include <sstream>
 
+#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string out, err;
-};
-
-Outcome hybridsim(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int status = hybridsim::hybridsim_main(args, out, err);
-  return {status, out.str(), err.str()};
-}
+using hybrid::testing::CliRun;
+using hybrid::testing::hybridsim;
 
 TEST(Plugin, OneLinePluginIsListedDescribedAndRun) {
   const auto list = hybridsim({"--plugin", COUNTER_PLUGIN, "list"});
