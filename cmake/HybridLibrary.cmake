@@ -1,5 +1,5 @@
 # hybrid_add_library(<part> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
-# One library per folder of ARCHITECTURE.md: target hybrid_<part>, alias and
+# One library per folder of docs/architecture.md: target hybrid_<part>, alias and
 # exported name hybrid::<part>, headers under <folder>/include installed as is.
 function(hybrid_add_library part)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})

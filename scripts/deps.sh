@@ -16,6 +16,7 @@ HYBRID_DEBIAN_PACKAGES=(
   nlohmann-json3-dev   # nlohmann/json: summary JSON output, run --config FILE.json
   libtomlplusplus-dev  # toml++ 3: run --config FILE.toml
   python3-matplotlib   # hybridsim plot / paper figures
+  clang-format         # CTest repo.clang_format: the tree is formatted with .clang-format
 )
 
 hybrid_missing_packages() {

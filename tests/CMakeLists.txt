@@ -26,3 +26,14 @@ if(HYBRID_BUILD_APPS)
   add_subdirectory(plugins)
 endif()
 add_subdirectory(install_consumer)
+
+# The repository itself: it stands alone, its test names are readable, its
+# C++ is formatted with .clang-format.
+add_test(NAME repo.no_outside_references
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/no_outside_references.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME repo.test_names_are_readable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/test_names_are_readable.sh ${PROJECT_BINARY_DIR})
+find_program(HYBRID_CLANG_FORMAT NAMES clang-format-14 clang-format)
+add_test(NAME repo.clang_format
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/clang_format.sh ${PROJECT_SOURCE_DIR} "${HYBRID_CLANG_FORMAT}")
+set_tests_properties(repo.clang_format PROPERTIES SKIP_RETURN_CODE 77)
