@@ -11,19 +11,19 @@
 //  - along solutions: the largest increase of a certificate between
 //    consecutive samples of the figures' arcs (verification/lyapunov_check.hpp,
 //    check_along_arcs), flow and jump steps separately.
-// Header-only: one translation unit (paper_command.cpp) uses it.
-#include <cmath>
+#include <nlohmann/json.hpp>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "hybrid/hybrid_arc.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
-#include "hybridsim/check_command.hpp"
 #include "hybridsim/paper_report.hpp"
 
 namespace hybridsim::paper {
+
+using nlohmann::json;
 
 // A pairing and the paper's statement about it.
 struct CertificateClaim {
@@ -33,97 +33,16 @@ struct CertificateClaim {
   const char* expects;      // "holds" or "fails": what the statement implies for the sampled check
 };
 
-// The pairings of check_command.cpp (certificate → models) with the paper's
-// claims. V (25) is Lyapunov-like only with Coulomb friction (Props. 1, 3);
-// with Stribeck friction the plain and the Coulomb-reset loops hunt (Figs. 8,
-// 20), so no decrease holds there. (37) holds "except for the flowing
-// intervals in C_stick when |phi| in (Finf, Fs)" (Section 6.1).
-inline const std::vector<CertificateClaim>& certificate_claims() {
-  static const std::vector<CertificateClaim> c{
-      {"V25", "pid-coulomb", "Prop. 1: V non-increasing along (17), <grad V, f> = -c v^2 off v = 0 (26)", "holds"},
-      {"V25", "reset-pid-coulomb", "Prop. 3: Prop. 1 along (30) and V(g(x)) <= V(x) on D", "holds"},
-      {"V25", "pid-stribeck", "no claim: hunting (Sections 3.2, 6.1, Fig. 8)", "fails"},
-      {"V25", "reset-pid-coulomb-stribeck", "no claim: (30) does not remove hunting (Section 6.2, Fig. 20)", "fails"},
-      {"Vbar27", "hdelta-coulomb", "Prop. 2: (28a) <grad Vbar, f> = -c v^2 on C, (28b) Vbar(g) <= Vbar on D", "holds"},
-      {"Vhat35", "hdelta-reset-coulomb-shifted", "(35a) <grad Vhat, f> = -c v^2 on C_slip and C_stick, (35b) Vhat(g) <= Vhat on D",
-       "holds"},
-      {"Vinf37", "hdelta-stribeck-limit", "Section 6.1: (28) holds except when flowing in C_stick with |phi| in (Finf, Fs)",
-       "fails"},
-      {"Ve47", "hdelta-reset-stribeck", "Prop. 4: Clarke derivative <= -c v^2 on C, Ve(g_p) <= Ve on each D_p", "holds"}};
-  return c;
-}
+// The pairings of check_command.cpp (certificate → models) with the paper's claims.
+const std::vector<CertificateClaim>& certificate_claims();
 
 struct SampledCheckSettings {
   long samples = 100000;
   unsigned long seed = 1;
 };
 
-// Is the flow counterexample of Vinf37 in the exception the paper states
-// (q = 0, v = 0, Finf < |phi| < Fs)?
-inline bool in_stated_exception(const CertificateClaim& c, const json& x) {
-  if (std::string(c.certificate) != "Vinf37" || !x.is_array() || x.size() < 4) return false;
-  const double phi = std::abs(x[1].get<double>()), Finf = 1.0 / 3.0, Fs = 1.0;
-  return x[3].get<double>() == 0.0 && x[2].get<double>() == 0.0 && phi > Finf && phi < Fs;
-}
-
 // Every pairing, through run_check. Appends a table to report.md.
-inline json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep) {
-  json all = json::array();
-  auto& md = rep.md();
-  md << "## Lyapunov checks on samples of C and D\n\n"
-     << "Each row is `hybridsim check MODEL --lyapunov NAME --samples " << s.samples << " --seed " << s.seed
-     << "` (flow: sup of (<dV, f> + c v^2) / (1 + sum |terms|) on samples of C, c = 2 (kp kd - ki) = 30.4; jump: sup of "
-        "(V(g) - V(x)) / (1 + |V(x)|) on samples of D, jump samples with seed + 1; verdict: both <= 1e-9). Parameters of "
-        "Table 1, delta = 0.01. 'paper' is what the paper's statement implies for that check.\n\n"
-     << "| certificate | model | paper | verdict | flow worst | at (state) | jump worst | at (state) | samples | agrees |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& c : certificate_claims()) {
-    CheckArguments a;
-    a.model = c.model;
-    a.lyapunov = c.certificate;
-    a.samples = s.samples;
-    a.seed = s.seed;
-    std::ostringstream out;
-    json e{{"certificate", c.certificate}, {"model", c.model}, {"paper_statement", c.statement},
-           {"paper_expects", c.expects},   {"samples_per_set", s.samples}, {"seed", s.seed},
-           {"solver", "none (sampled states)"}};
-    try {
-      run_check(a, out);
-      const json r = json::parse(out.str());
-      const std::string verdict = r.at("verdict").get<std::string>();
-      e["verdict"] = verdict;
-      e["flow_worst"] = r.at("flow_max");
-      e["flow_counterexample"] = r.at("flow_counterexample");
-      e["flow_samples"] = r.at("flow_samples");
-      e["jump_worst"] = r.at("jump_max");
-      e["jump_counterexample"] = r.at("jump_counterexample");
-      e["jump_samples"] = r.at("jump_samples");
-      if (r["jump_samples"].get<long>() == 0) {  // no jump set: nothing to report
-        e.erase("jump_worst");
-        e.erase("jump_counterexample");
-      }
-      e["rate"] = r.at("rate");
-      e["tolerance"] = r.at("tolerance");
-      const bool agrees = verdict == c.expects;
-      e["agrees_with_paper"] = agrees;
-      if (std::string(c.certificate) == "Vinf37") e["counterexample_in_stated_exception"] = in_stated_exception(c, r["flow_counterexample"]);
-      const auto num = [](const json& v) { return v.is_number() ? fmt(v.get<double>(), 3) : std::string("—"); };
-      md << "| " << c.certificate << " | " << c.model << " | " << c.expects << " | **" << verdict << "** | "
-         << num(r["flow_max"]) << " | " << fmt_json_vec(r["flow_counterexample"]) << " | " << num(r["jump_max"]) << " | "
-         << fmt_json_vec(r["jump_counterexample"]) << " | " << r["flow_samples"].dump() << " + " << r["jump_samples"].dump()
-         << " | " << (agrees ? "yes" : "**no**") << " |\n";
-    } catch (const std::exception& ex) {
-      e["verdict"] = "error";
-      e["error"] = ex.what();
-      e["agrees_with_paper"] = false;
-      md << "| " << c.certificate << " | " << c.model << " | " << c.expects << " | error: " << ex.what()
-         << " | | | | | | no |\n";
-    }
-    all.push_back(e);
-  }
-  md << "\n";
-  return all;
-}
+json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep);
 
 // One along-solution check: the largest relative increase of V between
 // consecutive samples of `arcs` (divided by max V at their initial states),
@@ -134,75 +53,10 @@ struct AlongSolutionCheck {
   std::size_t first_step = 0;  // steps k -> k + 1 with k < first_step are not checked
 };
 
-inline json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::HybridArc> arcs,
-                                 const hybrid::verification::StateFunction& V) {
-  double scale = 0.0;
-  for (const auto& a : arcs) scale = std::max(scale, V(a.x(0)));
-  if (!(scale > 0.0)) scale = 1.0;
-  const auto r = hybrid::verification::check_along_arcs(
-      arcs, V, {.flow_tolerance = c.tolerance, .jump_tolerance = c.tolerance, .scale = scale, .first_step = c.first_step});
-  const bool holds = r.flow.holds && r.jump.holds;
-  const auto where = [&](const hybrid::verification::CheckReport& cr, const hybrid::verification::ArcStep& at) {
-    if (cr.samples == 0) return json(nullptr);
-    return json{{"initial_condition", at.arc + 1}, {"t", at.t}, {"j", at.j}, {"state", cr.counterexample}};
-  };
-  const auto worst = [](const hybrid::verification::CheckReport& cr) {
-    return cr.samples > 0 ? finite_or_null(cr.worst) : json(nullptr);
-  };
-  json e{{"certificate", c.certificate},
-          {"figure", c.figure},
-          {"model", c.model},
-          {"solver", c.solver},
-          {"paper_expects", c.paper_expects},
-          {"note", c.note},
-          {"verdict", holds ? "holds" : "fails"},
-          {"agrees_with_paper", (holds ? "holds" : "fails") == c.paper_expects},
-          {"scale", scale},
-          {"tolerance", c.tolerance},
-          {"first_step_checked", c.first_step},
-          {"flow_worst_relative_increase", worst(r.flow)},
-          {"flow_where", where(r.flow, r.flow_at)},
-          {"flow_steps", r.flow.samples},
-          {"jump_worst_relative_increase", worst(r.jump)},
-          {"jump_where", where(r.jump, r.jump_at)},
-          {"jump_steps", r.jump.samples}};
-  for (const char* k : {"flow", "jump"}) {  // no such steps: nothing to report
-    if (e[std::string(k) + "_steps"].get<long>() == 0) {
-      e.erase(std::string(k) + "_worst_relative_increase");
-      e.erase(std::string(k) + "_where");
-    }
-  }
-  return e;
-}
+json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::HybridArc> arcs,
+                          const hybrid::verification::StateFunction& V);
 
-inline void along_solution_table(const json& checks, std::ostringstream& md) {
-  md << "## Lyapunov checks along the figures' solutions\n\n"
-     << "Largest increase of V between consecutive samples, divided by the largest V at the initial states "
-        "(verification `check_along_arcs`), flow steps and jump steps apart; verdict: both <= tolerance.\n\n"
-     << "| certificate | figure | model, solver | paper | tolerance | verdict | flow worst | at (IC, t, state) | jump worst | at (IC, t, state) | agrees |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto num = [](const json& v) { return v.is_number() ? fmt(v.get<double>(), 3) : std::string("—"); };
-  const auto at = [](const json& w) {
-    if (w.is_null()) return std::string("—");
-    return "IC " + w["initial_condition"].dump() + ", t = " + fmt(w["t"].get<double>(), 5) + ", " +
-           fmt_json_vec(w["state"]);
-  };
-  for (const auto& c : checks) {
-    md << "| " << c["certificate"].get<std::string>() << " | " << c["figure"].get<std::string>() << " | `"
-       << c["model"].get<std::string>() << "`, " << c["solver"].get<std::string>() << " | "
-       << c["paper_expects"].get<std::string>() << " | " << num(c["tolerance"]) << " | **" << c["verdict"].get<std::string>() << "** | "
-       << num(c.value("flow_worst_relative_increase", json())) << " | " << at(c.value("flow_where", json())) << " | "
-       << num(c.value("jump_worst_relative_increase", json())) << " | " << at(c.value("jump_where", json())) << " | "
-       << (c["agrees_with_paper"].get<bool>() ? "yes" : "**no**") << " |\n";
-  }
-  md << "\n";
-  for (const auto& c : checks) {
-    if (!c["note"].get<std::string>().empty()) {
-      md << "- " << c["certificate"].get<std::string>() << " / " << c["figure"].get<std::string>() << ": "
-         << c["note"].get<std::string>() << "\n";
-    }
-  }
-  md << "\n";
-}
+// report.md: the table of along-solution checks, then their notes.
+void along_solution_table(const json& checks, std::ostringstream& md);
 
 }  // namespace hybridsim::paper

@@ -6,15 +6,12 @@
 // tau), the best complete match reported as a sup distance at the samples
 // and as the (tau, eps)-closeness eps (the graphical distance, which allows
 // the O(h) shift of the jump times of time-stepping).
-// Header-only: one translation unit (paper_command.cpp) uses it.
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "hybridsim/compare_command.hpp"
-#include "hybridsim/paper_report.hpp"
+#include "hybridsim/paper_run.hpp"
 
 namespace hybridsim::paper {
 
@@ -25,68 +22,23 @@ struct RepresentationCase {
   std::string variant = "prox";
 };
 
-inline CompareArguments compare_arguments(const RepresentationCase& c) {
-  CompareArguments a;
-  a.inclusion = c.inclusion;
-  a.automaton = c.automaton;
-  std::ostringstream x;
-  x.precision(17);
-  for (std::size_t i = 0; i < c.x0.size(); ++i) x << (i ? "," : "") << c.x0[i];
-  a.x0 = x.str();
-  std::ostringstream span;
-  span.precision(17);
-  span << "0," << c.T;
-  a.tspan = span.str();
-  a.dt = c.h;
-  a.moreau_variant = c.variant;
-  return a;
-}
+// One compare run; the JSON of run_compare plus the settings (or "error").
+json representation_distance(const RepresentationCase& c);
 
-// One compare run; the JSON of run_compare plus the settings.
-inline json representation_distance(const RepresentationCase& c) {
-  const CompareArguments a = compare_arguments(c);
-  std::ostringstream out;
-  json e{{"lemma", c.lemma},        {"inclusion", c.inclusion}, {"automaton", c.automaton}, {"x0", c.x0},
-         {"T", c.T},                {"h", c.h},                 {"moreau_variant", c.variant},
-         {"cvode_rtol", a.rtol},    {"cvode_atol", a.atol},     {"cvode_max_step", 2e-3}};
-  try {
-    run_compare(a, out);
-    const json r = json::parse(out.str());
-    e["sup_distance"] = r.at("sup_distance");
-    e["tau_eps"] = r.at("tau_eps");
-    e["matched_automaton_x0"] = r.at("matched");
-    e["candidates"] = r.at("candidates");
-    e["automaton_solutions"] = r.at("solutions");
-    e["complete_solutions"] = r.at("complete");
-    e["message"] = r.at("message");
-  } catch (const std::exception& ex) {
-    e["sup_distance"] = nullptr;
-    e["tau_eps"] = nullptr;
-    e["error"] = ex.what();
-  }
-  return e;
-}
+// Lemma 3 (pid-coulomb vs hdelta-coulomb) and Lemma 7 (reset-pid-stribeck
+// vs hdelta-reset-stribeck) from the five Coulomb and Stribeck initial
+// conditions at each of the run's steps.
+struct LemmaRuns {
+  json lemma3 = json::array(), lemma7 = json::array();
+  // Per initial condition, the matched automaton state at the first step
+  // (an object with q and tau), or null: the initial logic states (q0,
+  // tau0) of the automata of Figs. 10 and 24.
+  std::vector<json> matched3, matched7;
+};
+LemmaRuns lemma_representation_runs(PaperRun& run);
 
-inline void representation_table(const json& rows, std::ostringstream& md) {
-  md << "| lemma | inclusion (Moreau) | automaton (CVODE) | x0 | h | matched automaton x0 | complete / solutions | sup distance | (tau, eps) eps |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
-  const auto num = [](const json& v) { return v.is_number() ? fmt(v.get<double>(), 3) : std::string("—"); };
-  for (const auto& r : rows) {
-    std::string matched = "—";
-    if (r.contains("matched_automaton_x0") && r["matched_automaton_x0"].is_object()) {
-      matched.clear();
-      for (const auto& [k, v] : r["matched_automaton_x0"].items()) {
-        if (k == "q" || k == "tau") matched += (matched.empty() ? "" : ", ") + k + " = " + fmt(v.get<double>());
-      }
-    }
-    md << "| " << r["lemma"].get<std::string>() << " | `" << r["inclusion"].get<std::string>() << "` "
-       << r["moreau_variant"].get<std::string>() << " | `" << r["automaton"].get<std::string>() << "` | "
-       << fmt_json_vec(r["x0"]) << " | " << fmt(r["h"].get<double>()) << " | " << matched << " | "
-       << (r.contains("complete_solutions") ? r["complete_solutions"].dump() + " / " + r["automaton_solutions"].dump()
-                                            : std::string("—"))
-       << " | " << num(r["sup_distance"]) << " | " << num(r["tau_eps"]) << " |\n";
-  }
-  md << "\n";
-}
+// report.md's "Representation distances" and numbers.json["representation"]
+// (with the rows of Conjecture 1's (33) against (30), conjecture1_rows).
+void representation_section(PaperRun& run, const LemmaRuns& lemmas, const json& conjecture1_rows);
 
 }  // namespace hybridsim::paper

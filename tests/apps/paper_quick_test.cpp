@@ -44,7 +44,7 @@ void EveryKeyPresentAndEveryNumberFinite(const json& numbers_, [[maybe_unused]] 
     EXPECT_TRUE(numbers_.contains(key)) << key;
   }
   expect_finite(numbers_, "numbers");
-  // Table 2 (a): -6.01, -0.19 ± 0.79i (NOTES.md "Checked identities").
+  // Table 2 (a): -6.01, -0.19 ± 0.79i (docs/paper_notes.md "Checked identities").
   double min_re = 0.0;
   for (const auto& e : numbers_["eigenvalues_A"]["a"]) min_re = std::min(min_re, e["re"].get<double>());
   EXPECT_NEAR(min_re, -6.01, 0.01);
