@@ -2,7 +2,7 @@
 // coordinates x = (σ, φ, v) of (16). Expected values come from hand analysis
 // of the phases (stated in each test) or from an RK4 integration of the slip
 // ODE written here, independent of the library. Default gains: Table 1
-// (k_p = 3, k_i = 4, k_d = 6.4, F_s = 1), NOTES.md "Coordinates and data".
+// (k_p = 3, k_i = 4, k_d = 6.4, F_s = 1), docs/paper_notes.md "Coordinates and data".
 #include <gtest/gtest.h>
 
 #include <array>
@@ -69,7 +69,7 @@ TEST(CoulombReference, EquilibriumInTheAttractorSticksForever) {
 TEST(CoulombReference, SlipPhaseMatchesRk4OfTheAffineOde) {
   // x0 = (2, 0, 0): v0 = 0, |φ0| = 0 ≤ F_s, σ0 = 2 > 0, so stick for
   // (F_s − 0)/2 = 0.5, then slip q = +1 from (2, 1, 0). RK4 with h = 1e-4
-  // has a global error ~ T h⁴ |λ|⁵ / 120 ≈ 3e-14 here (|λ|max ≈ 6.01, NOTES.md).
+  // has a global error ~ T h⁴ |λ|⁵ / 120 ≈ 3e-14 here (|λ|max ≈ 6.01, docs/paper_notes.md).
   const CoulombPidGains g;
   const CoulombPidReference r(g, Vec(2.0, 0.0, 0.0), 20.0);
   ASSERT_GE(r.phases().size(), 3u);

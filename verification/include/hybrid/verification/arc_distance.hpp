@@ -1,6 +1,6 @@
 #pragma once
 // How far apart two hybrid arcs are, for comparing solutions that jump at
-// slightly different times (see "Comparing solutions" in NUMERICS.md).
+// slightly different times (see "Comparing solutions" in docs/numerics.md).
 //
 // (τ, ε)-closeness (Goebel, Sanfelice, Teel 2012, Def. 5.23, in its t + j ≤ τ
 // form): φ1 and φ2 are (τ, ε)-close if for every (t, j) ∈ dom φ1 with

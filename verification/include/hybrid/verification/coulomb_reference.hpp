@@ -1,7 +1,7 @@
 #pragma once
 // Semi-analytic reference solution of the PID-controlled mass with Coulomb
 // friction, (17) of the paper with ψ ≡ 0, in the coordinates x = (σ, φ, v)
-// of (16) (normalized gains, see NOTES.md "Coordinates and data"):
+// of (16) (normalized gains, see docs/paper_notes.md "Coordinates and data"):
 //
 //   x' ∈ A x + b0 (−F_s Sign(v)),  A = [[0, 0, −k_i], [1, 0, −k_p], [0, 1, −k_d]],
 //   b0 = (0, 0, 1),  Sign(0) = [−1, 1].
@@ -104,7 +104,7 @@ class CoulombPidReference {
 // Quantities of Section 4 used to check the reference (and other solvers).
 // |x|_A² of (19): σ² + v² + dz_{F_s}(φ)².
 double coulomb_distance_sq(const CoulombPidGains& g, const Eigen::Vector3d& x);
-// V of (25a) with M = [[k_d/k_i, −1], [−1, k_p]] (NOTES.md reading of the
+// V of (25a) with M = [[k_d/k_i, −1], [−1, k_p]] (docs/paper_notes.md reading of the
 // transpose typo); the min over f ∈ F_s Sign(v) is (φ − F_s sign v)² for
 // v ≠ 0 and dz_{F_s}(φ)² for v = 0 (exactly 0 only).
 double coulomb_lyapunov_V(const CoulombPidGains& g, const Eigen::Vector3d& x);
