@@ -1,5 +1,7 @@
 #include "hybridsim/paper_representation.hpp"
 
+#include <sstream>
+
 #include "hybridsim/compare_command.hpp"
 #include "hybridsim/paper_arc_measures.hpp"
 #include "hybridsim/paper_format.hpp"

@@ -7,7 +7,6 @@
 // and as the (tau, eps)-closeness eps (the graphical distance, which allows
 // the O(h) shift of the jump times of time-stepping).
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 

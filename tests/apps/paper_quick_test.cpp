@@ -1,7 +1,8 @@
 // `hybridsim paper --quick`: every figure of the paper's list has its PNGs
 // and CSVs, report.md links only existing figures, every key of
 // numbers.json is there, every number is finite (a null would mean "not
-// computed"), every verdict is "holds" or "fails".
+// computed"), every verdict is "holds" or "fails". Also the measures behind
+// the decay rates and inter-reset times, on closed-form arcs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
+#include <span>
 #include <sstream>
 
+#include "hybridsim/paper_arc_measures.hpp"
 #include "hybridsim/run_command.hpp"
 
 namespace {
@@ -146,6 +149,39 @@ void ResetsAndFitsCarryTheirProvenance(const json& numbers_, [[maybe_unused]] co
     EXPECT_LT(e["Vhat35_along_33"]["rate_per_unit_time"].get<double>(), 0.0) << e.dump();
   }
   for (const char* g : {"b", "c"}) EXPECT_EQ(numbers_["resets_gains_bc"][g]["runs"].size(), 5u) << g;
+}
+
+// The measures behind numbers.json's fitted decay rates and inter-reset
+// times, on arcs whose answers are known in closed form.
+TEST(PaperMeasures, FitLogDecayRecoversTheRateOfAnExponentialInItsWindow) {
+  // V = 3 e^{-0.5 t} at t = 0, 0.1, ..., 10, and V = 0 (below the floor) from
+  // t = 8 on: the fit uses t in [2, 7.9] and ln V is exactly linear there.
+  hybrid::HybridArc arc(1, {"V"});
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.1 * k, v = t < 7.95 ? 3.0 * std::exp(-0.5 * t) : 0.0;
+    arc.push_back(t, 0, &v);
+  }
+  const auto V = [](std::span<const double> x) { return x[0]; };
+  const hybridsim::paper::LogFit fit = hybridsim::paper::fit_log_decay(arc, V, 2.0 - 1e-9, 1e-14);
+  EXPECT_NEAR(fit.slope, -0.5, 1e-12);
+  EXPECT_NEAR(fit.t_from, 2.0, 1e-12);
+  EXPECT_NEAR(fit.t_to, 7.9, 1e-12);
+  EXPECT_EQ(fit.samples, 60);
+  // Fewer than three samples above the floor: no rate (null in numbers.json).
+  EXPECT_TRUE(std::isnan(hybridsim::paper::fit_log_decay(arc, V, 7.85, 1e-14).slope));
+}
+
+TEST(PaperMeasures, InterResetTimesAreTheGapsAndThePlotArcIsNeverEmpty) {
+  EXPECT_EQ(hybridsim::paper::inter_reset_json({1.0, 1.5, 3.0}), json::parse("[0.5, 1.5]"));
+  const hybrid::HybridArc gaps = hybridsim::paper::inter_reset_arc({1.0, 1.5, 3.0});
+  ASSERT_EQ(gaps.size(), 2u);
+  EXPECT_EQ(gaps.t(1), 3.0);
+  EXPECT_EQ(gaps.x(1)[0], 1.5);
+  // One reset or none: one sample at (0, 0), since the plot script needs one.
+  const hybrid::HybridArc none = hybridsim::paper::inter_reset_arc({2.0});
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none.t(0), 0.0);
+  EXPECT_EQ(none.x(0)[0], 0.0);
 }
 
 // One test, one run: gtest_discover_tests runs each TEST in its own process
