@@ -1,5 +1,7 @@
 #include "hybridsim/arc_command.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <sstream>
 #include <nlohmann/json.hpp>
@@ -53,6 +55,15 @@ hybrid::HybridArc read_arc(const std::string& path) {
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
+
+std::string arc_word_problem(const std::vector<std::string>& args) {
+  static const char* const arc_names[] = {"resample", "restrict", "select", "stats", "closeness"};
+  const bool known =
+      args.size() > 1 && std::find(std::begin(arc_names), std::end(arc_names), args[1]) != std::end(arc_names);
+  if (args.size() > 1 && (known || args[1].rfind('-', 0) == 0)) return {};
+  return (args.size() == 1 ? std::string("arc needs a command") : "unknown arc command '" + args[1] + "'") +
+         " (arc commands: resample, restrict, select, stats, closeness)";
+}
 
 ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a) {
   auto* arc = app.add_subcommand("arc", "operations on solution CSV files (t,j,<components>)");

@@ -26,6 +26,10 @@ struct ArcCommands {
 };
 
 ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a);
+// `args` starts with "arc": the message for a missing or unknown arc
+// command (CLI11's own is less clear), or "" when the words may be parsed.
+std::string arc_word_problem(const std::vector<std::string>& args);
+
 // Runs the parsed arc subcommand; returns false when none was parsed.
 bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& out);
 

@@ -51,15 +51,17 @@ CLI::App* add_compare_command(CLI::App& app, CompareArguments& a) {
   return c;
 }
 
-int run_compare(const CompareArguments& a, std::ostream& out) {
-  auto inclusion = hybrid::models::make_model(a.inclusion);
-  auto automaton = hybrid::models::make_model(a.automaton);
-  for (const auto& p : a.params) {
+namespace {
+
+// --param NAME=VALUE on both models, where the parameter exists (on one at least).
+void apply_parameters(const std::vector<std::string>& params, hybrid::RunnableModel& inclusion,
+                      hybrid::RunnableModel& automaton) {
+  for (const auto& p : params) {
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0) throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
     const std::string name = p.substr(0, eq), text = p.substr(eq + 1);
     bool used = false;
-    for (auto* m : {inclusion.get(), automaton.get()}) {
+    for (auto* m : {&inclusion, &automaton}) {
       for (const auto& info : m->parameters()) {
         if (info.name == name) {
           m->set_parameter_text(name, text);
@@ -69,58 +71,56 @@ int run_compare(const CompareArguments& a, std::ostream& out) {
     }
     if (!used) throw hybrid::InvalidArgument("--param: neither model has a parameter '" + name + "'");
   }
-  const auto relay = inclusion->relay();
-  if (!relay) throw hybrid::InvalidArgument("--inclusion " + a.inclusion + " is not a relay inclusion (use e.g. pid-coulomb)");
-  if (automaton->relay()) throw hybrid::InvalidArgument("--automaton " + a.automaton + " is a relay inclusion, not an automaton");
+}
 
-  const auto inc_names = inclusion->component_names();
-  const auto aut_names = automaton->component_names();
-  const std::vector<double> x0 = parse_initial_state(a.x0, inc_names, inclusion->default_initial_state());
-  const auto [t0, T] = parse_time_span(a.tspan);
-
-  // Shared components (compared) and free ones (searched).
+// The automaton's components shared by name with the inclusion (compared)
+// and its own ones (searched over their grids).
+struct ComponentMatch {
   std::vector<int> shared_inc, shared_aut, free_aut;
+};
+
+ComponentMatch match_components(const std::vector<std::string>& inc_names, const std::vector<std::string>& aut_names) {
+  ComponentMatch m;
   for (int k = 0; k < static_cast<int>(aut_names.size()); ++k) {
     int found = -1;
     for (int i = 0; i < static_cast<int>(inc_names.size()); ++i) {
       if (inc_names[i] == aut_names[k]) found = i;
     }
     if (found >= 0) {
-      shared_inc.push_back(found);
-      shared_aut.push_back(k);
+      m.shared_inc.push_back(found);
+      m.shared_aut.push_back(k);
     } else {
-      free_aut.push_back(k);
+      m.free_aut.push_back(k);
     }
   }
-  if (shared_inc.empty()) throw hybrid::InvalidArgument("compare: the two models share no component names");
+  if (m.shared_inc.empty()) throw hybrid::InvalidArgument("compare: the two models share no component names");
+  return m;
+}
 
-  hybrid::MoreauOptions mo;
-  mo.h = a.dt;
-  mo.variant = hybrid::moreau_variant_from_string(a.moreau_variant);
-  mo.theta = a.theta;
-  const hybrid::Horizon horizon{.t0 = t0, .t = T, .j = 100000};
-  const auto incl = hybrid::simulate_moreau(*relay, x0, horizon, mo);
-  std::vector<std::string> names;
-  for (int i : shared_inc) names.push_back(inc_names[i]);
-  const hybrid::HybridArc incl_shared = hybrid::select_components(incl.simulation.arc, shared_inc);
-
-  // Candidates: the shared components from x0, the free ones over their grids.
-  const double dwell = parameter_value(*automaton, "dwell", 0.01);
+// Every automaton solution (CVODE, all branches) from each candidate: the
+// shared components from x0, the free ones over their grids.
+std::vector<hybrid::verification::AutomatonCandidate> automaton_candidates(const CompareArguments& a,
+                                                                           const hybrid::RunnableModel& automaton,
+                                                                           const ComponentMatch& m,
+                                                                           const std::vector<double>& x0,
+                                                                           const hybrid::Horizon& horizon) {
+  const auto aut_names = automaton.component_names();
+  const double dwell = parameter_value(automaton, "dwell", 0.01);
   std::vector<std::vector<double>> grids;
-  for (int k : free_aut) grids.push_back(search_values(aut_names[k], dwell));
+  for (int k : m.free_aut) grids.push_back(search_values(aut_names[k], dwell));
   hybrid::SimulationOptions so;
-  so.priority = automaton->default_priority().value_or(hybrid::Priority::jump);
+  so.priority = automaton.default_priority().value_or(hybrid::Priority::jump);
   so.rtol = a.rtol;
   so.atol = a.atol;
   so.max_step = 2e-3;
   hybrid::CvodeIntegrator cvode;
-  const hybrid::ErasedModel erased = automaton->erased();
+  const hybrid::ErasedModel erased = automaton.erased();
   std::vector<hybrid::verification::AutomatonCandidate> candidates;
   std::vector<std::size_t> index(grids.size(), 0);
   for (bool more = true; more;) {
     std::vector<double> xa(aut_names.size(), 0.0);
-    for (std::size_t s = 0; s < shared_aut.size(); ++s) xa[shared_aut[s]] = x0[shared_inc[s]];
-    for (std::size_t f = 0; f < free_aut.size(); ++f) xa[free_aut[f]] = grids[f][index[f]];
+    for (std::size_t s = 0; s < m.shared_aut.size(); ++s) xa[m.shared_aut[s]] = x0[m.shared_inc[s]];
+    for (std::size_t f = 0; f < m.free_aut.size(); ++f) xa[m.free_aut[f]] = grids[f][index[f]];
     hybrid::verification::AutomatonCandidate c;
     c.initial_state = xa;
     try {
@@ -140,11 +140,12 @@ int run_compare(const CompareArguments& a, std::ostream& out) {
       index[f] = 0;
     }
   }
-  const auto project = [&](std::span<const double> xa, std::span<double> xi) {
-    for (std::size_t s = 0; s < shared_aut.size(); ++s) xi[s] = xa[shared_aut[s]];
-  };
-  const auto rep = hybrid::verification::compare_representation(incl_shared, candidates, project, T, a.tau);
+  return candidates;
+}
 
+nlohmann::json report_json(const CompareArguments& a, const std::vector<std::string>& names,
+                           const std::vector<std::string>& aut_names,
+                           const hybrid::verification::RepresentationReport& rep) {
   nlohmann::json j;
   j["inclusion"] = a.inclusion;
   j["automaton"] = a.automaton;
@@ -163,7 +164,41 @@ int run_compare(const CompareArguments& a, std::ostream& out) {
   nlohmann::json matched = nlohmann::json::object();
   for (std::size_t k = 0; k < rep.matched.size(); ++k) matched[aut_names[k]] = rep.matched[k];
   j["matched"] = matched;
-  out << j.dump(2) << "\n";
+  return j;
+}
+
+}  // namespace
+
+int run_compare(const CompareArguments& a, std::ostream& out) {
+  auto inclusion = hybrid::models::make_model(a.inclusion);
+  auto automaton = hybrid::models::make_model(a.automaton);
+  apply_parameters(a.params, *inclusion, *automaton);
+  const auto relay = inclusion->relay();
+  if (!relay) throw hybrid::InvalidArgument("--inclusion " + a.inclusion + " is not a relay inclusion (use e.g. pid-coulomb)");
+  if (automaton->relay()) throw hybrid::InvalidArgument("--automaton " + a.automaton + " is a relay inclusion, not an automaton");
+
+  const auto inc_names = inclusion->component_names();
+  const auto aut_names = automaton->component_names();
+  const std::vector<double> x0 = parse_initial_state(a.x0, inc_names, inclusion->default_initial_state());
+  const auto [t0, T] = parse_time_span(a.tspan);
+  const ComponentMatch m = match_components(inc_names, aut_names);
+
+  hybrid::MoreauOptions mo;
+  mo.h = a.dt;
+  mo.variant = hybrid::moreau_variant_from_string(a.moreau_variant);
+  mo.theta = a.theta;
+  const hybrid::Horizon horizon{.t0 = t0, .t = T, .j = 100000};
+  const auto incl = hybrid::simulate_moreau(*relay, x0, horizon, mo);
+  std::vector<std::string> names;
+  for (int i : m.shared_inc) names.push_back(inc_names[i]);
+  const hybrid::HybridArc incl_shared = hybrid::select_components(incl.simulation.arc, m.shared_inc);
+
+  const auto candidates = automaton_candidates(a, *automaton, m, x0, horizon);
+  const auto project = [&](std::span<const double> xa, std::span<double> xi) {
+    for (std::size_t s = 0; s < m.shared_aut.size(); ++s) xi[s] = xa[m.shared_aut[s]];
+  };
+  const auto rep = hybrid::verification::compare_representation(incl_shared, candidates, project, T, a.tau);
+  out << report_json(a, names, aut_names, rep).dump(2) << "\n";
   return rep.complete > 0 ? 0 : 1;
 }
 

@@ -8,9 +8,8 @@
 #include <sstream>
 
 #include "hybrid/errors.hpp"
-#include "hybrid/solvers/cvode_integrator.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
-#include "hybrid/solvers/odeint_integrator.hpp"
+#include "hybrid/solvers/solver_registry.hpp"
 #include "hybridsim/ensemble_progress.hpp"
 #include "hybridsim/output_paths.hpp"
 #include "hybridsim/parallel_runs.hpp"
@@ -35,61 +34,62 @@ nlohmann::json named_state(const std::vector<std::string>& names, const std::vec
   return j;
 }
 
-}  // namespace
-
-int run_ensemble(const RunArguments& a, const std::vector<std::vector<double>>& states, std::ostream& out,
-                 std::ostream& err) {
-  const std::size_t n = states.size();
-  if (a.explore) {
-    throw hybrid::InvalidArgument("--explore takes one initial state, got " + std::to_string(n) +
-                                  " (run the states one by one)");
-  }
-  const int threads = worker_threads(a.threads, n);
-  const hybrid::Horizon horizon = run_horizon(a);
-  horizon.validate();
+// Everything the solutions share, made and checked on the calling thread
+// before any of them starts.
+struct Ensemble {
+  const RunArguments& a;
+  const std::vector<std::vector<double>>& states;
+  const hybrid::SolverBackend& backend;
+  hybrid::Horizon horizon;
   // One model instance per solution, made here on the calling thread (the
   // catalogue is not promised to be safe to use from several threads).
   std::vector<std::unique_ptr<hybrid::RunnableModel>> models;
-  for (std::size_t k = 0; k < n; ++k) models.push_back(configured_model(a));
-  const hybrid::RunnableModel& model = *models[0];
-  hybrid::SimulationOptions options = simulation_options(a, model);
-  // SIGINT (Ctrl-C) cancels the running solutions through the callback;
-  // the scheduler starts no new ones.
-  options.progress = [](const hybrid::SimulationProgress&) { return !interrupted(); };
-  options.validate();
-  const bool moreau = a.solver == "moreau";
-  std::optional<hybrid::MoreauOptions> mo;
-  if (moreau) {
-    mo = moreau_options(a);
-    mo->progress = options.progress;  // SIGINT cancels running Moreau solutions too
-    mo->validate();
-    if (!model.relay()) {
-      throw hybrid::InvalidArgument("--solver moreau needs a relay inclusion; " + model.name() +
-                                    " has a single-valued flow (use cvode or odeint)");
+  hybrid::SimulationOptions options;
+  std::optional<hybrid::MoreauOptions> moreau;  // time stepping only
+  std::vector<std::string> names;
+  std::string integrator_name;
+
+  Ensemble(const RunArguments& args, const std::vector<std::vector<double>>& x0s, std::ostream& err)
+      : a(args), states(x0s), backend(hybrid::solver_backend(args.solver)), horizon(run_horizon(args)) {
+    horizon.validate();
+    for (std::size_t k = 0; k < states.size(); ++k) models.push_back(configured_model(a));
+    const hybrid::RunnableModel& model = *models[0];
+    options = simulation_options(a, model);
+    // SIGINT (Ctrl-C) cancels the running solutions through the callback;
+    // the scheduler starts no new ones.
+    options.progress = [](const hybrid::SimulationProgress&) { return !interrupted(); };
+    options.validate();
+    if (backend.kind == hybrid::SolverKind::time_stepping) {
+      moreau = moreau_options(a);
+      moreau->progress = options.progress;  // SIGINT cancels running Moreau solutions too
+      moreau->validate();
+      require_relay(model, a);
+      integrator_name = a.solver;
+    } else {
+      integrator_name = backend.make_integrator()->name();
     }
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      check_initial_state(model, a, states[k], "x0[" + std::to_string(k) + "]", err);
+    }
+    for (std::size_t k = 0; k < states.size() && !a.out_csv.empty(); ++k) {
+      check_writable("--out", numbered_path(a.out_csv, k));
+    }
+    names = model.component_names();
   }
-  for (std::size_t k = 0; k < n; ++k) check_initial_state(model, a, states[k], "x0[" + std::to_string(k) + "]", err);
-  for (std::size_t k = 0; k < n && !a.out_csv.empty(); ++k) check_writable("--out", numbered_path(a.out_csv, k));
 
-  const auto names = model.component_names();
-  std::string integrator_name = "moreau";
-  if (!moreau) integrator_name = a.solver == "odeint" ? hybrid::OdeintIntegrator{}.name() : hybrid::CvodeIntegrator{}.name();
-  std::vector<std::optional<Finished>> finished(n);
-
-  auto solve = [&](std::size_t k) {
+  // Solution k, on a worker thread: its own model and its own integrator,
+  // as the single run from the same x0 has.
+  Finished solve(std::size_t k) const {
     const hybrid::RunnableModel& m = *models[k];
     hybrid::SimulationResult result;
     std::optional<long> steps_outside_C;
     if (moreau) {
-      auto r = hybrid::simulate_moreau(*m.relay(), states[k], horizon, *mo);
+      auto r = hybrid::simulate_moreau(*m.relay(), states[k], horizon, *moreau);
       steps_outside_C = r.steps_outside_C;
       result = std::move(r.simulation);
-    } else if (a.solver == "odeint") {
-      hybrid::OdeintIntegrator odeint;
-      result = m.simulate(states[k], horizon, options, odeint);
     } else {
-      hybrid::CvodeIntegrator cvode;
-      result = m.simulate(states[k], horizon, options, cvode);
+      const std::unique_ptr<hybrid::FlowIntegrator> integrator = backend.make_integrator();
+      result = m.simulate(states[k], horizon, options, *integrator);
     }
     nlohmann::json e = summary_json(m, result, a.settle_threshold);
     // Said once for the whole ensemble, at the top of the summary.
@@ -109,23 +109,24 @@ int run_ensemble(const RunArguments& a, const std::vector<std::vector<double>>& 
     line << std::setprecision(12) << "  " << k << ": " << hybrid::to_string(result.cause) << ", "
          << result.arc.jump_count() << " jumps, ends at (t, j) = (" << result.arc.end_time().t << ", "
          << result.arc.end_time().j << ")\n";
-    finished[k] = Finished{std::move(e), line.str()};
-  };
+    return Finished{std::move(e), line.str()};
+  }
+};
 
-  SigintScope sigint;
-  EnsembleProgress progress(a.progress, err, n);
-  run_in_parallel(n, threads, solve,
-                  {.on_done = [&progress](std::size_t done) { progress.done(done); }, .stop = [] { return interrupted(); }});
-
+// The summary (model, parameters, solver, solutions, not_run) and stdout.
+void write_ensemble(const Ensemble& ens, const std::vector<std::optional<Finished>>& finished,
+                    std::vector<std::size_t>& not_run, std::ostream& out) {
+  const RunArguments& a = ens.a;
+  const hybrid::RunnableModel& model = *ens.models[0];
+  const std::size_t n = finished.size();
   nlohmann::json summary;
   summary["model"] = model.name();
   summary["parameters"] = nlohmann::json::object();
   for (const auto& p : model.parameters()) {
     summary["parameters"][p.name] = p.choices.empty() ? nlohmann::json(p.value) : nlohmann::json(p.text());
   }
-  summary["solver"] = solver_json(a, integrator_name);
+  summary["solver"] = solver_json(a, ens.integrator_name);
   summary["solutions"] = nlohmann::json::array();
-  std::vector<std::size_t> not_run;
   for (std::size_t k = 0; k < n; ++k) {
     if (finished[k]) {
       summary["solutions"].push_back(finished[k]->entry);
@@ -142,6 +143,29 @@ int run_ensemble(const RunArguments& a, const std::vector<std::vector<double>>& 
   out << "model        " << model.name() << "\n";
   out << "solutions    " << n << "\n";
   for (std::size_t k = 0; k < n; ++k) out << (finished[k] ? finished[k]->line : "  " + std::to_string(k) + ": not run\n");
+}
+
+}  // namespace
+
+int run_ensemble(const RunArguments& a, const std::vector<std::vector<double>>& states, std::ostream& out,
+                 std::ostream& err) {
+  const std::size_t n = states.size();
+  if (a.explore) {
+    throw hybrid::InvalidArgument("--explore takes one initial state, got " + std::to_string(n) +
+                                  " (run the states one by one)");
+  }
+  const int threads = worker_threads(a.threads, n);
+  const Ensemble ens(a, states, err);
+  std::vector<std::optional<Finished>> finished(n);
+
+  SigintScope sigint;
+  EnsembleProgress progress(a.progress, err, n);
+  run_in_parallel(
+      n, threads, [&](std::size_t k) { finished[k] = ens.solve(k); },
+      {.on_done = [&progress](std::size_t done) { progress.done(done); }, .stop = [] { return interrupted(); }});
+
+  std::vector<std::size_t> not_run;
+  write_ensemble(ens, finished, not_run, out);
   std::size_t cancelled = 0;
   for (const auto& f : finished) cancelled += f && f->entry["termination"] == "cancelled";
   // As for one run: 130 only when Ctrl-C actually cut the work short.

@@ -17,6 +17,8 @@
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybridsim/config_document.hpp"
 #include "hybridsim/output_paths.hpp"
+#include "hybridsim/run_option_schema.hpp"
+#include "hybridsim/run_setup.hpp"
 
 namespace hybridsim {
 
@@ -24,23 +26,33 @@ namespace {
 
 using Kind = ConfigNode::Kind;
 
-// The keys of each table, in the order docs/config.md lists them.
-const std::vector<std::string> kTopKeys = {"model", "parameters", "x0",     "threads", "progress",
-                                           "horizon", "solver",    "explore", "output"};
-const std::vector<std::string> kHorizonKeys = {"t0", "t", "j0", "j"};
-const std::vector<std::string> kSolverKeys = {"name",     "method",           "rtol",   "atol",
-                                              "max_step", "interior_samples", "priority", "jump_probability",
-                                              "seed",     "jump_selection",   "h",      "variant",
-                                              "theta",    "sample_every"};
-const std::vector<std::string> kExploreKeys = {"enabled", "branch_on_priority", "max_solutions"};
-const std::vector<std::string> kOutputKeys = {"dir", "csv", "summary", "settle_threshold"};
-
+// The keys of each table, in the schema's order (run_option_schema.hpp,
+// also the order docs/config.md lists them). A table's name is a key of
+// the top level where its first key is declared.
 struct TableSpec {
-  const char* name;  // "" for the top level
-  const std::vector<std::string>* keys;
+  std::string name;  // "" for the top level
+  std::vector<std::string> keys;
 };
-const TableSpec kTables[] = {{"", &kTopKeys},          {"horizon", &kHorizonKeys}, {"solver", &kSolverKeys},
-                             {"explore", &kExploreKeys}, {"output", &kOutputKeys}};
+
+std::vector<TableSpec> table_specs() {
+  std::vector<TableSpec> tables{{"", {}}};
+  visit_run_options([&](const OptionInfo& o, auto) {
+    if (o.key.empty()) return;
+    auto it = std::find_if(tables.begin(), tables.end(), [&](const TableSpec& t) { return t.name == o.table; });
+    if (it == tables.end()) {
+      tables[0].keys.push_back(o.table);
+      tables.push_back({o.table, {}});
+      it = tables.end() - 1;
+    }
+    if (std::find(it->keys.begin(), it->keys.end(), o.key) == it->keys.end()) it->keys.push_back(o.key);
+  });
+  return tables;
+}
+
+const std::vector<TableSpec>& kTables() {
+  static const std::vector<TableSpec> tables = table_specs();
+  return tables;
+}
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -91,8 +103,8 @@ class Schema {
       a.progress = boolean(*p, "progress") ? ProgressMode::always : ProgressMode::never;
     }
     if (const auto* h = root.find("horizon")) read_horizon(table(*h, "horizon"), a);
-    if (const auto* s = root.find("solver")) read_solver(table(*s, "solver"), a);
-    if (const auto* e = root.find("explore")) read_explore(table(*e, "explore"), a);
+    if (const auto* s = root.find("solver")) read_declared(table(*s, "solver"), "solver", a);
+    if (const auto* e = root.find("explore")) read_declared(table(*e, "explore"), "explore", a);
     if (const auto* o = root.find("output")) read_output(table(*o, "output"), a);
     return a;
   }
@@ -128,34 +140,34 @@ class Schema {
   // ----- key names: every table, before any value is read -----
 
   void check_key_names(const ConfigNode& root) const {
-    check_table_keys(root, kTables[0]);
-    for (const auto& spec : kTables) {
-      if (*spec.name == '\0') continue;
+    check_table_keys(root, kTables()[0]);
+    for (const auto& spec : kTables()) {
+      if (spec.name.empty()) continue;
       if (const auto* t = root.find(spec.name); t && t->kind == Kind::table) check_table_keys(*t, spec);
     }
   }
   void check_table_keys(const ConfigNode& table, const TableSpec& spec) const {
     for (const auto& [key, node] : table.entries) {
-      if (std::find(spec.keys->begin(), spec.keys->end(), key) != spec.keys->end()) continue;
-      const std::string where = *spec.name ? std::string(spec.name) + "." : "";
+      if (std::find(spec.keys.begin(), spec.keys.end(), key) != spec.keys.end()) continue;
+      const std::string where = spec.name.empty() ? "" : spec.name + ".";
       std::string hint;
       std::size_t best = 3;  // suggest a key at most 2 edits away
-      for (const auto& k : *spec.keys) {
+      for (const auto& k : spec.keys) {
         const std::size_t d = edit_distance(key, k);
         if (d < best) {
           best = d;
           hint = "did you mean '" + where + k + "'? ";
         }
       }
-      for (const auto& other : kTables) {
+      for (const auto& other : kTables()) {
         if (!hint.empty() || other.name == spec.name) continue;
-        if (std::find(other.keys->begin(), other.keys->end(), key) != other.keys->end()) {
-          hint = *other.name ? "it belongs in [" + std::string(other.name) + "]; " : "it belongs at the top level; ";
+        if (std::find(other.keys.begin(), other.keys.end(), key) != other.keys.end()) {
+          hint = !other.name.empty() ? "it belongs in [" + other.name + "]; " : "it belongs at the top level; ";
         }
       }
       fail(node.pos, "unknown key '" + where + key + "' (" + hint + "keys" +
-                         (*spec.name ? " of [" + std::string(spec.name) + "]" : std::string(" at the top level")) +
-                         ": " + joined(*spec.keys) + ")");
+                         (!spec.name.empty() ? " of [" + spec.name + "]" : std::string(" at the top level")) +
+                         ": " + joined(spec.keys) + ")");
     }
   }
 
@@ -315,60 +327,52 @@ class Schema {
     a.jspan = std::to_string(hz.j0) + "," + std::to_string(hz.j);
   }
 
-  void read_solver(const ConfigNode& s, RunArguments& a) const {
-    for (const auto& [name, v] : s.entries) {
-      const std::string key = "solver." + name;
-      hybrid::SimulationOptions so;
-      hybrid::MoreauOptions mo;
-      if (name == "name") {
-        a.solver = choice(v, key, {"cvode", "odeint", "moreau"});
-      } else if (name == "method") {
-        a.method = choice(v, key, {"bdf", "adams"});
-      } else if (name == "rtol") {
-        so.rtol = a.rtol = number(v, key);
-        check(v, key, [&] { so.validate(); });
-      } else if (name == "atol") {
-        so.atol = a.atol = number(v, key);
-        check(v, key, [&] { so.validate(); });
-      } else if (name == "max_step") {
-        so.max_step = a.max_step = number(v, key);
-        check(v, key, [&] { so.validate(); });
-      } else if (name == "interior_samples") {
-        so.interior_samples = a.interior_samples =
-            static_cast<int>(integer(v, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-        check(v, key, [&] { so.validate(); });
-      } else if (name == "priority") {
-        a.priority = choice(v, key, {"jump", "flow", "random", "model"});
-      } else if (name == "jump_probability") {
-        so.jump_probability = a.jump_probability = number(v, key);
-        check(v, key, [&] { so.validate(); });
-      } else if (name == "seed") {
-        const long seed = integer(v, key);
-        if (seed < 0) fail(v.pos, key + ": must be an integer >= 0, got " + std::to_string(seed));
-        a.seed = static_cast<std::uint64_t>(seed);
-      } else if (name == "jump_selection") {
-        a.jump_selection = choice(v, key, {"first", "random"});
-      } else if (name == "h") {
-        mo.h = a.dt = number(v, key);
-        check(v, key, [&] { mo.validate(); });
-      } else if (name == "variant") {
-        a.moreau_variant = choice(v, key, {"algorithm1", "prox", "theta"});
-      } else if (name == "theta") {
-        mo.theta = a.theta = number(v, key);
-        check(v, key, [&] { mo.validate(); });
-      } else if (name == "sample_every") {
-        mo.sample_every = a.sample_every = integer(v, key);
-        check(v, key, [&] { mo.validate(); });
-      }
+  // A table of declared options (not `by_hand`), in file order: the value
+  // with its declared type and choices, then its declared library check on
+  // default options holding only this value (the command line's check and
+  // message for the same value).
+  void read_declared(const ConfigNode& table, const std::string& table_name, RunArguments& a) const {
+    for (const auto& entry : table.entries) {
+      visit_run_options([&](const OptionInfo& o, auto field) {
+        if (o.by_hand || o.table != table_name || o.key != entry.key) return;
+        RunArguments alone;
+        const std::string key = table_name + "." + o.key;
+        a.*field = alone.*field = value_of(entry.value, key, o, a.*field);
+        check(entry.value, key, [&] { check_alone(o.check, alone); });
+      });
     }
   }
+  double value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, double) const {
+    return number(n, key);
+  }
+  int value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, int) const {
+    return static_cast<int>(integer(n, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+  }
+  long value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, long) const {
+    return integer(n, key);
+  }
+  std::uint64_t value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, std::uint64_t) const {
+    const long v = integer(n, key);
+    if (v < 0) fail(n.pos, key + ": must be an integer >= 0, got " + std::to_string(v));
+    return static_cast<std::uint64_t>(v);
+  }
+  bool value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, bool) const {
+    return boolean(n, key);
+  }
+  std::string value_of(const ConfigNode& n, const std::string& key, const OptionInfo& o, const std::string&) const {
+    return o.choices.empty() ? string(n, key) : choice(n, key, o.choices);
+  }
+  template <class T>
+  T value_of(const ConfigNode& n, const std::string&, const OptionInfo&, const T&) const {
+    fail(n.pos, "internal: a declared option of this type must be read by hand");
+  }
 
-  void read_explore(const ConfigNode& e, RunArguments& a) const {
-    if (const auto* v = e.find("enabled")) a.explore = boolean(*v, "explore.enabled");
-    if (const auto* v = e.find("branch_on_priority")) a.explore_priority = boolean(*v, "explore.branch_on_priority");
-    if (const auto* v = e.find("max_solutions")) {
-      a.max_solutions = integer(*v, "explore.max_solutions");
-      check(*v, "explore.max_solutions", [&] { hybrid::ExploreLimits{.max_solutions = a.max_solutions}.validate(); });
+  static void check_alone(OptionCheck c, const RunArguments& alone) {
+    switch (c) {
+      case OptionCheck::none: return;
+      case OptionCheck::simulation: return base_simulation_options(alone).validate();
+      case OptionCheck::moreau: return moreau_options(alone).validate();
+      case OptionCheck::explore: return hybrid::ExploreLimits{.max_solutions = alone.max_solutions}.validate();
     }
   }
 

@@ -3,6 +3,10 @@
 // options of `run` (add_run_options) fill RunArguments, and so does a
 // config file (run_config.hpp). Values stay in the command line's form
 // (texts for spans and states) so that both go through the same checks.
+//
+// A field's initializer is the option's default; everything else about an
+// option (flag, run-file key, help, checks, docs) is its one declaration in
+// run_option_schema.hpp.
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -49,9 +53,9 @@ struct RunArguments {
   double settle_threshold = 1e-3;
 };
 
-// Declares the options of `run` on `run`, stored into `a`. CLI11 writes a
-// variable only when its option is given, which is what makes the override
-// rule work (merge_command_line below).
+// Declares the options of `run` (run_option_schema.hpp) on `run`, stored
+// into `a`. CLI11 writes a variable only when its option is given, which is
+// what makes the override rule work (merge_command_line below).
 void add_run_options(CLI::App& run, RunArguments& a);
 
 // --config FILE with other options: the file's run, then every option given

@@ -8,6 +8,7 @@
 #include "hybrid/errors.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybridsim/cli_values.hpp"
+#include "hybridsim/run_option_schema.hpp"
 
 namespace hybridsim {
 
@@ -38,7 +39,7 @@ hybrid::Horizon run_horizon(const RunArguments& a) {
   return {.t0 = t0, .t = t1, .j0 = j0, .j = j1};
 }
 
-hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model) {
+hybrid::SimulationOptions base_simulation_options(const RunArguments& a) {
   hybrid::SimulationOptions options;
   options.rtol = a.rtol;
   options.atol = a.atol;
@@ -48,11 +49,16 @@ hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid
                      : a.priority == "random" ? hybrid::Priority::random
                      : a.priority == "model"  ? hybrid::Priority::model
                                               : hybrid::Priority::jump;
-  if (a.priority.empty()) options.priority = model.default_priority().value_or(hybrid::Priority::jump);
   options.seed = a.seed;
   options.jump_probability = a.jump_probability;
   options.jump_selection = a.jump_selection == "random" ? hybrid::JumpSelection::random : hybrid::JumpSelection::first;
   options.method = a.method == "adams" ? hybrid::FlowMethod::adams : hybrid::FlowMethod::bdf;
+  return options;
+}
+
+hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model) {
+  hybrid::SimulationOptions options = base_simulation_options(a);
+  if (a.priority.empty()) options.priority = model.default_priority().value_or(hybrid::Priority::jump);
   return options;
 }
 
@@ -83,7 +89,7 @@ void warn_outside_C_and_D(const hybrid::StateSet& C, const hybrid::StateSet& D, 
 
 void check_initial_state(const hybrid::RunnableModel& model, const RunArguments& a, const std::vector<double>& x0,
                          const std::string& label, std::ostream& err) {
-  if (a.solver == "moreau") {
+  if (hybrid::solver_backend(a.solver).kind == hybrid::SolverKind::time_stepping) {
     if (const auto relay = model.relay()) {
       warn_outside_C_and_D(relay->flow_set, relay->jump_set, hybrid::MoreauOptions{}.set_tolerance,
                            model.component_names(), x0, label, err);
@@ -98,10 +104,27 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
                        model.component_names(), x0, label, err);
 }
 
+std::optional<hybrid::ErasedRelayModel> require_relay(const hybrid::RunnableModel& model, const RunArguments& a) {
+  auto relay = model.relay();
+  if (!relay) {
+    std::string flow;
+    for (const auto& b : hybrid::solver_backends()) {
+      if (b.kind == hybrid::SolverKind::flow_integrator) flow += (flow.empty() ? "" : " or ") + std::string(b.name);
+    }
+    throw hybrid::InvalidArgument("--solver " + a.solver + " needs a relay inclusion; " + model.name() +
+                                  " has a single-valued flow (use " + flow + ")");
+  }
+  return relay;
+}
+
 nlohmann::json solver_json(const RunArguments& a, const std::string& integrator_name) {
-  if (a.solver != "moreau") return {{"name", integrator_name}};
-  return {{"name", "moreau"}, {"variant", a.moreau_variant}, {"dt", a.dt}, {"theta", a.theta},
-          {"sample_every", a.sample_every}};
+  nlohmann::json j{{"name", integrator_name}};
+  // The options the schema echoes for this back end (Moreau: dt, variant,
+  // theta, sample_every).
+  visit_run_options([&](const OptionInfo& o, auto field) {
+    if (!o.echo.empty() && o.solver == a.solver) j[o.echo] = a.*field;
+  });
+  return j;
 }
 
 }  // namespace hybridsim

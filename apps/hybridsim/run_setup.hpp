@@ -4,6 +4,7 @@
 // (ensemble_run.cpp), so that solution k of an ensemble is exactly the
 // single run from the same x0.
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,7 +25,10 @@ std::vector<std::vector<double>> initial_states(const RunArguments& a, const hyb
 
 hybrid::Horizon run_horizon(const RunArguments& a);
 
-// Without a progress callback (the caller adds its own).
+// Without a progress callback (the caller adds its own). The base options
+// leave an empty --priority at jump (a run file's values are checked
+// without a model); simulation_options takes the model's rule for it.
+hybrid::SimulationOptions base_simulation_options(const RunArguments& a);
 hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model);
 hybrid::MoreauOptions moreau_options(const RunArguments& a);
 
@@ -35,7 +39,12 @@ hybrid::MoreauOptions moreau_options(const RunArguments& a);
 void check_initial_state(const hybrid::RunnableModel& model, const RunArguments& a, const std::vector<double>& x0,
                          const std::string& label, std::ostream& err);
 
-// The "solver" object of a summary.
+// A time-stepping back end (Moreau) runs relay inclusions only: the
+// model's relay view, or InvalidArgument naming the flow integrators.
+std::optional<hybrid::ErasedRelayModel> require_relay(const hybrid::RunnableModel& model, const RunArguments& a);
+
+// The "solver" object of a summary: the back end's integrator name
+// ("cvode-bdf", "moreau") and the options the schema echoes for it.
 nlohmann::json solver_json(const RunArguments& a, const std::string& integrator_name);
 
 }  // namespace hybridsim

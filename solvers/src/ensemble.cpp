@@ -1,15 +1,10 @@
 #include "hybrid/solvers/ensemble.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <limits>
 #include <string>
-#include <system_error>
-#include <thread>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/parallel_for.hpp"
 
 // Why sharing the model is safe: simulate_moreau reads `model` only through
 // const members (dim, B, c, F, A, pid, the StateSets) and calls its function
@@ -45,9 +40,7 @@ int worker_count(int requested, std::size_t runs) {
     throw InvalidArgument("threads = " + std::to_string(requested) +
                           " is invalid: must be >= 0 (0: std::thread::hardware_concurrency())");
   }
-  long n = requested;
-  if (n == 0) n = std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<int>(std::clamp<long>(n, 1, static_cast<long>(std::max<std::size_t>(runs, 1))));
+  return resolved_worker_count(requested, runs);
 }
 
 }  // namespace
@@ -62,48 +55,11 @@ std::vector<MoreauResult> simulate_moreau_ensemble(const ErasedRelayModel& model
   horizon.validate();
   validate_states(model, initial_states);
 
-  const std::size_t n = initial_states.size();
-  std::vector<MoreauResult> results(n);
-  std::vector<std::exception_ptr> errors(n);
-  // An atomic work counter rather than a static partition: run costs differ
-  // (resets, stiff phases), and handing out indices one by one balances them.
-  std::atomic<std::size_t> next{0};
-  // Smallest failed index so far. Indices are handed out in increasing
-  // order, so every index below it is already taken and will finish: the
-  // error rethrown is the smallest failing index, whatever the scheduling.
-  std::atomic<std::size_t> first_failure{std::numeric_limits<std::size_t>::max()};
-
-  auto work = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= n || i > first_failure.load(std::memory_order_relaxed)) return;
-      try {
-        results[i] = simulate_moreau(model, initial_states[i], horizon, options);
-      } catch (...) {
-        errors[i] = std::current_exception();
-        std::size_t seen = first_failure.load(std::memory_order_relaxed);
-        while (i < seen && !first_failure.compare_exchange_weak(seen, i, std::memory_order_relaxed)) {
-        }
-      }
-    }
-  };
-
-  {
-    // The calling thread is one of the workers; jthreads join on scope exit,
-    // also when starting one fails (then fewer threads share the work, and
-    // the results are the same).
-    std::vector<std::jthread> pool;
-    pool.reserve(static_cast<std::size_t>(workers - 1));
-    try {
-      for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-    } catch (const std::system_error&) {
-    }
-    work();
-  }
-
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  std::vector<MoreauResult> results(initial_states.size());
+  // One scheduler for the project (parallel_for.hpp): indices in increasing
+  // order, the smallest failing index's error rethrown.
+  parallel_for(initial_states.size(), workers,
+               [&](std::size_t i) { results[i] = simulate_moreau(model, initial_states[i], horizon, options); });
   return results;
 }
 

@@ -15,3 +15,11 @@ add_test(NAME hybridsim.sigint_writes_outputs_and_exits_130
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sigint_test.sh $<TARGET_FILE:hybridsim>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(hybridsim.sigint_writes_outputs_and_exits_130 PROPERTIES TIMEOUT 120)
+
+# The key table of docs/config.md is what the option declarations
+# (apps/hybridsim/run_option_schema.hpp) say now; regenerate it with
+# `build/release/tests/apps/config_doc_tool --write docs/config.md`.
+add_executable(config_doc_tool config_doc_tool.cpp)
+target_link_libraries(config_doc_tool PRIVATE hybridsim_cli)
+add_test(NAME docs.config_keys_are_current
+         COMMAND config_doc_tool --check ${PROJECT_SOURCE_DIR}/docs/config.md)
