@@ -11,6 +11,7 @@
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/verification/representation_check.hpp"
 #include "hybridsim/cli_values.hpp"
+#include "hybridsim/run_option_schema.hpp"
 
 namespace hybridsim {
 
@@ -42,8 +43,9 @@ CLI::App* add_compare_command(CLI::App& app, CompareArguments& a) {
   c->add_option("--tspan", a.tspan, "T0,T1 (default 0,20)");
   c->add_option("--param", a.params, "NAME=VALUE for both models (where the parameter exists)");
   c->add_option("--dt", a.dt, "Moreau step");
+  // The same choices as run's --moreau-variant (run_option_schema.hpp).
   c->add_option("--moreau-variant", a.moreau_variant, "algorithm1, prox or theta")
-      ->check(CLI::IsMember({"algorithm1", "prox", "theta"}));
+      ->check(CLI::IsMember(declared_option("--moreau-variant").choices));
   c->add_option("--theta", a.theta, "theta variant: implicitness in [0.5, 1]");
   c->add_option("--tau", a.tau, "hybrid-time window of the (tau, eps)-closeness (default: all)");
   c->add_option("--rtol", a.rtol, "automaton rtol (default 1e-10)");

@@ -16,6 +16,15 @@
 //   - the summary's "solver" object (run_setup.cpp, solver_json);
 //   - the key table of docs/config.md (config_doc.cpp; CTest
 //     docs.config_keys_are_current fails when the doc drifts).
+//
+// To add an option: its field (with its default) in RunArguments, and one
+// v(OptionInfo{...}, &RunArguments::field) line in the block of the back
+// end that uses it below. That gives it a flag, a run-file key with type,
+// choice and range checks, its row in docs/config.md (regenerate with
+// config_doc_tool --write docs/config.md) and, with `echo`, its place in
+// the summary. Only what the simulators take from it is code of its own:
+// one line in base_simulation_options or moreau_options (run_setup.cpp),
+// where the command line's text becomes the library's type.
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,11 +60,10 @@ struct OptionInfo {
   std::string doc_key = {};  // docs' key column ("" = table.key)
 };
 
+// The top level of a run file: the model, its parameters and states, the workers.
 template <class V>
-void visit_run_options(V&& v) {
+void visit_top_level_options(V& v) {
   using A = RunArguments;
-  using C = OptionCheck;
-  // ----- the top level -----
   v(OptionInfo{.flag = "model", .key = "model", .help = "model name (see 'hybridsim list'); optional with --config",
                .type = "string", .default_text = "**required**", .by_hand = true, .cli_doc = "`MODEL`"},
     &A::model);
@@ -83,7 +91,12 @@ void visit_run_options(V&& v) {
                .type = "boolean", .default_text = "stderr is a terminal", .by_hand = true,
                .cli_doc = "`--progress` / `--no-progress`"},
     &A::progress);
-  // ----- [horizon]: two texts on the command line, four keys in a file -----
+}
+
+// [horizon]: two texts on the command line, four keys in a file.
+template <class V>
+void visit_horizon_options(V& v) {
+  using A = RunArguments;
   v(OptionInfo{.flag = "--tspan", .help = "T0,T1 (default 0,10)"}, &A::tspan);
   v(OptionInfo{.flag = "--jspan", .help = "J0,J1 (default 0,1000)"}, &A::jspan);
   for (const auto& [k, d] : {std::pair{"t0", "0"}, std::pair{"t", "10"}}) {
@@ -96,13 +109,33 @@ void visit_run_options(V&& v) {
                  .cli_doc = "`--jspan J0,J1`"},
       &A::jspan);
   }
-  // ----- [solver]: the back end and its options -----
+}
+
+// [solver] name: the back end (hybrid/solvers/solver_registry.hpp).
+template <class V>
+void visit_backend_option(V& v) {
+  using A = RunArguments;
   v(OptionInfo{.flag = "--solver", .table = "solver", .key = "name", .help = hybrid::solver_choices_text(),
-               .default_text = "`cvode`", .choices = hybrid::solver_names()},
+               .default_text = "`" + std::string(hybrid::solver_backends().front().name) + "`",
+               .choices = hybrid::solver_names()},
     &A::solver);
+}
+
+// [solver], CVODE's own block.
+template <class V>
+void visit_cvode_options(V& v) {
+  using A = RunArguments;
   v(OptionInfo{.flag = "--method", .table = "solver", .key = "method", .help = "CVODE method: bdf or adams",
                .default_text = "`bdf`", .choices = {"bdf", "adams"}, .solver = "cvode"},
     &A::method);
+}
+
+// [solver], shared by the flow integrators (cvode, odeint): tolerances and the
+// engine's rules on C ∩ D and for a set-valued G.
+template <class V>
+void visit_engine_options(V& v) {
+  using A = RunArguments;
+  using C = OptionCheck;
   v(OptionInfo{.flag = "--rtol", .table = "solver", .key = "rtol", .help = "relative tolerance of the flow integrator",
                .type = "number in (0, 1)", .default_text = "1e-8", .check = C::simulation},
     &A::rtol);
@@ -133,6 +166,13 @@ void visit_run_options(V&& v) {
                .help = "successor of a set-valued G: first or random", .default_text = "`first`",
                .choices = {"first", "random"}},
     &A::jump_selection);
+}
+
+// [solver], Moreau time stepping's own block (echoed in the summary).
+template <class V>
+void visit_moreau_options(V& v) {
+  using A = RunArguments;
+  using C = OptionCheck;
   v(OptionInfo{.flag = "--dt", .table = "solver", .key = "h", .help = "Moreau: fixed step size",
                .type = "number > 0 (Moreau step)", .default_text = "1e-3", .check = C::moreau, .solver = "moreau",
                .echo = "dt"},
@@ -149,7 +189,13 @@ void visit_run_options(V&& v) {
                .help = "Moreau: keep every N-th step (jumps always kept)", .type = "integer ≥ 1",
                .default_text = "1", .check = C::moreau, .solver = "moreau", .echo = "sample_every"},
     &A::sample_every);
-  // ----- [explore] -----
+}
+
+// [explore]: every maximal solution of a set-valued G.
+template <class V>
+void visit_explore_options(V& v) {
+  using A = RunArguments;
+  using C = OptionCheck;
   v(OptionInfo{.flag = "--explore", .table = "explore", .key = "enabled",
                .help = "enumerate every maximal solution of a set-valued G (up to --jspan)", .type = "boolean",
                .default_text = "false"},
@@ -162,7 +208,12 @@ void visit_run_options(V&& v) {
                .help = "bound on the solutions --explore returns", .type = "integer > 0", .default_text = "1000",
                .check = C::explore},
     &A::max_solutions);
-  // ----- [output] (paths: checked by run_config.cpp against each other) -----
+}
+
+// [output]: paths, checked against each other by run_config.cpp.
+template <class V>
+void visit_output_options(V& v) {
+  using A = RunArguments;
   v(OptionInfo{.flag = "--out-dir", .table = "output", .key = "dir",
                .help = "folder for --out and --summary (created; default names solution.csv, summary.json)",
                .type = "string", .default_text = "none", .by_hand = true},
@@ -179,5 +230,24 @@ void visit_run_options(V&& v) {
                .default_text = "1e-3", .by_hand = true},
     &A::settle_threshold);
 }
+
+// Every option, in the run file's order (the order of its key lists, of
+// the docs' table and of `run --help`).
+template <class V>
+void visit_run_options(V&& v) {
+  visit_top_level_options(v);
+  visit_horizon_options(v);
+  visit_backend_option(v);
+  visit_cvode_options(v);
+  visit_engine_options(v);
+  visit_moreau_options(v);
+  visit_explore_options(v);
+  visit_output_options(v);
+}
+
+// The declaration of `flag` ("--moreau-variant"), for another command's
+// option of the same meaning (compare's choices); throws std::logic_error
+// for an undeclared flag.
+OptionInfo declared_option(const std::string& flag);
 
 }  // namespace hybridsim

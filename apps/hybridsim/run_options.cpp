@@ -1,5 +1,7 @@
 #include "hybridsim/run_options.hpp"
 
+#include <optional>
+#include <stdexcept>
 #include <type_traits>
 
 #include "hybrid/errors.hpp"
@@ -49,6 +51,15 @@ struct CliBinder {
 }  // namespace
 
 void add_run_options(CLI::App& run, RunArguments& a) { visit_run_options(CliBinder{run, a}); }
+
+OptionInfo declared_option(const std::string& flag) {
+  std::optional<OptionInfo> found;
+  visit_run_options([&](const OptionInfo& o, auto) {
+    if (o.flag == flag) found = o;
+  });
+  if (!found) throw std::logic_error("no run option is declared as " + flag);
+  return *found;
+}
 
 RunArguments merge_command_line(RunArguments from_file, const std::vector<std::string>& run_args) {
   const std::vector<std::string> file_params = from_file.params;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hybrid/simulation_options.hpp"
+#include "hybrid/solvers/solver_registry.hpp"
 
 namespace hybridsim {
 
@@ -45,7 +46,7 @@ struct RunArguments {
   long max_solutions = 1000;
   ProgressMode progress = ProgressMode::automatic;
   int threads = 0;  // several x0: worker threads, 0 = std::thread::hardware_concurrency()
-  std::string solver = "cvode";
+  std::string solver{hybrid::solver_backends().front().name};  // the registry's first back end
   double dt = 1e-3;
   std::string moreau_variant = "prox";
   double theta = 0.5;

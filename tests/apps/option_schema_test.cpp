@@ -30,6 +30,10 @@ TEST(OptionSchema, FlagsAndKeysAreUnique) {
     if (!o.flag.empty()) {
       EXPECT_TRUE(flags.insert(o.flag).second) << o.flag;
     }
+    // A block's back end is a registered one.
+    if (!o.solver.empty()) {
+      EXPECT_NO_THROW(hybrid::solver_backend(o.solver)) << o.solver;
+    }
     if (!o.key.empty()) {
       EXPECT_TRUE(keys.insert(o.table + "." + o.key).second) << o.table << "." << o.key;
     }

@@ -30,6 +30,8 @@ namespace hybrid {
 // threads: number of worker threads; 0 selects
 // std::thread::hardware_concurrency() (1 when unknown). More threads than
 // runs are not started. threads == 1 runs everything on the calling thread.
+// The scheduling is hybrid::parallel_for's (hybrid/parallel_for.hpp), the
+// one hybridsim's several x0 use too.
 //
 // Throws InvalidArgument, before any run starts, for threads < 0, invalid
 // options or horizon, or an initial state of the wrong dimension or with a
