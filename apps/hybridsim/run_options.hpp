@@ -3,6 +3,10 @@
 // options of `run` (add_run_options) fill RunArguments, and so does a
 // config file (run_config.hpp). Values stay in the command line's form
 // (texts for spans and states) so that both go through the same checks.
+//
+// A field's initializer is the option's default; everything else about an
+// option (flag, run-file key, help, checks, docs) is its one declaration in
+// run_option_schema.hpp.
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -10,6 +14,7 @@
 #include <vector>
 
 #include "hybrid/simulation_options.hpp"
+#include "hybrid/solvers/solver_registry.hpp"
 
 namespace hybridsim {
 
@@ -41,7 +46,7 @@ struct RunArguments {
   long max_solutions = 1000;
   ProgressMode progress = ProgressMode::automatic;
   int threads = 0;  // several x0: worker threads, 0 = std::thread::hardware_concurrency()
-  std::string solver = "cvode";
+  std::string solver{hybrid::solver_backends().front().name};  // the registry's first back end
   double dt = 1e-3;
   std::string moreau_variant = "prox";
   double theta = 0.5;
@@ -49,9 +54,9 @@ struct RunArguments {
   double settle_threshold = 1e-3;
 };
 
-// Declares the options of `run` on `run`, stored into `a`. CLI11 writes a
-// variable only when its option is given, which is what makes the override
-// rule work (merge_command_line below).
+// Declares the options of `run` (run_option_schema.hpp) on `run`, stored
+// into `a`. CLI11 writes a variable only when its option is given, which is
+// what makes the override rule work (merge_command_line below).
 void add_run_options(CLI::App& run, RunArguments& a);
 
 // --config FILE with other options: the file's run, then every option given
