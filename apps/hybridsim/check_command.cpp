@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include "hybrid/errors.hpp"
-#include "hybrid/models/paper_certificates.hpp"
 #include "hybrid/models/plugin.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
@@ -17,76 +16,7 @@ namespace {
 using namespace hybrid;
 using namespace hybrid::verification;
 
-// Which certificate goes with which models (the paper's statements).
-struct Pairing {
-  const char* certificate;
-  std::vector<std::string> models;
-};
-const std::vector<Pairing>& pairings() {
-  static const std::vector<Pairing> p{
-      {"V25", {"pid-coulomb", "reset-pid-coulomb", "pid-stribeck", "reset-pid-coulomb-stribeck"}},
-      {"Vbar27", {"hdelta-coulomb"}},
-      {"Vhat35", {"hdelta-reset-coulomb-shifted"}},
-      {"Vinf37", {"hdelta-stribeck-limit"}},
-      {"Ve47", {"hdelta-reset-stribeck"}}};
-  return p;
-}
-
-models::FrictionPidParameters parameters_of(const RunnableModel& m) {
-  models::FrictionPidParameters p;
-  for (const auto& info : m.parameters()) {
-    if (info.name == "kp") p.kp = info.value;
-    if (info.name == "ki") p.ki = info.value;
-    if (info.name == "kd") p.kd = info.value;
-    if (info.name == "Fs") p.Fs = info.value;
-    if (info.name == "L2") p.L2 = info.value;
-    if (info.name == "eps_v") p.eps_v = info.value;
-    if (info.name == "Finf") p.Finf = info.value;
-    if (info.name == "kappa") p.kappa = info.value;
-    if (info.name == "alpha") p.alpha = info.value;
-    if (info.name == "delta" || info.name == "dwell") p.delta = info.value;
-  }
-  return p;
-}
-
-// Candidates for C and D of the paper's models: continuous components in a
-// box, logic components drawn from their values, and — for the thin sets
-// (v = 0 stick, σ = 0 resets) — the component set to 0 exactly with
-// probability ½ (so both the thin parts and the rest are sampled).
-// V (25) is discontinuous at v = 0 and Proposition 1 is a statement along
-// solutions: on v = 0 the inclusion's set of velocities contains directions
-// no solution takes (in stick the solution keeps v = 0), so its flow check
-// samples v ≠ 0 (the event-driven automaton and the along-solution checks
-// cover stick); `thin_v` is false for it.
-Projector paper_projector(const std::vector<std::string>& names, bool thin_v) {
-  return [names, thin_v](std::span<double> x, Random& rng) {
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      const std::string& n = names[i];
-      if (n == "q") x[i] = std::floor(3.0 * rng.uniform()) - 1.0;
-      if (n == "a" || n == "b") x[i] = rng.uniform() < 0.5 ? -1.0 : 1.0;
-      if (((n == "v" && thin_v) || n == "sigma") && rng.uniform() < 0.5) x[i] = 0.0;
-    }
-  };
-}
-
-Box paper_box(const std::vector<std::string>& names, double delta) {
-  Box b;
-  for (const auto& n : names) {
-    const double hi = n == "tau" ? 2.0 * delta : 3.0;
-    b.lo.push_back(n == "tau" ? 0.0 : -hi);
-    b.hi.push_back(hi);
-  }
-  return b;
-}
-
 nlohmann::json vec(const std::vector<double>& v) { return v; }
-
-const plugin::CertificateEntry* plugin_certificate(const std::string& name) {
-  for (const auto& e : models::plugin_certificates()) {
-    if (e.name == name) return &e;
-  }
-  return nullptr;
-}
 
 // Samples C and D in the box, checks the flow and jump conditions of V and
 // prints the verdict as JSON; exit status 0 when V passes, 1 when not.
@@ -113,7 +43,7 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   }
   const bool holds = flow.holds && (!has_jumps || jump.holds);
   nlohmann::json j;
-  j["model"] = a.model;
+  j["model"] = model.name();  // the canonical name, also when an alias was given
   j["lyapunov"] = a.lyapunov;
   j["rate"] = rate;
   j["tolerance"] = a.tolerance;
@@ -131,23 +61,56 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   return holds ? 0 : 1;
 }
 
-// A plugin's certificate (hybrid/models/plugin.hpp): its own sampling box and
-// discrete components, and its decrease rate, or --rate c meaning
-// <grad V, f> <= -c V.
-int check_plugin_certificate(const CheckArguments& a, const plugin::CertificateEntry& e, const RunnableModel& model,
-                             std::ostream& out) {
-  if (e.dim != model.dim()) {
+// V of the registered certificate, bound to the model as configured; a V of
+// the leading components (V (25) on the loops with a timer) sees only those.
+Certificate bound_certificate(const plugin::CertificateEntry& e, const RunnableModel& model, const std::string& model_name) {
+  const bool leading = e.leading_components && model.dim() > e.dim;
+  if (e.dim != model.dim() && !leading) {
     throw InvalidArgument("certificate " + e.name + " takes " + std::to_string(e.dim) + " state components, model " +
-                          a.model + " has " + std::to_string(model.dim()));
+                          model_name + " has " + std::to_string(model.dim()));
   }
   const plugin::CertificateFunctions f = e.bind(model);
-  Certificate V{.name = e.name, .V = f.value, .gradient = f.gradient, .generalized_gradient = {}};
-  FlowCheckOptions fo{.tolerance = a.tolerance, .rate = e.domain.rate, .relative = true};
-  nlohmann::json rate = e.domain.rate ? "the plugin's rate" : "0 (non-increase)";
+  Certificate V{.name = e.label.empty() ? e.name : e.label, .V = f.value, .gradient = f.gradient,
+                .generalized_gradient = f.generalized_gradient};
+  if (leading) {
+    const auto n = static_cast<std::size_t>(e.dim);
+    const Certificate full = V;
+    V.V = [full, n](std::span<const double> x) { return full.V(x.first(n)); };
+    if (full.gradient) {
+      V.gradient = [full, n](std::span<const double> x, std::span<double> g) {
+        std::fill(g.begin(), g.end(), 0.0);
+        full.gradient(x.first(n), g.first(n));
+      };
+    }
+    if (full.generalized_gradient) throw InvalidArgument("certificate " + e.name + ": a generalized gradient of leading components is not supported");
+  }
+  return V;
+}
+
+// The certificate's box, projection and decrease: its own from the model
+// (the paper's), or the plugin's fixed domain, where --rate c means
+// <grad V, f> <= -c V.
+struct Sampling {
+  Box box;
+  Projector projector;
+  StateFunction rate;
+  nlohmann::json rate_text;
+};
+Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e, const RunnableModel& model,
+                     const Certificate& V) {
+  if (e.sampling) {
+    plugin::ModelSampling s = e.sampling(model, a.rate);
+    Projector proj;
+    if (s.project) {
+      proj = [project = s.project](std::span<double> x, Random& rng) { project(x, [&rng] { return rng.uniform(); }); };
+    }
+    return {Box{s.lo, s.hi}, proj, s.rate, s.rate_constant};
+  }
+  Sampling out{Box{e.domain.lo, e.domain.hi}, {}, e.domain.rate, e.domain.rate ? "the plugin's rate" : "0 (non-increase)"};
   if (a.rate >= 0.0) {
     const double c = a.rate;
-    fo.rate = [c, value = f.value](std::span<const double> x) { return c * value(x); };
-    rate = std::to_string(c) + " V";
+    out.rate = [c, value = V.V](std::span<const double> x) { return c * value(x); };
+    out.rate_text = std::to_string(c) + " V";
   }
   std::vector<Projector> discrete;
   for (const auto& d : e.domain.discrete) {
@@ -157,7 +120,14 @@ int check_plugin_certificate(const CheckArguments& a, const plugin::CertificateE
     }
     discrete.push_back(choose(d.component, d.values));
   }
-  return sample_check_report(a, model, V, fo, Box{e.domain.lo, e.domain.hi}, all_of(discrete), rate, out);
+  out.projector = all_of(discrete);
+  return out;
+}
+
+std::string known_certificates() {
+  std::string known;
+  for (const auto& e : models::certificates()) known += (known.empty() ? "" : ", ") + e.name;
+  return known;
 }
 
 }  // namespace
@@ -169,13 +139,8 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
       ->required()
       ->check(CLI::Validator(
           [](std::string& name) {
-            for (const auto& p : pairings()) {
-              if (name == p.certificate) return std::string();
-            }
-            if (plugin_certificate(name)) return std::string();
-            std::string known = "V25, Vbar27, Vhat35, Vinf37, Ve47";
-            for (const auto& e : models::plugin_certificates()) known += ", " + e.name;
-            return "unknown certificate '" + name + "' (known: " + known + ")";
+            if (models::find_certificate(name)) return std::string();
+            return "unknown certificate '" + name + "' (known: " + known_certificates() + ")";
           },
           "CERTIFICATE"));
   c->add_option("--param", a.params, "NAME=VALUE (repeatable)");
@@ -188,49 +153,26 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
 
 int run_check(const CheckArguments& a, std::ostream& out) {
   if (a.samples <= 0) throw InvalidArgument("--samples must be > 0");
-  const plugin::CertificateEntry* from_plugin = plugin_certificate(a.lyapunov);
-  std::vector<std::string> stated_for = from_plugin ? from_plugin->models : std::vector<std::string>{};
-  for (const auto& p : pairings()) {
-    if (a.lyapunov == p.certificate) stated_for = p.models;
-  }
-  if (std::find(stated_for.begin(), stated_for.end(), a.model) == stated_for.end()) {
+  const plugin::CertificateEntry* e = models::find_certificate(a.lyapunov);
+  if (!e) throw InvalidArgument("unknown certificate '" + a.lyapunov + "' (known: " + known_certificates() + ")");
+  const std::string model_name = models::canonical_model_name(a.model);
+  std::vector<std::string> stated_for;
+  for (const auto& m : e->models) stated_for.push_back(models::canonical_model_name(m));
+  if (std::find(stated_for.begin(), stated_for.end(), model_name) == stated_for.end()) {
     std::string known;
-    for (const auto& m : stated_for) known += (known.empty() ? "" : ", ") + m;
+    for (const auto& m : e->models) known += (known.empty() ? "" : ", ") + m;
     throw InvalidArgument("--lyapunov " + a.lyapunov + " is stated for " + known + ", not for " + a.model);
   }
-  auto model = models::make_model(a.model);
+  auto model = models::make_model(model_name);
   for (const auto& p : a.params) {
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0) throw InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
     model->set_parameter_text(p.substr(0, eq), p.substr(eq + 1));
   }
-  if (from_plugin) return check_plugin_certificate(a, *from_plugin, *model, out);
-  const auto pp = parameters_of(*model);
-  const double c = a.rate >= 0.0 ? a.rate : models::dissipation_rate(pp);
-  Certificate V;
-  if (a.lyapunov == "V25") V = certificate_from(models::PidLyapunov25{pp}, "V (25)");
-  if (a.lyapunov == "Vbar27") V = certificate_from(models::HdeltaLyapunov27{pp}, "Vbar (27)");
-  if (a.lyapunov == "Vinf37") V = certificate_from(models::HdeltaLyapunov27{pp, true}, "Vbar_inf (37)");
-  if (a.lyapunov == "Vhat35") V = certificate_from(models::ShiftedLyapunov35{pp}, "Vhat (35)");
-  if (a.lyapunov == "Ve47") V = certificate_from(models::ResetStribeckLyapunov47{pp}, "Vbar_e (47)");
-  const auto names = model->component_names();
-  const int v_index = static_cast<int>(std::find(names.begin(), names.end(), "v") - names.begin());
-  // V (25) is stated on x = (σ, φ, v); models with a timer get the first three.
-  const bool first_three = a.lyapunov == "V25" && names.size() > 3;
-  if (first_three) {
-    Certificate full = V;
-    V.V = [full](std::span<const double> x) { return full.V(x.first(3)); };
-    V.gradient = [full](std::span<const double> x, std::span<double> g) {
-      std::fill(g.begin(), g.end(), 0.0);
-      full.gradient(x.first(3), g.first(3));
-    };
-  }
-  const FlowCheckOptions fo{.tolerance = a.tolerance,
-                            .rate = [c, v_index](std::span<const double> x) { return c * x[v_index] * x[v_index]; },
-                            .relative = true};
-  const Box box = paper_box(names, pp.delta);
-  const Projector proj = paper_projector(names, a.lyapunov != "V25");
-  return sample_check_report(a, *model, V, fo, box, proj, c, out);
+  const Certificate V = bound_certificate(*e, *model, model_name);
+  const Sampling s = sampling_of(a, *e, *model, V);
+  const FlowCheckOptions fo{.tolerance = a.tolerance, .rate = s.rate, .relative = true};
+  return sample_check_report(a, *model, V, fo, s.box, s.projector, s.rate_text, out);
 }
 
 }  // namespace hybridsim

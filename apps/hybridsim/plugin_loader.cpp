@@ -9,9 +9,6 @@ namespace hybridsim {
 
 namespace {
 
-// The built-in certificates of `hybridsim check`; a plugin may not shadow them.
-constexpr const char* kBuiltInCertificates[] = {"V25", "Vbar27", "Vhat35", "Vinf37", "Ve47"};
-
 void load_one(const std::string& path) {
   // RTLD_LOCAL: two plugins may both carry (their own copy of) libhybrid.
   // The handle is never closed: the registered factories live in it.
@@ -43,9 +40,10 @@ void load_one(const std::string& path) {
   if (r.models.empty() && r.certificates.empty()) {
     throw hybrid::InvalidArgument("--plugin " + path + ": registers no model");
   }
+  // A plugin may not shadow the built-in certificates of `hybridsim check`.
   for (const auto& c : r.certificates) {
-    for (const char* b : kBuiltInCertificates) {
-      if (c.name == b) throw hybrid::InvalidArgument("--plugin " + path + ": certificate name '" + c.name + "' is built in");
+    if (hybrid::models::is_builtin_certificate(c.name)) {
+      throw hybrid::InvalidArgument("--plugin " + path + ": certificate name '" + c.name + "' is built in");
     }
   }
   hybrid::models::add_plugin_entries(r, path);

@@ -70,7 +70,9 @@ class ProgressLine {
 void list_models(std::ostream& out) {
   for (const auto& e : hybrid::models::catalogue()) {
     auto m = hybrid::models::make_model(e.name);
-    out << e.name << "\n    " << e.summary << "\n    state: ";
+    out << e.name;
+    for (std::size_t i = 0; i < e.aliases.size(); ++i) out << (i ? ", " : " (alias: ") << e.aliases[i];
+    out << (e.aliases.empty() ? "" : ")") << "\n    " << e.summary << "\n    state: ";
     const auto names = m->component_names();
     for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
     out << "\n";

@@ -1,5 +1,8 @@
 #include "hybrid/state_set.hpp"
 
+#include "hybrid/errors.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -21,6 +24,12 @@ StateSet StateSet::atom(std::string name, AtomFunction g) {
   s.atoms_.push_back(Atom{std::move(name), std::move(g), false});
   s.nodes_[0] = Node{Kind::atom, 0};
   s.compile();
+  return s;
+}
+
+StateSet StateSet::atom(std::string name, AtomFunction g, int reads) {
+  StateSet s = atom(std::move(name), std::move(g));
+  s.atoms_.front().reads = reads;
   return s;
 }
 
@@ -140,34 +149,71 @@ bool StateSet::contains_truths(const char* truth) const { return eval_truths(roo
 bool StateSet::is_everything() const { return nodes_[root_].kind == Kind::all; }
 bool StateSet::is_nothing() const { return nodes_[root_].kind == Kind::none; }
 
-std::string StateSet::describe(int node) const {
+namespace {
+std::string bound_name(const std::string& component, const char* op, double value) {
+  std::ostringstream os;
+  os << component << " " << op << " " << value;
+  return os.str();
+}
+std::string bound_name(int component, const char* op, double value) {
+  return bound_name("x[" + std::to_string(component) + "]", op, value);
+}
+}  // namespace
+
+std::string StateSet::atom_text(const Atom& a, const std::vector<std::string>* components) const {
+  // A component bound is renamed from its bound form, so a name such as
+  // "x[1] >= 0" never has to be parsed back.
+  const bool named = components && a.component >= 0 && a.factor < 0 &&
+                     a.component < static_cast<int>(components->size());
+  const std::string name = named ? bound_name((*components)[a.component], a.upper ? "<=" : ">=", a.bound) : a.name;
+  return a.negated ? "not(" + name + ")" : name;
+}
+
+std::string StateSet::describe(int node, const std::vector<std::string>* components) const {
   const Node& n = nodes_[node];
   switch (n.kind) {
     case Kind::all: return "everything";
     case Kind::none: return "nothing";
-    case Kind::atom: {
-      const Atom& a = atoms_[n.atom];
-      return a.negated ? "not(" + a.name + ")" : a.name;
-    }
-    case Kind::conjunction: return "(" + describe(n.lhs) + " and " + describe(n.rhs) + ")";
-    case Kind::disjunction: return "(" + describe(n.lhs) + " or " + describe(n.rhs) + ")";
+    case Kind::atom: return atom_text(atoms_[n.atom], components);
+    case Kind::conjunction: return "(" + describe(n.lhs, components) + " and " + describe(n.rhs, components) + ")";
+    case Kind::disjunction: return "(" + describe(n.lhs, components) + " or " + describe(n.rhs, components) + ")";
   }
   return "";
 }
 
-std::string StateSet::describe() const { return describe(root_); }
+std::string StateSet::describe() const { return describe(root_, nullptr); }
+std::string StateSet::describe(const std::vector<std::string>& components) const { return describe(root_, &components); }
 
-std::string StateSet::atom_name(int i) const {
-  const Atom& a = atoms_[i];
-  return a.negated ? "not(" + a.name + ")" : a.name;
+std::string StateSet::atom_name(int i) const { return atom_text(atoms_[i], nullptr); }
+std::string StateSet::atom_name(int i, const std::vector<std::string>& components) const {
+  return atom_text(atoms_[i], &components);
+}
+
+int StateSet::components_read() const {
+  int n = 0;
+  for (const Atom& a : atoms_) n = std::max(n, a.reads);
+  return n;
+}
+
+void StateSet::require_components(int dim, const std::string& what) const {
+  for (int i = 0; i < atom_count(); ++i) {
+    const Atom& a = atoms_[i];
+    if (a.reads <= dim) continue;
+    throw InvalidArgument(what + " reads component " + std::to_string(a.reads - 1) + " (atom '" + atom_name(i) +
+                          "'), but the state has " + std::to_string(dim) + (dim == 1 ? " component" : " components"));
+  }
 }
 
 StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix) const {
+  std::string who = prefix;  // "firefly1: " → "firefly1"
+  while (!who.empty() && (who.back() == ' ' || who.back() == ':')) who.pop_back();
+  require_components(z_dim, "a set of subsystem " + (who.empty() ? std::string("(unnamed)") : who) + " over (state, inputs)");
   StateSet s = *this;
   for (Atom& a : s.atoms_) {
     a.name = prefix + a.name;
     a.component = -1;  // the bound reads z = map(X), not X: go through g
     a.factor = -1;
+    a.reads = 0;  // X through the map: not known
     a.g = [g = a.g, map, z_dim](const double* X) {
       // A stack buffer for the usual small subsystems; nested
       // interconnections call this recursively, so no shared scratch space.
@@ -186,14 +232,6 @@ StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, c
   s.compile();  // the steps must go through the pulled-back g
   return s;
 }
-
-namespace {
-std::string bound_name(int component, const char* op, double value) {
-  std::ostringstream os;
-  os << "x[" << component << "] " << op << " " << value;
-  return os.str();
-}
-}  // namespace
 
 StateSet at_least(int component, double value) {
   StateSet s = StateSet::atom(bound_name(component, ">=", value),
@@ -215,6 +253,7 @@ void StateSet::mark_bound(int component, double value, bool upper, int factor) {
   a.factor = factor;
   a.bound = value;
   a.upper = upper;
+  a.reads = std::max(component, factor) + 1;
   compile();  // the steps carry the bound
 }
 

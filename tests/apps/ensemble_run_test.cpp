@@ -78,7 +78,7 @@ TEST(EnsembleRun, SummaryListsEverySolutionWithItsInitialState) {
                               "ens_summary.json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(file_bytes("ens_summary.json"));
-  EXPECT_EQ(j["model"], "bouncing_ball");
+  EXPECT_EQ(j["model"], "bouncing-ball");  // run by its alias, summarized under its catalogue name
   EXPECT_EQ(j["solver"]["name"], "cvode-bdf");
   ASSERT_EQ(j["solutions"].size(), 2u);
   EXPECT_EQ(j["solutions"][1]["x0"]["height"], 2.0);

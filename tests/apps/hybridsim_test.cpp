@@ -36,7 +36,7 @@ TEST(Hybridsim, RunWritesSummaryAndCsv) {
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream f("ball.json");
   const auto j = nlohmann::json::parse(f);
-  EXPECT_EQ(j["model"], "bouncing_ball");
+  EXPECT_EQ(j["model"], "bouncing-ball");  // run by its alias, summarized under its catalogue name
   EXPECT_EQ(j["termination"], "j_reached");
   EXPECT_EQ(j["jumps"], 3);
   EXPECT_EQ(j["j_end"], 3);

@@ -72,7 +72,7 @@ TEST(FrictionModels, StribeckCurveOf15) {
   EXPECT_DOUBLE_EQ(p.stribeck(5e-4), 13.1 * 5e-4);  // linear part, |v| ≤ eps_v
   EXPECT_DOUBLE_EQ(p.stribeck(0.1), (1.0 - 1.0 / 3.0) * 20.0 * 0.1 / (1.0 + 20.0 * 0.1));
   EXPECT_DOUBLE_EQ(p.stribeck(-0.1), -p.stribeck(0.1));
-  // NOTES.md: continuous only for L2 = κ(F_s − F_∞)/(1 + κ ε_v) = 13.0719...
+  // docs/paper_notes.md: continuous only for L2 = κ(F_s − F_∞)/(1 + κ ε_v) = 13.0719...
   EXPECT_NEAR(p.continuous_L2(), 13.0719, 1e-4);
   FrictionPidParameters c = p;
   c.L2 = c.continuous_L2();

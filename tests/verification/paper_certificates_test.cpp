@@ -99,7 +99,7 @@ void expect_holds(const CheckReport& r) {
 }
 
 // ---------------------------------------------------------------------------
-// Checked identity (NOTES.md) behind every flow identity below.
+// Checked identity (docs/paper_notes.md) behind every flow identity below.
 
 TEST(LyapunovPaper, RiccatiIdentityOfP) {
   // AᵀP + PA = −c e₃e₃ᵀ for P of (25b); with k_d/k_p (another reading of
@@ -478,7 +478,7 @@ TEST(LyapunovAlongSolutions, V25AlongPidCoulombMoreau) {
   //        flaw of V: checked below against that formula;
   //      · every later step: ≤ 2.75 h², at the slip reversal (v through 0
   //        with |φ| > F_s) from x₀ = (4, −3, 1); ≤ 0.625 h² at the slip
-  //        onsets of the other initial conditions (NOTES.md: "~0.6 h² V per
+  //        onsets of the other initial conditions (docs/numerics.md: "~0.6 h² V per
   //        step"). The ratio between h = 1e-3 and 1e-4 is 100: O(h²) per
   //        step. Tolerance 4 h².
   //  - theta θ = ½: ≤ 0.07 h² (second order, not monotone). Tolerance h².
@@ -497,7 +497,7 @@ TEST(LyapunovAlongSolutions, V25AlongPidCoulombMoreau) {
     const double V0 = 1.6 * 1.0 + 1.5 * 1.5;  // V(1, 2.5, 0)
     EXPECT_NEAR(all.flow, 2 * 1.5 * 1.0 * h / V0, 0.01 * 2 * 1.5 * h / V0) << all.where;
     EXPECT_LE(prox.flow, 4 * h * h);
-    EXPECT_GT(prox.flow, 0.1 * h * h);  // Algorithm 1 does let V rise (NOTES.md)
+    EXPECT_GT(prox.flow, 0.1 * h * h);  // Algorithm 1 does let V rise (docs/numerics.md)
     EXPECT_LE(half.flow, h * h);
     EXPECT_LE(be.flow, 1e-12);
   }

@@ -22,6 +22,12 @@ step("build plugin" 0 ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 set(plugin "${WORK_DIR}/build/libthermostat_plugin.so")
 step("list" 0 ${hybridsim} --plugin ${plugin} list)
 step("describe" 0 ${hybridsim} --plugin ${plugin} describe thermostat)
+# The plugin's description in words, and its sets with the component names.
+foreach(expected "jump: q\\+ = 1 - q" "z >= 18")
+  if(NOT step_output MATCHES "${expected}")
+    message(FATAL_ERROR "describe: expected '${expected}' in:\n${step_output}")
+  endif()
+endforeach()
 step("run" 0 ${hybridsim} --plugin ${plugin} run thermostat --tspan 0,2 --rtol 1e-10 --atol 1e-12
      --out "${WORK_DIR}/thermostat.csv")
 # The closed form from x0 = (20, 1): heating z = 30 − 10 e^{−t} reaches 22 at

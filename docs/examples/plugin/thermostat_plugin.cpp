@@ -20,11 +20,13 @@ struct Thermostat {
 
   Vec<2> flow(const Vec<2>& x) const { return {-x[z] + z_out + heat * x[q], 0.0}; }
   Vec<2> jump(const Vec<2>& x) const { return {x[z], 1.0 - x[q]}; }
+  // at_least<dim>(z, ...): the index is checked against dim when the plugin
+  // compiles (at_least<dim>(2, ...) would not compile).
   Set<2> flow_set() const {
-    return (at_most(q, 0.5) && at_least(z, z_min)) || (at_least(q, 0.5) && at_most(z, z_max));
+    return (at_most<dim>(q, 0.5) && at_least<dim>(z, z_min)) || (at_least<dim>(q, 0.5) && at_most<dim>(z, z_max));
   }
   Set<2> jump_set() const {
-    return (at_most(q, 0.5) && at_most(z, z_min)) || (at_least(q, 0.5) && at_least(z, z_max));
+    return (at_most<dim>(q, 0.5) && at_most<dim>(z, z_min)) || (at_least<dim>(q, 0.5) && at_least<dim>(z, z_max));
   }
   void validate() const {
     if (!(z_min < z_max)) throw InvalidArgument("z_min must be < z_max");
@@ -52,7 +54,10 @@ HYBRID_PLUGIN(registrar) {
                                    {"heat", &Thermostat::heat, "heater power (temperature rise when on)"},
                                    {"z_min", &Thermostat::z_min, "switch the heater on below this"},
                                    {"z_max", &Thermostat::z_max, "switch the heater off above this"}},
-                                  {20.0, 1.0});
+                                  {20.0, 1.0})
+      .with_description(
+          "flow: z' = -z + z_out + heat q, q' = 0 on C = {q = 0, z >= z_min} u {q = 1, z <= z_max}\n"
+          "jump: q+ = 1 - q on D = {q = 0, z <= z_min} u {q = 1, z >= z_max}\n");
   // `hybridsim check` samples z in [0, 40] and q in {0, 1}; the band is the
   // model's own (its parameters as set on the command line).
   registrar.add_certificate<Thermostat>(

@@ -21,6 +21,11 @@
 //
 // Discrete variables and timers are ordinary components with zero (or unit)
 // flow, as in the automata of the paper.
+//
+// C and D may read only components 0 .. n−1: a set that reads past the state
+// is refused when the runnable model is built (RunnableModelT), and a
+// constant index written at_least<n>(i, c) is checked at compile time
+// (state_set.hpp).
 #include <array>
 #include <concepts>
 #include <ranges>

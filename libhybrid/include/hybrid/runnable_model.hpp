@@ -139,13 +139,23 @@ void set_model_parameter(const std::vector<ParamSpec<M>>& params, M& model, cons
                         (known.empty() ? " (it has none)" : " (known: " + known + ")"));
 }
 
+// A model whose C or D reads a component past its state would read out of
+// bounds during simulation: refused when the runnable model is built.
+template <class M>
+void require_sets_fit(const M& model, int dim, const std::string& model_name) {
+  model.flow_set().require_components(dim, "model " + model_name + ": flow set C");
+  model.jump_set().require_components(dim, "model " + model_name + ": jump set D");
+}
+
 template <HybridModel M>
 class RunnableModelT final : public RunnableModel {
  public:
   RunnableModelT(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
                  std::vector<double> default_x0, M model = {})
       : name_(std::move(name)), summary_(std::move(summary)), params_(std::move(params)),
-        x0_(std::move(default_x0)), model_(model) {}
+        x0_(std::move(default_x0)), model_(model) {
+    require_sets_fit(model_, M::dim, name_);
+  }
 
   const std::string& name() const override { return name_; }
   const std::string& summary() const override { return summary_; }

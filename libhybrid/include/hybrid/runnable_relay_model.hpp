@@ -15,7 +15,9 @@ class RunnableRelayModelT final : public RunnableModel {
   RunnableRelayModelT(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
                       std::vector<double> default_x0, M model = {}, Distance distance = {})
       : name_(std::move(name)), summary_(std::move(summary)), params_(std::move(params)),
-        x0_(std::move(default_x0)), model_(model), distance_(std::move(distance)) {}
+        x0_(std::move(default_x0)), model_(model), distance_(std::move(distance)) {
+    require_sets_fit(model_, M::dim, name_);
+  }
 
   const std::string& name() const override { return name_; }
   const std::string& summary() const override { return summary_; }

@@ -18,6 +18,16 @@
 //
 // `Set<N>` is an alias: the dimension documents the model, the set itself
 // reads states through a pointer (one compiled copy for every dimension).
+// So a set cannot know at compile time that it reads past the state; two
+// checks stand in for that (a component past the state is an out-of-bounds
+// read, not an error the simulator would notice):
+//   - at run time, always: every atom records how many leading components
+//     it reads (a bound x[i]: i + 1; an atom over Vec<N>: N; a raw
+//     `const double*` atom: unknown), and require_components(n, ...) refuses
+//     a set that reads more than n (the runnable models call it when built);
+//   - at compile time, where the index is a constant: at_least<N>(i, c) and
+//     the other bounds with the dimension given take a Component<N>, whose
+//     consteval constructor does not compile for i outside [0, N).
 #include <functional>
 #include <memory>
 #include <string>
@@ -39,6 +49,9 @@ class StateSet {
   static StateSet nothing();
   // {x : g(x) >= 0}; `name` appears in event logs and descriptions.
   static StateSet atom(std::string name, AtomFunction g);
+  // The same for a g that reads x[0 .. reads): the run-time dimension check
+  // (require_components) then knows it.
+  static StateSet atom(std::string name, AtomFunction g, int reads);
 
   // An atom from a callable taking `const Vec<N>&` (the dimension is deduced).
   template <class F>
@@ -100,8 +113,22 @@ class StateSet {
   StateSet as_thin() const;
   bool is_everything() const;
   bool is_nothing() const;
-  // The formula in words, e.g. "(height >= 0) and (velocity <= 0)".
+  // The formula in words, e.g. "(x[0] >= 0) and (x[1] <= 0)".
   std::string describe() const;
+  // The same with component bounds named by `components` (the model's
+  // component names), e.g. "(height >= 0) and (velocity <= 0)". Other atoms
+  // keep their own names.
+  std::string describe(const std::vector<std::string>& components) const;
+  std::string atom_name(int i, const std::vector<std::string>& components) const;
+
+  // How many leading state components the set reads at least (the largest
+  // component index of its atoms, plus 1; 0 for ℝⁿ, ∅, or atoms over a raw
+  // pointer, whose reads are not known).
+  int components_read() const;
+  // Throws InvalidArgument when the set reads past a state of `dim`
+  // components, naming `what` (e.g. "model ramp: flow set C"), the index and
+  // the atom.
+  void require_components(int dim, const std::string& what) const;
 
   // {X : map(X) ∈ S}, the set seen through a map z = map(X) of dimension
   // z_dim: every atom g becomes g ∘ map, named prefix + its name. This is how
@@ -125,7 +152,10 @@ class StateSet {
     int factor = -1;
     double bound = 0.0;
     bool upper = false;
+    // Leading components read (see components_read); 0: not known.
+    int reads = 0;
   };
+  std::string atom_text(const Atom& a, const std::vector<std::string>* components) const;
   // The formula compiled to short-circuit code, so membership is a loop
   // instead of a recursive walk: step k tests its atom and continues at
   // if_true or if_false, a step index or one of kTrue / kFalse. The atoms are
@@ -170,7 +200,7 @@ class StateSet {
   int compile(int node, int if_true, int if_false);  // emits node's code, returns its entry
   void compile();                                      // rebuilds program_ from nodes_
   bool eval_truths(int node, const char* truth) const;
-  std::string describe(int node) const;
+  std::string describe(int node, const std::vector<std::string>* components) const;
   int append(const StateSet& other);  // returns the root of `other` in *this
 
   std::vector<Atom> atoms_;
@@ -202,9 +232,11 @@ StateSet StateSet::atom(std::string name, F g) {
   using Arg = typename detail::call_argument<decltype(&F::operator())>::type;
   static_assert(Arg::RowsAtCompileTime > 0 && Arg::ColsAtCompileTime == 1,
                 "an atom takes the state as const Vec<N>&");
-  return atom(std::move(name), AtomFunction([g = std::move(g)](const double* x) {
-                return static_cast<double>(g(Arg(Eigen::Map<const Arg>(x))));
-              }));
+  StateSet s = atom(std::move(name), AtomFunction([g = std::move(g)](const double* x) {
+                      return static_cast<double>(g(Arg(Eigen::Map<const Arg>(x))));
+                    }));
+  s.atoms_.front().reads = Arg::RowsAtCompileTime;  // it maps N components
+  return s;
 }
 
 // Component bounds, the most common atoms: x[i] >= c, x[i] <= c, x[i] = c.
@@ -219,5 +251,45 @@ StateSet product_at_least(int i, int k, double value, std::string name);
 StateSet product_at_most(int i, int k, double value, std::string name);
 inline StateSet everywhere() { return StateSet::everything(); }
 inline StateSet nowhere() { return StateSet::nothing(); }
+
+// Reached only by a constant evaluation of Component<N> with a bad index:
+// a call to a non-constexpr function there makes the program ill-formed,
+// and the compiler's message names this function.
+inline void component_index_out_of_range() {}
+
+// A component index of an N-dimensional state, checked when the program is
+// compiled: Component<2>{2} does not compile. Converts implicitly from a
+// constant (an enumerator such as BouncingBall::height, or a literal), so
+// `at_least<dim>(height, 0.0)` reads like the unchecked at_least.
+template <int N>
+struct Component {
+  consteval Component(int i) : index(i) {
+    if (i < 0 || i >= N) component_index_out_of_range();
+  }
+  int index;
+};
+
+// The component bounds with the state dimension N given: the same sets as
+// the unchecked forms, with each index checked against N at compile time.
+template <int N>
+StateSet at_least(Component<N> i, double value) {
+  return at_least(i.index, value);
+}
+template <int N>
+StateSet at_most(Component<N> i, double value) {
+  return at_most(i.index, value);
+}
+template <int N>
+StateSet equal_to(Component<N> i, double value) {
+  return equal_to(i.index, value);
+}
+template <int N>
+StateSet product_at_least(Component<N> i, Component<N> k, double value, std::string name) {
+  return product_at_least(i.index, k.index, value, std::move(name));
+}
+template <int N>
+StateSet product_at_most(Component<N> i, Component<N> k, double value, std::string name) {
+  return product_at_most(i.index, k.index, value, std::move(name));
+}
 
 }  // namespace hybrid

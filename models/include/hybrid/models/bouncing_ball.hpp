@@ -27,8 +27,10 @@ struct BouncingBall {
 
   Vec<2> flow(const Vec<2>& x) const { return {x[velocity], -gravity}; }
   Vec<2> jump(const Vec<2>& x) const { return {0.0, -restitution * x[velocity]}; }
-  StateSet flow_set() const { return at_least(height, 0.0); }
-  StateSet jump_set() const { return at_most(height, 0.0) && at_most(velocity, 0.0); }
+  // at_least<dim>: the component index is checked against dim when this
+  // compiles (Component<N>, state_set.hpp).
+  StateSet flow_set() const { return at_least<dim>(height, 0.0); }
+  StateSet jump_set() const { return at_most<dim>(height, 0.0) && at_most<dim>(velocity, 0.0); }
 
   void validate() const {
     if (!(gravity > 0.0)) throw InvalidArgument("gravity = " + std::to_string(gravity) + " is invalid: must be > 0");

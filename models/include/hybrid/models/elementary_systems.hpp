@@ -31,7 +31,7 @@ struct RampWithReset {
   double ceiling = 1.5;
   Vec<1> flow(const Vec<1>&) const { return Vec<1>::Ones(); }
   Vec<1> jump(const Vec<1>&) const { return Vec<1>::Zero(); }
-  StateSet flow_set() const { return at_most(0, ceiling); }
+  StateSet flow_set() const { return at_most<dim>(0, ceiling); }
   StateSet jump_set() const { return everywhere(); }
 };
 
@@ -86,8 +86,8 @@ struct BranchingReset {
   double far = 2.0;
   Vec<1> flow(const Vec<1>&) const { return Vec<1>::Ones(); }
   std::array<Vec<1>, 2> jump(const Vec<1>&) const { return {Vec<1>::Constant(0.0), Vec<1>::Constant(far)}; }
-  StateSet flow_set() const { return at_most(0, 1.0); }
-  StateSet jump_set() const { return equal_to(0, 1.0); }
+  StateSet flow_set() const { return at_most<dim>(0, 1.0); }
+  StateSet jump_set() const { return equal_to<dim>(0, 1.0); }
 };
 
 }  // namespace hybrid::models

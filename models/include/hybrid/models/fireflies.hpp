@@ -26,9 +26,9 @@ struct Firefly {
     return Vec<1>::Constant(pushed < 1.0 ? pushed : 0.0);
   }
   Vec<1> output(const Vec<1>& tau) const { return tau; }
-  // Over z = (τ, u).
-  StateSet flow_set() const { return at_most(0, 1.0); }
-  StateSet jump_set() const { return at_least(0, 1.0) || at_least(1, 1.0); }
+  // Over z = (τ, u): dim + inputs components.
+  StateSet flow_set() const { return at_most<dim + inputs>(0, 1.0); }
+  StateSet jump_set() const { return at_least<dim + inputs>(0, 1.0) || at_least<dim + inputs>(1, 1.0); }
 };
 
 // The two fireflies wired to each other; states τ1, τ2, then counters j_1, j_2.

@@ -21,7 +21,7 @@ struct FrictionPidParameters {
   double kp = 3.0, ki = 4.0, kd = 6.4;  // Table 1 (normalized, k_d includes viscous friction)
   double Fs = 1.0;                      // static friction
   // Stribeck curve (15). Table 1's L2 = 13.1 makes ψ jump by ~2.8e-5 at
-  // |v| = eps_v (NOTES.md); continuous_L2() is the value that makes it
+  // |v| = eps_v (docs/paper_notes.md); continuous_L2() is the value that makes it
   // continuous (Assumption 2 asks for a Lipschitz ψ).
   double L2 = 13.1, eps_v = 1e-3, Finf = 1.0 / 3.0, kappa = 20.0;
   double alpha = 1.0;   // Coulomb reset factor of (30b): φ⁺ = −α φ
@@ -72,7 +72,7 @@ struct FrictionPidParameters {
     const double e = -x[0] / ki;
     return {((kp / ki) * x[0] - x[1]) / ki, e, x[2]};
   }
-  // Measurable states (31) (NOTES.md: z₁ = s, z₃ = x_c there), from the
+  // Measurable states (31) (docs/paper_notes.md: z₁ = s, z₃ = x_c there), from the
   // position error e = s − r and x_c, with the un-normalized gains k̄ = m k:
   // σ_o = m σ = −k̄_i e, φ_o = m φ = −k̄_p e − k̄_i x_c.
   std::array<double, 2> measurable(double e, double xc) const { return {-m * ki * e, -m * kp * e - m * ki * xc}; }

@@ -10,7 +10,7 @@
 //   HdeltaResetStribeck         (44)   ξ̄ = (σ, φ, v, b, q, τ)
 //
 // Every set is written as in the paper, with the constraint set Ξ̄ as part
-// of C and of D. Readings of extraction errors (NOTES.md): (23h) F_δ is
+// of C and of D. Readings of extraction errors (docs/paper_notes.md): (23h) F_δ is
 // F_s; (36) k_p̲ is k_p; (44d) k_l is k_i; (33e)-(33g) print φ for φ̂ (the sets
 // follow from (32e)-(32h) through (33a): a φ ≤ F_s ⇔ a φ̂ ≤ 0).
 //
@@ -30,6 +30,7 @@
 // default priority); explore() with branch_on_priority finds every solution
 // regardless.
 #include "hybrid/simulation_options.hpp"
+#include <algorithm>
 #include <array>
 #include <string_view>
 #include <vector>
@@ -46,22 +47,34 @@ inline constexpr double kJumpTolerance = 1e-9;
 namespace automaton_sets {
 
 // c ∈ {values}: a union of equalities (two atoms each).
-inline StateSet one_of(int i, std::initializer_list<double> values) {
+// The component arguments are Component<N> (state_set.hpp): checked against
+// the automaton's dimension at compile time, called as one_of<dim>(q, ...).
+template <int N>
+StateSet one_of(Component<N> i, std::initializer_list<double> values) {
   StateSet s = nowhere();
-  for (double v : values) s = s || equal_to(i, v);
+  for (double v : values) s = s || equal_to(i.index, v);
   return s;
 }
-inline StateSet product_at_least(int i, int k, double c, const char* name) {
-  return StateSet::atom(name, [i, k, c](const double* x) { return x[i] * x[k] - c; });
+// General atoms (not the engine's inline product bounds), as they always
+// were here: a change of atom kind would change which atoms the engine
+// evaluates inline and deduplicates. They read x[i] and x[k], and say so
+// for the run-time dimension check.
+template <int N>
+StateSet product_at_least(Component<N> i, Component<N> k, double c, const char* name) {
+  return StateSet::atom(name, [i = i.index, k = k.index, c](const double* x) { return x[i] * x[k] - c; },
+                        std::max(i.index, k.index) + 1);
 }
-inline StateSet product_at_most(int i, int k, double c, const char* name) {
-  return StateSet::atom(name, [i, k, c](const double* x) { return c - x[i] * x[k]; });
+template <int N>
+StateSet product_at_most(Component<N> i, Component<N> k, double c, const char* name) {
+  return StateSet::atom(name, [i = i.index, k = k.index, c](const double* x) { return c - x[i] * x[k]; },
+                        std::max(i.index, k.index) + 1);
 }
-// τ ∈ [lo, hi] with a relative slack of 1e-9 (NOTES.md: compare timers with
+// τ ∈ [lo, hi] with a relative slack of 1e-9 (docs/numerics.md: compare timers with
 // a relative tolerance: ten steps of 0.001 sum to 0.009999999999999998).
-inline StateSet timer_window(int tau, double lo, double hi) {
+template <int N>
+StateSet timer_window(Component<N> tau, double lo, double hi) {
   constexpr double slack = 1e-9;
-  return at_least(tau, lo * (1.0 - slack)) && at_most(tau, hi * (1.0 + slack));
+  return at_least(tau.index, lo * (1.0 - slack)) && at_most(tau.index, hi * (1.0 + slack));
 }
 // The timer constraint in C and D: τ ≥ lo only. The bound τ ≤ 2δ of Ξ̄ is
 // forward invariant (τ' = 1 − dz₁(τ/δ) is 0 at 2δ and negative above, and
@@ -71,9 +84,10 @@ inline StateSet timer_window(int tau, double lo, double hi) {
 // slack): with the bound in C such a solution "left C" and ended
 // (hdelta-coulomb from (2, 0, 0, 0, 2δ) ended at t = 0.76 with
 // left_C_and_D). The bound stays in the initial-state check (Ξ̄).
-inline StateSet timer_from(int tau, double lo) {
+template <int N>
+StateSet timer_from(Component<N> tau, double lo) {
   constexpr double slack = 1e-9;
-  return at_least(tau, lo * (1.0 - slack));
+  return at_least(tau.index, lo * (1.0 - slack));
 }
 
 // G at a stick-to-slip transition of (32)/(33): g₁ and g₋₁ (q ← ±1, τ ← 0).
@@ -130,21 +144,21 @@ struct HdeltaCoulomb {
   }
   StateSet xi(bool initial = false) const {  // (23a)
     using namespace automaton_sets;
-    return one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0));
+    return one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0));
   }
   StateSet flow_set() const {
     using namespace automaton_sets;
-    const StateSet slip = one_of(q, {-1.0, 1.0}) && product_at_least(q, v, 0.0, "q v >= 0");        // (23f)
-    const StateSet stick = equal_to(q, 0.0) && equal_to(v, 0.0) && at_most(phi, p.Fs) && at_least(phi, -p.Fs);  // (23g)
+    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");        // (23f)
+    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_most<dim>(phi, p.Fs) && at_least<dim>(phi, -p.Fs);  // (23g)
     return xi() && (slip || stick);
   }
   StateSet jump_set() const {
     using namespace automaton_sets;
-    const StateSet window = timer_from(tau, dwell());
-    const StateSet d1 = equal_to(q, 0.0) && equal_to(v, 0.0) && at_least(phi, p.Fs) && window;    // (23h)
-    const StateSet dm1 = equal_to(q, 0.0) && equal_to(v, 0.0) && at_most(phi, -p.Fs) && window;   // (23i)
-    const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) &&
-                        product_at_most(q, phi, p.Fs, "q phi <= Fs");                              // (23j)
+    const StateSet window = timer_from<dim>(tau, dwell());
+    const StateSet d1 = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_least<dim>(phi, p.Fs) && window;    // (23h)
+    const StateSet dm1 = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_most<dim>(phi, -p.Fs) && window;   // (23i)
+    const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) &&
+                        product_at_most<dim>(q, phi, p.Fs, "q phi <= Fs");                              // (23j)
     return xi() && (d1 || dm1 || d0);
   }
   static constexpr Priority default_priority = Priority::model;
@@ -182,21 +196,21 @@ struct HdeltaResetCoulomb {
   }
   StateSet xi(bool initial = false) const {  // (32a)
     using namespace automaton_sets;
-    return one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0)) && one_of(a, {-1.0, 1.0}) &&
-           product_at_least(a, phi, 0.0, "a phi >= 0") && product_at_least(a, v, 0.0, "a v >= 0");
+    return one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) && one_of<dim>(a, {-1.0, 1.0}) &&
+           product_at_least<dim>(a, phi, 0.0, "a phi >= 0") && product_at_least<dim>(a, v, 0.0, "a v >= 0");
   }
   StateSet flow_set() const {
     using namespace automaton_sets;
-    const StateSet slip = one_of(q, {-1.0, 1.0}) && product_at_least(q, v, 0.0, "q v >= 0");                 // (32d)
-    const StateSet stick = equal_to(q, 0.0) && equal_to(v, 0.0) && product_at_most(a, phi, p.Fs, "a phi <= Fs");  // (32e)
+    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");                 // (32d)
+    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phi, p.Fs, "a phi <= Fs");  // (32e)
     return xi() && (slip || stick);
   }
   StateSet jump_set() const {
     using namespace automaton_sets;
-    const StateSet to_slip = equal_to(q, 0.0) && equal_to(v, 0.0) && product_at_least(a, phi, p.Fs, "a phi >= Fs") &&
-                             timer_from(tau, dwell());                                   // (32f), (32g)
-    const StateSet d_slip = literal() ? to_slip : (to_slip && (equal_to(a, 1.0) || equal_to(a, -1.0)));
-    const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) && product_at_most(a, phi, p.Fs, "a phi <= Fs");  // (32h)
+    const StateSet to_slip = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && product_at_least<dim>(a, phi, p.Fs, "a phi >= Fs") &&
+                             timer_from<dim>(tau, dwell());                                   // (32f), (32g)
+    const StateSet d_slip = literal() ? to_slip : (to_slip && (equal_to<dim>(a, 1.0) || equal_to<dim>(a, -1.0)));
+    const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phi, p.Fs, "a phi <= Fs");  // (32h)
     return xi() && (d_slip || d0);
   }
   static constexpr Priority default_priority = Priority::model;
@@ -235,21 +249,21 @@ struct HdeltaResetCoulombShifted {
   }
   StateSet xi(bool initial = false) const {
     using namespace automaton_sets;
-    return one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0)) && one_of(a, {-1.0, 1.0}) &&
-           product_at_least(a, v, 0.0, "a v >= 0");
+    return one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) && one_of<dim>(a, {-1.0, 1.0}) &&
+           product_at_least<dim>(a, v, 0.0, "a v >= 0");
   }
   StateSet flow_set() const {
     using namespace automaton_sets;
-    const StateSet slip = one_of(q, {-1.0, 1.0}) && product_at_least(q, v, 0.0, "q v >= 0");                   // (33d)
-    const StateSet stick = equal_to(q, 0.0) && equal_to(v, 0.0) && product_at_most(a, phihat, 0.0, "a phihat <= 0");  // (33e)
+    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");                   // (33d)
+    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phihat, 0.0, "a phihat <= 0");  // (33e)
     return xi() && (slip || stick);
   }
   StateSet jump_set() const {
     using namespace automaton_sets;
-    const StateSet to_slip = equal_to(q, 0.0) && equal_to(v, 0.0) &&
-                             product_at_least(a, phihat, 0.0, "a phihat >= 0") &&
-                             timer_from(tau, dwell());                                      // (33f)
-    const StateSet d0 = one_of(q, {-1.0, 1.0}) && equal_to(v, 0.0) && product_at_most(a, phihat, 0.0, "a phihat <= 0");  // (33g)
+    const StateSet to_slip = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) &&
+                             product_at_least<dim>(a, phihat, 0.0, "a phihat >= 0") &&
+                             timer_from<dim>(tau, dwell());                                      // (33f)
+    const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phihat, 0.0, "a phihat <= 0");  // (33g)
     return xi() && (to_slip || d0);
   }
   static constexpr Priority default_priority = Priority::model;
@@ -270,7 +284,7 @@ struct HdeltaResetStribeck {
   double dwell() const { return p.delta; }
   double kpki() const { return p.kp / p.ki; }
 
-  Vec<6> flow(const Vec<6>& x) const {  // (44d); NOTES: −q(F_s − |ψ(v)|) = −F_s sign v + ψ(v) in slip
+  Vec<6> flow(const Vec<6>& x) const {  // (44d); docs/paper_notes.md: −q(F_s − |ψ(v)|) = −F_s sign v + ψ(v) in slip
     return {-p.ki * x[v], x[sigma] - p.kp * x[v],
             -p.kd * x[v] + std::abs(x[q]) * x[phi] - x[q] * (p.Fs - std::abs(p.stribeck(x[v]))), 0.0, 0.0,
             timer_rate(x[tau], dwell())};
@@ -289,29 +303,29 @@ struct HdeltaResetStribeck {
   StateSet xi(bool initial = false) const {  // (44a)
     using namespace automaton_sets;
     const double k = kpki();
-    return one_of(b, {-1.0, 1.0}) && one_of(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window(tau, 0.0, 2.0 * dwell()) : timer_from(tau, 0.0)) &&
-           product_at_least(q, v, 0.0, "q v >= 0") &&
-           StateSet::atom("b q sigma >= 0", [](const double* y) { return y[b] * y[q] * y[sigma]; }) &&
+    return one_of<dim>(b, {-1.0, 1.0}) && one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) &&
+           product_at_least<dim>(q, v, 0.0, "q v >= 0") &&
+           StateSet::atom("b q sigma >= 0", [](const double* y) { return y[b] * y[q] * y[sigma]; }, dim) &&
            StateSet::atom("sigma phi - (kp/ki) sigma^2 >= 0",
-                          [k](const double* y) { return y[sigma] * y[phi] - k * y[sigma] * y[sigma]; }) &&
-           StateSet::atom("b q phi >= 0", [](const double* y) { return y[b] * y[q] * y[phi]; });
+                          [k](const double* y) { return y[sigma] * y[phi] - k * y[sigma] * y[sigma]; }, dim) &&
+           StateSet::atom("b q phi >= 0", [](const double* y) { return y[b] * y[q] * y[phi]; }, dim);
   }
   StateSet d_sigma() const {
-    return xi() && equal_to(sigma, 0.0) && equal_to(b, 1.0) && automaton_sets::one_of(q, {-1.0, 1.0});
+    return xi() && equal_to<dim>(sigma, 0.0) && equal_to<dim>(b, 1.0) && automaton_sets::one_of<dim>(q, {-1.0, 1.0});
   }
-  StateSet d_v() const { return xi() && equal_to(v, 0.0) && equal_to(b, -1.0) && equal_to(q, 0.0); }
-  StateSet d_0() const { return xi() && equal_to(v, 0.0) && automaton_sets::one_of(q, {-1.0, 1.0}); }
+  StateSet d_v() const { return xi() && equal_to<dim>(v, 0.0) && equal_to<dim>(b, -1.0) && equal_to<dim>(q, 0.0); }
+  StateSet d_0() const { return xi() && equal_to<dim>(v, 0.0) && automaton_sets::one_of<dim>(q, {-1.0, 1.0}); }
   StateSet d_1() const {
-    return xi() && equal_to(v, 0.0) && at_least(phi, p.Fs) && equal_to(b, 1.0) && equal_to(q, 0.0) &&
-           automaton_sets::timer_from(tau, dwell());
+    return xi() && equal_to<dim>(v, 0.0) && at_least<dim>(phi, p.Fs) && equal_to<dim>(b, 1.0) && equal_to<dim>(q, 0.0) &&
+           automaton_sets::timer_from<dim>(tau, dwell());
   }
   StateSet d_m1() const {
-    return xi() && equal_to(v, 0.0) && at_most(phi, -p.Fs) && equal_to(b, 1.0) && equal_to(q, 0.0) &&
-           automaton_sets::timer_from(tau, dwell());
+    return xi() && equal_to<dim>(v, 0.0) && at_most<dim>(phi, -p.Fs) && equal_to<dim>(b, 1.0) && equal_to<dim>(q, 0.0) &&
+           automaton_sets::timer_from<dim>(tau, dwell());
   }
   StateSet flow_set() const {  // (44f)
-    const StateSet slip = automaton_sets::one_of(q, {-1.0, 1.0});
-    const StateSet stick = equal_to(v, 0.0) && at_most(phi, p.Fs) && at_least(phi, -p.Fs) && equal_to(q, 0.0);
+    const StateSet slip = automaton_sets::one_of<dim>(q, {-1.0, 1.0});
+    const StateSet stick = equal_to<dim>(v, 0.0) && at_most<dim>(phi, p.Fs) && at_least<dim>(phi, -p.Fs) && equal_to<dim>(q, 0.0);
     return xi() && (slip || stick);
   }
   StateSet jump_set() const { return d_sigma() || d_v() || d_0() || d_1() || d_m1(); }  // (44g)

@@ -6,12 +6,12 @@
 // (lyapunov_check.hpp, certificate_from() adapts these structs).
 //
 //   M = [[k_d/k_i, −1], [−1, k_p]],   P = [[k_d/k_i, 0, −1], [0, 1, 0], [−1, 0, k_p]]   (25b)
-//   AᵀP + PA = −c e₃e₃ᵀ,  c = 2(k_p k_d − k_i)                     (NOTES.md, checked identity)
+//   AᵀP + PA = −c e₃e₃ᵀ,  c = 2(k_p k_d − k_i)                     (docs/paper_notes.md, checked identity)
 //
 //   PidLyapunov25            (25)  x = (σ, φ, v):
 //       V = [σ v] M [σ v]ᵀ + min_{f ∈ F_s Sign(v)} (φ − f)²
 //         = … + (φ − F_s sign v)² (v ≠ 0),  … + dz_{F_s}(φ)² (v = 0)
-//     (NOTES: the trailing transpose in (25a) is a typo.) Lower
+//     (docs/paper_notes.md: the trailing transpose in (25a) is a typo.) Lower
 //     semicontinuous and discontinuous on all of {v = 0} (from both sides
 //     where |φ| < F_s, from the side v·φ < 0 where |φ| ≥ F_s), so its
 //     gradient is the one of the branch the sample is on; a flow check on
@@ -20,7 +20,7 @@
 //   HdeltaLyapunov27         (27) on (23)'s x̄ = (σ, φ, v, q, τ), and (37) with
 //                            level = F_∞ (use_Finf) on (23)+(36):
 //       V̄ = [σ v] M [σ v]ᵀ + |q| (φ − q F)² + (1 − |q|) dz_F(φ)²,  F = F_s (27) or F_∞ (37)
-//     (NOTES: k_l in (27)/(37) is k_i.)
+//     (docs/paper_notes.md: k_l in (27)/(37) is k_i.)
 //   ShiftedLyapunov35        (35) on (33)'s x̂ = (σ, φ̂, v, q, τ, a):
 //       V̂ = [σ φ̂ v] P [σ φ̂ v]ᵀ
 //   ResetStribeckLyapunov47  (47) on (44)'s ξ̄ = (σ, φ, v, b, q, τ):

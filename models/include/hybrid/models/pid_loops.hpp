@@ -63,12 +63,12 @@ struct ResetPidLoop : FrictionLoopBase<4> {
   Vec<4> jump(const Vec<4>& x) const { return {x[0], -p.alpha * x[1], x[2], 0.0}; }
   PidLoopCoordinates pid_loop() const { return with_timer(FrictionLoopBase<4>::pid_loop(), 3, p.delta); }
   StateSet flow_set() const {
-    return product_at_least(1, 0, 0.0, "phi sigma >= 0") || product_at_least(1, 2, 0.0, "phi v >= 0") ||
-           (at_least(3, 0.0) && at_most(3, p.delta));
+    return product_at_least<dim>(1, 0, 0.0, "phi sigma >= 0") || product_at_least<dim>(1, 2, 0.0, "phi v >= 0") ||
+           (at_least<dim>(3, 0.0) && at_most<dim>(3, p.delta));
   }
   StateSet jump_set() const {
-    return product_at_most(1, 0, 0.0, "phi sigma <= 0") && product_at_most(1, 2, 0.0, "phi v <= 0") &&
-           at_least(3, p.delta) && at_most(3, 2.0 * p.delta);
+    return product_at_most<dim>(1, 0, 0.0, "phi sigma <= 0") && product_at_most<dim>(1, 2, 0.0, "phi v <= 0") &&
+           at_least<dim>(3, p.delta) && at_most<dim>(3, 2.0 * p.delta);
   }
 };
 
@@ -92,12 +92,12 @@ struct TwoStepResetPid : FrictionLoopBase<4> {
            StateSet::atom("sigma phi - (kp/ki) sigma^2 >= 0",
                           [k](const Vec<4>& x) { return x[0] * x[1] - k * x[0] * x[0]; }) &&
            StateSet::atom("b v phi >= 0", [](const Vec<4>& x) { return x[3] * x[2] * x[1]; }) &&
-           (equal_to(3, 1.0) || equal_to(3, -1.0));
+           (equal_to<dim>(3, 1.0) || equal_to<dim>(3, -1.0));
   }
   // (41) ∪ (42).
   StateSet jump_set() const {
-    const StateSet d_sigma = product_at_most(0, 1, 0.0, "sigma phi <= 0") && equal_to(3, 1.0);
-    const StateSet d_v = product_at_least(2, 1, 0.0, "v phi >= 0") && equal_to(3, -1.0);
+    const StateSet d_sigma = product_at_most<dim>(0, 1, 0.0, "sigma phi <= 0") && equal_to<dim>(3, 1.0);
+    const StateSet d_v = product_at_least<dim>(2, 1, 0.0, "v phi >= 0") && equal_to<dim>(3, -1.0);
     return d_sigma || d_v;
   }
 };
@@ -116,12 +116,12 @@ struct CleggPid : FrictionLoopBase<4> {
   StateSet flow_set() const {
     const double k = kpki();
     return StateSet::atom("(s-r) x_c >= 0", [k](const Vec<4>& x) { return x[0] * x[1] - k * x[0] * x[0]; }) ||
-           (at_least(3, 0.0) && at_most(3, p.delta));
+           (at_least<dim>(3, 0.0) && at_most<dim>(3, p.delta));
   }
   StateSet jump_set() const {
     const double k = kpki();
     return StateSet::atom("(s-r) x_c <= 0", [k](const Vec<4>& x) { return k * x[0] * x[0] - x[0] * x[1]; }) &&
-           at_least(3, p.delta) && at_most(3, 2.0 * p.delta);
+           at_least<dim>(3, p.delta) && at_most<dim>(3, 2.0 * p.delta);
   }
 };
 

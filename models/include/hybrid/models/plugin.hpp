@@ -16,27 +16,56 @@
 //                                           [](const Thermostat& m) { return BandDistance{m.z_min, m.z_max}; });
 //   }
 //
+// add_model returns the entry, to add the model's description in words
+// (`hybridsim describe`) and older names it also answers to:
+//
+//     registrar.add_model<Thermostat>(...).with_description("flow: ...\n").with_alias("thermo");
+//
+// The built-in models register through these same calls
+// (models/src/builtin_models.cpp).
+//
 // The library and hybridsim exchange C++ objects (std::function, RunnableModel),
 // so both must be built by the same compiler with the same headers: the
 // loader checks `kPluginAbiVersion` and refuses a mismatch by name.
 #include <functional>
 #include <memory>
+#include <optional>
+#include <tuple>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "hybrid/runnable_interconnection.hpp"
 #include "hybrid/runnable_model.hpp"
+#include "hybrid/runnable_relay_model.hpp"
 #include "hybrid/vec.hpp"
 
 namespace hybrid::plugin {
 
-// Bumped whenever RunnableModel, ErasedModel or the types below change layout.
-inline constexpr int kPluginAbiVersion = 1;
+// Bumped whenever RunnableModel, ErasedModel or the types below change layout
+// (2: ModelEntry's description and aliases; CertificateEntry's label,
+// leading_components and sampling; CertificateFunctions' generalized gradient).
+inline constexpr int kPluginAbiVersion = 2;
 
 struct ModelEntry {
   std::string name;
   std::string summary;
   std::function<std::unique_ptr<RunnableModel>()> make;
+  // The sets and maps in words, several lines each ending in '\n' (empty:
+  // describe prints only the evaluated formulas).
+  std::string description{};
+  // Other names the model answers to (the snake_case spellings of before the
+  // kebab-case names); never listed as models of their own.
+  std::vector<std::string> aliases{};
+
+  ModelEntry& with_description(std::string text) {
+    description = std::move(text);
+    return *this;
+  }
+  ModelEntry& with_alias(std::string old_name) {
+    aliases.push_back(std::move(old_name));
+    return *this;
+  }
 };
 
 // The box that `hybridsim check` samples C and D in (one interval per state
@@ -59,6 +88,22 @@ struct CertificateDomain {
 struct CertificateFunctions {
   std::function<double(std::span<const double> x)> value;
   std::function<void(std::span<const double> x, std::span<double> gradient)> gradient;
+  // A Lipschitz V: the gradients of the pieces active at x, appended to `out`
+  // one after the other (verification::Certificate::generalized_gradient).
+  std::function<void(std::span<const double> x, std::vector<double>& out)> generalized_gradient{};
+};
+
+// Sampling that depends on the model as configured (the paper's
+// certificates: the timer's box is [0, 2 delta], the decrease is c v^2 with
+// c = 2 (kp kd - ki)). `project` sets components of a candidate before the
+// membership test, drawing from `uniform` (the sampler's own generator,
+// values in [0, 1)); `rate` is W in <grad V, f> <= -W(x); `rate_constant` is
+// the c reported by `hybridsim check`.
+struct ModelSampling {
+  std::vector<double> lo{}, hi{};
+  std::function<void(std::span<double> x, const std::function<double()>& uniform)> project{};
+  std::function<double(std::span<const double> x)> rate{};
+  double rate_constant = 0.0;
 };
 
 struct CertificateEntry {
@@ -68,6 +113,14 @@ struct CertificateEntry {
   // Built from the model as configured (its parameters may enter V).
   std::function<CertificateFunctions(const RunnableModel& model)> bind;
   CertificateDomain domain;
+  // The name in check reports (e.g. "V (25)"); empty: `name`.
+  std::string label{};
+  // V reads the first `dim` components of a longer state (V (25) on the
+  // loops with a timer); false: the model's dimension must be `dim`.
+  bool leading_components = false;
+  // When set, replaces `domain`: the box, projection and rate from the model
+  // and --rate c (negative: the certificate's own c).
+  std::function<ModelSampling(const RunnableModel& model, double requested_rate)> sampling{};
 };
 
 // V from a struct C with `static constexpr int dim`, `double value(const
@@ -84,42 +137,116 @@ CertificateFunctions certificate_functions(const C& certificate) {
       Eigen::Map<X>(g.data()) = certificate.gradient(X(Eigen::Map<const X>(x.data())));
     };
   }
+  if constexpr (requires(const C& c, const X& x) { c.generalized_gradient(x); }) {
+    f.generalized_gradient = [certificate](std::span<const double> x, std::vector<double>& out) {
+      for (const X& g : certificate.generalized_gradient(X(Eigen::Map<const X>(x.data())))) {
+        out.insert(out.end(), g.data(), g.data() + C::dim);
+      }
+    };
+  }
   return f;
 }
+
+// The typed model behind an erased one, when it is one of Ms (a
+// RunnableModelT or RunnableRelayModelT of that struct); nullptr otherwise.
+template <class M>
+const M* typed_model(const RunnableModel& m) {
+  if constexpr (HybridModel<M>) {
+    if (const auto* t = dynamic_cast<const RunnableModelT<M>*>(&m)) return &t->model();
+  }
+  if constexpr (RelayModel<M>) {
+    if (const auto* t = dynamic_cast<const RunnableRelayModelT<M>*>(&m)) return &t->model();
+  }
+  return nullptr;
+}
+
+template <class M>
+concept RegistrableModel = HybridModel<M> || RelayModel<M>;
 
 class Registrar {
  public:
   // M: a HybridModel struct; params: its parameters as {name, &M::member,
   // meaning}; x0: the default initial state.
   template <HybridModel M>
-  void add_model(std::string name, std::string summary, std::vector<ParamSpec<M>> params, std::vector<double> x0,
-                 M model = {}) {
-    models.push_back({name, summary, [=] { return std::make_unique<RunnableModelT<M>>(name, summary, params, x0, model); }});
+  ModelEntry& add_model(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
+                        std::vector<double> x0, M model = {}) {
+    return add_factory(name, summary, [=] { return std::make_unique<RunnableModelT<M>>(name, summary, params, x0, model); });
+  }
+  // A relay inclusion (time-stepped by Moreau), with |x|_A when it has a
+  // stated attractor.
+  template <RelayModel M>
+    requires(!HybridModel<M>)
+  ModelEntry& add_model(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
+                        std::vector<double> x0, M model = {}, typename RunnableRelayModelT<M>::Distance distance = {}) {
+    return add_factory(name, summary, [=] {
+      return std::make_unique<RunnableRelayModelT<M>>(name, summary, params, x0, model, distance);
+    });
+  }
+  // Any RunnableModel (an interconnection); `make` must name it `name` and
+  // summarize it as `summary`.
+  ModelEntry& add_factory(std::string name, std::string summary, std::function<std::unique_ptr<RunnableModel>()> make) {
+    models.push_back({std::move(name), std::move(summary), std::move(make)});
+    return models.back();
   }
 
   // A certificate that depends on the model's parameters: `of_model(const M&)`
-  // returns the certificate struct C for the model as configured.
-  template <HybridModel M, class OfModel>
-  void add_certificate(std::string name, std::vector<std::string> for_models, CertificateDomain domain, OfModel of_model) {
-    using C = decltype(of_model(std::declval<const M&>()));
-    static_assert(C::dim == M::dim, "the certificate and the model must have the same state dimension");
-    std::string label = name;
-    auto bind = [of_model, label](const RunnableModel& m) {
-      const auto* typed = dynamic_cast<const RunnableModelT<M>*>(&m);
-      if (!typed) throw InvalidArgument("certificate " + label + " is not stated for model " + m.name());
-      return certificate_functions(of_model(typed->model()));
-    };
-    certificates.push_back({std::move(name), std::move(for_models), M::dim, bind, std::move(domain)});
+  // returns the certificate struct C for the model as configured. Several
+  // model types may share it (`of_model` then takes `const auto&`).
+  template <RegistrableModel... Ms, class OfModel>
+    requires(sizeof...(Ms) > 0)
+  CertificateEntry& add_certificate(std::string name, std::vector<std::string> for_models, CertificateDomain domain,
+                                    OfModel of_model) {
+    using C = decltype(of_model(std::declval<const std::tuple_element_t<0, std::tuple<Ms...>>&>()));
+    static_assert(((C::dim == Ms::dim) && ...), "the certificate and the model must have the same state dimension");
+    return add_bound<C, Ms...>(std::move(name), std::move(for_models), std::move(domain), std::move(of_model));
+  }
+  // The same for a V of the first C::dim components of longer states (V (25)
+  // of (sigma, phi, v) on the loops that add a timer).
+  template <RegistrableModel... Ms, class OfModel>
+    requires(sizeof...(Ms) > 0)
+  CertificateEntry& add_certificate_on_leading_components(std::string name, std::vector<std::string> for_models,
+                                                          CertificateDomain domain, OfModel of_model) {
+    using C = decltype(of_model(std::declval<const std::tuple_element_t<0, std::tuple<Ms...>>&>()));
+    static_assert(((C::dim <= Ms::dim) && ...), "the certificate reads more components than the model has");
+    CertificateEntry& e = add_bound<C, Ms...>(std::move(name), std::move(for_models), std::move(domain), std::move(of_model));
+    e.leading_components = true;
+    return e;
   }
   // A certificate with no parameters of the model in it.
   template <class C>
-  void add_certificate(std::string name, std::vector<std::string> for_models, CertificateDomain domain, C certificate = {}) {
+    requires(!RegistrableModel<C>)
+  CertificateEntry& add_certificate(std::string name, std::vector<std::string> for_models, CertificateDomain domain,
+                                    C certificate = {}) {
     auto bind = [certificate](const RunnableModel&) { return certificate_functions(certificate); };
     certificates.push_back({std::move(name), std::move(for_models), C::dim, bind, std::move(domain)});
+    return certificates.back();
   }
 
   std::vector<ModelEntry> models;
   std::vector<CertificateEntry> certificates;
+
+ private:
+  template <class OfModel, class M, class... Rest>
+  static std::optional<CertificateFunctions> bind_typed(const OfModel& of_model, const RunnableModel& m) {
+    if (const M* typed = typed_model<M>(m)) return certificate_functions(of_model(*typed));
+    if constexpr (sizeof...(Rest) > 0) {
+      return bind_typed<OfModel, Rest...>(of_model, m);
+    } else {
+      return std::nullopt;
+    }
+  }
+  template <class C, class... Ms, class OfModel>
+  CertificateEntry& add_bound(std::string name, std::vector<std::string> for_models, CertificateDomain domain,
+                              OfModel of_model) {
+    std::string label = name;
+    auto bind = [of_model, label](const RunnableModel& m) {
+      const auto f = bind_typed<OfModel, Ms...>(of_model, m);
+      if (!f) throw InvalidArgument("certificate " + label + " is not stated for model " + m.name());
+      return *f;
+    };
+    certificates.push_back({std::move(name), std::move(for_models), C::dim, bind, std::move(domain)});
+    return certificates.back();
+  }
 };
 
 }  // namespace hybrid::plugin
