@@ -1,6 +1,6 @@
 #include "hybridsim/check_command.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "hybrid/errors.hpp"
@@ -82,7 +82,9 @@ Certificate bound_certificate(const plugin::CertificateEntry& e, const RunnableM
         full.gradient(x.first(n), g.first(n));
       };
     }
-    if (full.generalized_gradient) throw InvalidArgument("certificate " + e.name + ": a generalized gradient of leading components is not supported");
+    if (full.generalized_gradient) {
+      throw InvalidArgument("certificate " + e.name + ": a generalized gradient of leading components is not supported");
+    }
   }
   return V;
 }

@@ -18,7 +18,7 @@ using hybrid::testing::hybridsim;
 TEST(ModelNames, ListShowsTheAliasNextToTheName) {
   const CliRun r = hybridsim({"list"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("\nbouncing-ball (alias: bouncing_ball)\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.rfind("bouncing-ball (alias: bouncing_ball)\n", 0), 0u) << r.out;  // the first model
   EXPECT_NE(r.out.find("\nbranching-reset (alias: branching_reset)\n"), std::string::npos);
   EXPECT_NE(r.out.find("\nhdelta-coulomb\n"), std::string::npos);  // no alias: the name alone
 }

@@ -165,7 +165,7 @@ summary = "cfg_never_written.json"
   const CliRun other = hybridsim({"run", "--config", "cfg_override.toml", "constant_flow", "--x0", "0", "--param",
                                   "restitution=0.6"});
   EXPECT_EQ(other.status, 2) << "constant_flow has no restitution: " << other.out;
-  EXPECT_NE(other.err.find("constant_flow"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("constant-flow"), std::string::npos) << other.err;  // the alias's catalogue name
 }
 
 TEST(RunConfig, RepeatedX0OnTheCommandLineReplacesTheFilesList) {
@@ -248,7 +248,7 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"BadParameter", "cfg_bad_param.toml", "model = \"bouncing_ball\"\n[parameters]\nrestitution = 1.5\n",
                   "cfg_bad_param.toml:3:1: parameters.restitution: restitution = 1.500000 is invalid"},
         Malformed{"UnknownParameter", "cfg_bad_param2.json", "{\"model\": \"bouncing_ball\", \"parameters\": {\"mass\": 1}}",
-                  "cfg_bad_param2.json:1:43: parameters.mass: model bouncing_ball has no parameter 'mass'"},
+                  "cfg_bad_param2.json:1:43: parameters.mass: model bouncing-ball has no parameter 'mass'"},
         Malformed{"X0WrongLength", "cfg_bad_x0.toml", "model = \"bouncing_ball\"\nx0 = [[1, 0], [1, 0, 3]]\n",
                   "cfg_bad_x0.toml:2:15: x0[1]: the model has 2 components, got 3 values"},
         Malformed{"X0NaN", "cfg_bad_x0nan.toml", "model = \"bouncing_ball\"\nx0 = [1, nan]\n",

@@ -37,7 +37,14 @@ namespace {
 
 using namespace models;
 using namespace verification;
-using automaton_sets::one_of;
+
+// c ∈ {values} with a run-time index (automaton_sets::one_of takes an index
+// checked against the automaton's dimension at compile time).
+StateSet one_of(int i, std::initializer_list<double> values) {
+  StateSet s = nowhere();
+  for (double v : values) s = s || equal_to(i, v);
+  return s;
+}
 
 constexpr long kSamples = 100000;
 constexpr double kIdentity = 1e-10;  // relative, see above

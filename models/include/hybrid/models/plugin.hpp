@@ -147,8 +147,8 @@ CertificateFunctions certificate_functions(const C& certificate) {
   return f;
 }
 
-// The typed model behind an erased one, when it is one of Ms (a
-// RunnableModelT or RunnableRelayModelT of that struct); nullptr otherwise.
+// The struct behind an erased model, when it is a RunnableModelT<M> or a
+// RunnableRelayModelT<M>; nullptr otherwise.
 template <class M>
 const M* typed_model(const RunnableModel& m) {
   if constexpr (HybridModel<M>) {
@@ -163,6 +163,9 @@ const M* typed_model(const RunnableModel& m) {
 template <class M>
 concept RegistrableModel = HybridModel<M> || RelayModel<M>;
 
+// The add_* calls return the entry just added, to chain with_description,
+// with_alias or set a certificate's fields; the reference is valid until
+// the next add.
 class Registrar {
  public:
   // M: a HybridModel struct; params: its parameters as {name, &M::member,
