@@ -26,6 +26,21 @@ std::string flag_name(long flag) {
   std::free(p);
   return s;
 }
+
+// The failure kind of a CVode() return flag. The RHSFUNC flags are all
+// non-finite f: the right-hand side wrapper fails for nothing else.
+FlowFailure failure_of(int flag) {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK: return FlowFailure::too_much_work;
+    case CV_ERR_FAILURE: return FlowFailure::error_test;
+    case CV_CONV_FAILURE: return FlowFailure::convergence;
+    case CV_RHSFUNC_FAIL:
+    case CV_FIRST_RHSFUNC_ERR:
+    case CV_REPTD_RHSFUNC_ERR:
+    case CV_UNREC_RHSFUNC_ERR: return FlowFailure::nonfinite_rhs;
+    default: return FlowFailure::other;
+  }
+}
 }  // namespace
 
 struct CvodeIntegrator::Impl {
@@ -37,19 +52,13 @@ struct CvodeIntegrator::Impl {
   SUNLinearSolver LS = nullptr;
   SUNNonlinearSolver NLS = nullptr;
   int dim = -1;
-  int guards = -1;
   FlowMethod method = FlowMethod::bdf;
 
   FlowProblem problem;
   double t_stop = std::numeric_limits<double>::infinity();
   double t_start = 0.0;
-  double t_last = 0.0;  // the last time advance() returned
   long max_steps = 0;
-  long steps_this_segment = 0;
-  std::vector<int> root_info;
-  std::vector<int> crossed;
   std::string last_error;
-  SolverStats carried;  // counters of this segment before an internal restart
   bool nonfinite_rhs = false;  // f(x) was not finite at some evaluation of this segment
 
   ~Impl() { release(); }
@@ -65,21 +74,11 @@ struct CvodeIntegrator::Impl {
       CVodeGetNumLinRhsEvals(mem, &v);  // finite-difference Jacobians cost rhs calls too
       st.rhs_evaluations += v;
     }
-    CVodeGetNumGEvals(mem, &v);
-    st.guard_evaluations = v;
     CVodeGetNumErrTestFails(mem, &v);
     st.error_test_failures = v;
     CVodeGetNumNonlinSolvIters(mem, &v);
     st.nonlinear_iterations = v;
     return st;
-  }
-  void carry_stats() {
-    const SolverStats c = current();
-    carried.steps += c.steps;
-    carried.rhs_evaluations += c.rhs_evaluations;
-    carried.guard_evaluations += c.guard_evaluations;
-    carried.error_test_failures += c.error_test_failures;
-    carried.nonlinear_iterations += c.nonlinear_iterations;
   }
 
   void release() {
@@ -94,7 +93,7 @@ struct CvodeIntegrator::Impl {
     LS = nullptr;
     A = nullptr;
     y = ytmp = nullptr;
-    dim = guards = -1;
+    dim = -1;
   }
 
   static int rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user) {
@@ -106,11 +105,6 @@ struct CvodeIntegrator::Impl {
         return 1;                    // recoverable: CVODE cuts the step
       }
     }
-    return 0;
-  }
-  static int roots(sunrealtype, N_Vector x, sunrealtype* g, void* user) {
-    const auto* self = static_cast<Impl*>(user);
-    self->problem.guards(self->problem.guard_context, N_VGetArrayPointer(x), g);
     return 0;
   }
   static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
@@ -130,7 +124,6 @@ struct CvodeIntegrator::Impl {
   void build(const FlowProblem& p, FlowMethod m, double t0) {
     release();
     dim = p.dim;
-    guards = p.guard_count;
     method = m;
     y = N_VNew_Serial(dim, ctx);
     ytmp = N_VNew_Serial(dim, ctx);
@@ -145,16 +138,10 @@ struct CvodeIntegrator::Impl {
       check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
     } else {
       // Adams without a linear solver needs a fixed-point nonlinear solver,
-      // else the first call fails (NUMERICS.md).
+      // else the first call fails (docs/numerics.md).
       NLS = SUNNonlinSol_FixedPoint(y, 0, ctx);
       check(CVodeSetNonlinearSolver(mem, NLS), "CVodeSetNonlinearSolver");
     }
-    if (guards > 0) {
-      check(CVodeRootInit(mem, guards, &roots), "CVodeRootInit");
-      check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
-    }
-    root_info.assign(guards, 0);
-    crossed.assign(guards, 0);
   }
 };
 
@@ -172,7 +159,7 @@ void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions&
   Impl& s = *impl_;
   s.problem = problem;
   s.last_error.clear();
-  const bool rebuild = !s.mem || s.dim != problem.dim || s.guards != problem.guard_count || s.method != options.method;
+  const bool rebuild = !s.mem || s.dim != problem.dim || s.method != options.method;
   if (rebuild) s.build(problem, options.method, t0);
   std::copy(x0, x0 + problem.dim, N_VGetArrayPointer(s.y));
   s.check(CVodeReInit(s.mem, t0, s.y), "CVodeReInit");
@@ -182,16 +169,10 @@ void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions&
   // by default) never binds; the per-segment limit is counted in advance().
   s.check(CVodeSetMaxNumSteps(s.mem, 1000), "CVodeSetMaxNumSteps");
   s.max_steps = options.max_internal_steps;
-  s.steps_this_segment = 0;
-  s.carried = SolverStats{};
   s.nonfinite_rhs = false;
   s.t_stop = t_stop;
   s.t_start = t0;
-  s.t_last = t0;
   if (std::isfinite(t_stop)) s.check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime");
-  if (s.guards > 0) {
-    s.check(CVodeSetRootDirection(s.mem, const_cast<int*>(problem.directions)), "CVodeSetRootDirection");
-  }
 }
 
 StepReport CvodeIntegrator::advance() {
@@ -199,9 +180,9 @@ StepReport CvodeIntegrator::advance() {
   StepReport r;
   long nst_before = 0;
   CVodeGetNumSteps(s.mem, &nst_before);
-  nst_before += s.carried.steps;
   if (nst_before >= s.max_steps) {
     r.kind = StepReport::Kind::failure;
+    r.failure = FlowFailure::too_much_work;
     CVodeGetCurrentTime(s.mem, &r.t);
     r.message = "CV_TOO_MUCH_WORK: more than max_internal_steps = " + std::to_string(s.max_steps) +
                 " internal steps in one flow segment";
@@ -211,43 +192,21 @@ StepReport CvodeIntegrator::advance() {
   // step estimate; an unbounded TSPAN gets a far but finite one.
   const double tout = std::isfinite(s.t_stop) ? s.t_stop : s.t_start + 1e6 * (1.0 + std::abs(s.t_start));
   sunrealtype tret = 0.0;
-  int flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
-  // A guard that became exactly zero and stays zero (a timer resting on its
-  // bound, τ = 2δ with τ' = 0) makes CVODE 6.4 stop with CV_ILL_INPUT ("root
-  // found at and very near t"). Restarting at the last returned point is
-  // correct (a guard zero at the start is marked inactive until it moves) and
-  // keeps the engine's dense-output window [last report, next report] valid.
-  for (int retry = 0; flag == CV_ILL_INPUT && retry < 3 &&
-                      s.last_error.find("very near") != std::string::npos; ++retry) {
-    const sunrealtype tn = s.t_last;
-    if (CVodeGetDky(s.mem, tn, 0, s.ytmp) < 0) break;
-    s.carry_stats();
-    N_VScale(1.0, s.ytmp, s.y);
-    s.last_error.clear();
-    s.check(CVodeReInit(s.mem, tn, s.y), "CVodeReInit");
-    if (std::isfinite(s.t_stop)) s.check(CVodeSetStopTime(s.mem, s.t_stop), "CVodeSetStopTime");
-    flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
-  }
+  const int flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
   r.t = tret;
   r.x = N_VGetArrayPointer(s.y);
-  if (flag >= 0) s.t_last = tret;
   sunrealtype hu = 0.0;
   CVodeGetLastStep(s.mem, &hu);
   sunrealtype tn = tret;
   CVodeGetCurrentTime(s.mem, &tn);
   r.step_begin = tn - hu;
-  if (flag == CV_ROOT_RETURN) {
-    CVodeGetRootInfo(s.mem, s.root_info.data());
-    s.crossed = s.root_info;
-    r.kind = StepReport::Kind::crossing;
-    r.crossed = s.crossed.data();
-    r.bracket_lo = tret - 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(tret) + std::abs(hu));
-  } else if (flag == CV_TSTOP_RETURN) {
+  if (flag == CV_TSTOP_RETURN) {
     r.kind = StepReport::Kind::stop_reached;
   } else if (flag == CV_SUCCESS) {
     r.kind = StepReport::Kind::step;
   } else {
     r.kind = StepReport::Kind::failure;
+    r.failure = s.nonfinite_rhs ? FlowFailure::nonfinite_rhs : failure_of(flag);
     r.message = flag_name(flag);
     if (!s.last_error.empty()) r.message += " (" + s.last_error + ")";
     if (s.nonfinite_rhs) r.message += "; RHSFUNC: the flow map returned a non-finite value during the step";
@@ -268,13 +227,7 @@ void CvodeIntegrator::interpolate(double t, double* x) {
 SolverStats CvodeIntegrator::segment_stats() const {
   const Impl& s = *impl_;
   if (!s.mem) return {};
-  SolverStats st = s.current();
-  st.steps += s.carried.steps;
-  st.rhs_evaluations += s.carried.rhs_evaluations;
-  st.guard_evaluations += s.carried.guard_evaluations;
-  st.error_test_failures += s.carried.error_test_failures;
-  st.nonlinear_iterations += s.carried.nonlinear_iterations;
-  return st;
+  return s.current();
 }
 
 std::string CvodeIntegrator::name() const { return impl_->method == FlowMethod::adams ? "cvode-adams" : "cvode-bdf"; }

@@ -133,9 +133,10 @@ struct OdeintIntegrator::Impl {
     return std::min({100.0 * h0, h1, cap});
   }
 
-  StepReport failure(std::string message) {
+  StepReport failure(FlowFailure why, std::string message) {
     StepReport r;
     r.kind = StepReport::Kind::failure;
+    r.failure = why;
     r.t = dense.current_time();
     r.step_begin = stepped ? dense.previous_time() : r.t;
     r.x = dense.current_state().data();
@@ -172,7 +173,7 @@ void OdeintIntegrator::start(const FlowProblem& problem, const SimulationOptions
 StepReport OdeintIntegrator::advance() {
   Impl& s = *impl_;
   if (s.steps >= s.max_steps) {
-    return s.failure("ODEINT_TOO_MUCH_WORK: more than max_internal_steps = " + std::to_string(s.max_steps) +
+    return s.failure(FlowFailure::too_much_work, "ODEINT_TOO_MUCH_WORK: more than max_internal_steps = " + std::to_string(s.max_steps) +
                      " internal steps in one flow segment");
   }
   const double t = s.dense.current_time();
@@ -190,20 +191,20 @@ StepReport OdeintIntegrator::advance() {
     }
     s.dense.do_step(Impl::Rhs{&s});
   } catch (const NonFiniteDerivative& e) {
-    return s.failure("ODEINT_RHS_NOT_FINITE: the right-hand side returned component " +
+    return s.failure(FlowFailure::nonfinite_rhs, "ODEINT_RHS_NOT_FINITE: the right-hand side returned component " +
                      std::to_string(e.component) + " = " + number(e.value) + " at stage time " +
                      number(e.stage_time) + " of a step from t = " + number(t));
   } catch (const odeint::step_adjustment_error& e) {
-    return s.failure(std::string("ODEINT_STEP_ADJUSTMENT_ERROR: ") + e.what());
+    return s.failure(FlowFailure::error_test, std::string("ODEINT_STEP_ADJUSTMENT_ERROR: ") + e.what());
   } catch (const std::exception& e) {
-    return s.failure(std::string("ODEINT_EXCEPTION: ") + e.what());
+    return s.failure(FlowFailure::other, std::string("ODEINT_EXCEPTION: ") + e.what());
   }
   ++s.steps;
   s.stepped = true;
   const State& xc = s.dense.current_state();
   for (int i = 0; i < s.dim; ++i) {
     if (!std::isfinite(xc[i])) {
-      return s.failure("ODEINT_STATE_NOT_FINITE: component " + std::to_string(i) + " = " + number(xc[i]) +
+      return s.failure(FlowFailure::nonfinite_state, "ODEINT_STATE_NOT_FINITE: component " + std::to_string(i) + " = " + number(xc[i]) +
                        " after a step from t = " + number(t));
     }
   }
@@ -229,7 +230,7 @@ StepReport OdeintIntegrator::advance() {
   // t + h == t). Below the engine's time resolution (100 ulp, the width it
   // brackets crossings to) a step tells the engine nothing.
   if (r.t - r.step_begin < 100.0 * kEps * std::abs(r.t)) {
-    StepReport f = s.failure("ODEINT_STEP_TOO_SMALL: accepted step h = " + number(r.t - r.step_begin) +
+    StepReport f = s.failure(FlowFailure::step_too_small, "ODEINT_STEP_TOO_SMALL: accepted step h = " + number(r.t - r.step_begin) +
                              " is below the time resolution 100 ulp(t)");
     f.t = t;  // the last time that still described the state
     return f;

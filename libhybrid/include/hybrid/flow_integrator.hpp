@@ -1,9 +1,11 @@
 #pragma once
 // The engine's view of a flow integrator: it advances x' = f(x) one accepted
-// step at a time, offers dense output on the last step, and may report guard
-// crossings it located itself (CVODE's rootfinding). The engine does the rest:
-// it watches the sign of every guard at step ends (and at interior points),
-// brackets crossings the integrator did not report, and decides flow/jump.
+// step at a time and offers dense output on the last step. The engine does
+// the rest: it watches the truth of every guard atom at step ends (and at
+// interior points), brackets a change on the dense output, and decides
+// flow/jump. (The integrator's own rootfinding is not used: every crossing
+// was located twice with it. A later issue brings it back, designed as a
+// part of this interface.)
 //
 // Back ends live in solvers/ (CVODE, Boost.Odeint); the engine only knows this
 // interface, so libhybrid depends on nothing but Eigen.
@@ -14,38 +16,40 @@
 
 namespace hybrid {
 
-// A type-erased flow problem: right-hand side and guards on raw arrays.
-// Function pointers (not std::function) keep the per-call cost to one
-// indirect call.
+// A type-erased flow problem: the right-hand side on raw arrays. A function
+// pointer (not std::function) keeps the per-call cost to one indirect call.
 struct FlowProblem {
   int dim = 0;
-  int guard_count = 0;
   const void* rhs_context = nullptr;
   void (*rhs)(const void* context, const double* x, double* dxdt) = nullptr;
-  // Guard values, scaled as the integrator should see them.
-  const void* guard_context = nullptr;
-  void (*guards)(const void* context, const double* x, double* g) = nullptr;
-  // Per guard: -1 report only falling crossings, +1 only rising, 0 both.
-  const int* directions = nullptr;
+};
+
+// Why a back end failed, so the engine maps failures to termination causes
+// without reading message text (the message is for people).
+enum class FlowFailure {
+  none,
+  nonfinite_rhs,    // f(x) was not finite: the flow map, not the solver, is at fault
+  nonfinite_state,  // the step produced a non-finite state from a finite f
+  too_much_work,    // more than max_internal_steps in one segment
+  error_test,       // the local error test failed repeatedly (step size control gave up)
+  convergence,      // the nonlinear (corrector) iteration failed repeatedly
+  step_too_small,   // the step size fell below the engine's time resolution
+  other,
 };
 
 struct StepReport {
   enum class Kind {
-    step,         // an accepted step ended at t
-    crossing,     // the integrator located a guard crossing at t (state just past it)
-    stop_reached, // t equals the requested stop time
-    failure,      // the integrator failed; `message` names the flag
+    step,          // an accepted step ended at t
+    stop_reached,  // t equals the requested stop time
+    failure,       // the integrator failed: `failure` says why, `message` names the flag
   };
   Kind kind = Kind::step;
+  FlowFailure failure = FlowFailure::none;
   double t = 0.0;
   // Start of the accepted internal step that contains t (dense output is
-  // valid on [step_begin, t_step_end]).
+  // valid on [step_begin, t]).
   double step_begin = 0.0;
-  // Left end of the integrator's bracket for a crossing (t is the right end).
-  double bracket_lo = 0.0;
   const double* x = nullptr;  // valid until the next call
-  // For a crossing: which guards, with direction +1 (rising) / -1 (falling).
-  const int* crossed = nullptr;
   std::string message;
 };
 
@@ -55,7 +59,7 @@ class FlowIntegrator {
   // Begin a flow segment at (t0, x0) that must not pass t_stop.
   virtual void start(const FlowProblem& problem, const SimulationOptions& options, double t0,
                      const double* x0, double t_stop) = 0;
-  // Advance to the next accepted step end, located crossing, or t_stop.
+  // Advance to the next accepted step end or t_stop.
   virtual StepReport advance() = 0;
   // Dense output x(t) for t in the last accepted step.
   virtual void interpolate(double t, double* x) = 0;

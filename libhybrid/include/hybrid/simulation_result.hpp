@@ -27,13 +27,15 @@ TerminationCause termination_cause_from_string(std::string_view name);
 struct SolverStats {
   long steps = 0;               // accepted internal steps
   long rhs_evaluations = 0;
-  long guard_evaluations = 0;   // by the integrator's own root finder
   long error_test_failures = 0;
   long nonlinear_iterations = 0;
   long segments = 0;            // flow segments (integrator restarts + 1)
   long located_events = 0;      // membership changes located by the engine
-  long integrator_roots = 0;    // roots reported by the integrator's own root finder
-  long ignored_redetections = 0;  // roots of a guard re-reported right after a restart
+  // The integrator's own root finder: evaluations and roots. 0 while the
+  // engine locates every event itself (flow_integrator.hpp); kept because
+  // the summary JSON prints them and the raw-CVODE benchmark compares them.
+  long guard_evaluations = 0;
+  long integrator_roots = 0;
 };
 
 // One jump, as the simulator decided it.

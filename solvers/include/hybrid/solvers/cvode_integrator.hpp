@@ -1,18 +1,19 @@
 #pragma once
 // CVODE (SUNDIALS 6.4) as a FlowIntegrator: BDF with a dense direct linear
 // solver (stiff-safe default) or Adams with a fixed-point nonlinear solver,
-// CV_ONE_STEP stepping with a stop time, rootfinding on all guard atoms with
-// the directions the engine asks for, dense output through CVodeGetDky.
+// CV_ONE_STEP stepping with a stop time, dense output through CVodeGetDky.
+// No CVODE rootfinding: the engine locates events on the dense output.
 //
 // One CVODE memory block lives as long as the integrator and is re-used with
 // CVodeReInit after every jump; CVodeReInit resets CVODE's counters, so
 // segment_stats() reports one segment and the engine accumulates.
 //
-// Pitfalls handled here (NUMERICS.md): CVODE's 500-step default (the engine's
-// per-segment limit `max_internal_steps` replaces it), Adams needs a
+// Pitfalls handled here (docs/numerics.md): CVODE's 500-step default (the
+// engine's per-segment limit `max_internal_steps` replaces it), Adams needs a
 // fixed-point nonlinear solver, error messages are captured instead of
-// printed, inactive-root warnings are silenced (a guard identically zero is
-// legitimate).
+// printed, a non-finite f(x) is a recoverable right-hand-side error (CVODE
+// cuts the step) remembered so the failure is reported as nonfinite_rhs
+// whatever flag CVODE ends with.
 #include <memory>
 #include <string>
 

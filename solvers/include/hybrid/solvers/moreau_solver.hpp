@@ -9,13 +9,13 @@
 //  algorithm1  the paper's Algorithm 1 in the physical coordinates of a PID
 //              loop (s, v, x_c; mass m, un-normalized gains, trapezoidal x_c,
 //              s at the midpoint), with the fixed-point iteration of lines
-//              7-13 (parameters mu, tolerance). NOTES.md corrections: line 4
+//              7-13 (parameters mu, tolerance). docs/paper_notes.md corrections: line 4
 //              S_M = s_M, line 5 is the running sum
 //              x_c[k] = x_c[k−1] + Δt/2 ((s_A[k−1] − r) + (s_A[k] − r)).
 //  prox        the same step with the fixed point replaced by its limit, the
 //              closed-form saturation (Remark 4): for a PID loop it is
 //              Algorithm 1's discretization, so the two agree to the
-//              iteration tolerance (NOTES.md); for any other relay model it is
+//              iteration tolerance (docs/paper_notes.md); for any other relay model it is
 //              x₊ = x + h f(x) + h B λ₊, λ₊ ∈ −F Sign(cᵀx₊) (explicit smooth
 //              part, exact relay).
 //  theta       Siconos' EulerMoreauOSI: x₊ = x + hθAx₊ + h(1−θ)Ax + h r(x)

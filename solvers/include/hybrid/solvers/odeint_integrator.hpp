@@ -4,17 +4,17 @@
 // (make_dense_output(atol, rtol, max_dt, runge_kutta_dopri5)). Non-stiff
 // flows only; options.method (bdf/adams) is a CVODE choice and is ignored.
 //
-// Odeint has no event support (NUMERICS.md), so this back end never reports
-// Kind::crossing: the engine sees every guard at step ends and interior
-// samples and brackets the change on interpolate(), which is calc_state() on
-// the last step.
+// Odeint has no event support (docs/numerics.md); neither back end needs
+// one: the engine sees every guard at step ends and interior samples and
+// brackets the change on interpolate(), which is calc_state() on the last
+// step.
 //
 // Pitfalls handled here: odeint steps past any end time it is not told
 // about, so the step is clipped to land on t_stop and t_stop is reported
 // exactly; NaN error estimates are accepted by odeint's controller
 // (`err > 1` is false), so a non-finite derivative is stopped in the
 // right-hand side instead; odeint's exceptions (step_adjustment_error after
-// 500 rejections) become failure reports; its integrate_* step limits are
+// 500 rejections) become failure reports, each with its FlowFailure kind; its integrate_* step limits are
 // per call, so the engine's per-segment max_internal_steps is counted here.
 #include <memory>
 #include <string>

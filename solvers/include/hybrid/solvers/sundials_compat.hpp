@@ -1,5 +1,5 @@
 #pragma once
-// Every SUNDIALS version difference lives here (NUMERICS.md): 6.x creates a
+// Every SUNDIALS version difference lives here (docs/numerics.md): 6.x creates a
 // context with a null communicator pointer, 7.x with SUN_COMM_NULL; 7.x drops
 // `realtype` for `sunrealtype` (6.4 already has sunrealtype).
 #include <sundials/sundials_config.h>

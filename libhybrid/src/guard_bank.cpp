@@ -1,0 +1,121 @@
+#include "hybrid/engine/guard_bank.hpp"
+
+#include <algorithm>
+
+namespace hybrid::engine {
+
+namespace {
+
+// "x[1] >= 0" → "velocity >= 0" with the model's component names.
+std::string readable_atom_name(std::string name, const std::vector<std::string>& components) {
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    const std::string token = "x[" + std::to_string(i) + "]";
+    for (std::size_t pos = name.find(token); pos != std::string::npos; pos = name.find(token, pos)) {
+      name.replace(pos, token.size(), components[i]);
+      pos += components[i].size();
+    }
+  }
+  return name;
+}
+
+}  // namespace
+
+GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set)
+    : flow_set_(flow_set), jump_set_(jump_set), nc_(flow_set.atom_count()), ng_(nc_ + jump_set.atom_count()) {
+  g_.resize(ng_);
+  g_prev_.resize(ng_);
+  truth_.resize(ng_);
+  new_truth_.resize(ng_);
+  scratch_truth_.resize(std::max(nc_, ng_ - nc_) + 1);  // truths of C's or of D's atoms
+  threshold_.assign(ng_, 0.0);
+  band_.reserve(nc_);
+  // Every atom that is a component or product bound is evaluated inline,
+  // and once for all its copies.
+  source_.assign(ng_, -1);
+  for (int i = 0; i < ng_; ++i) {
+    StateSet::BoundForm f;
+    const bool bound = i < nc_ ? flow_set.bound_form(i, f) : jump_set.bound_form(i - nc_, f);
+    if (!bound) continue;
+    const auto same = std::find(forms_.begin(), forms_.end(), f);
+    source_[i] = static_cast<int>(same - forms_.begin());
+    if (same == forms_.end()) forms_.push_back(f);
+  }
+  form_values_.resize(forms_.size());
+}
+
+std::vector<std::string> GuardBank::names(const std::vector<std::string>& components) const {
+  std::vector<std::string> out;
+  out.reserve(ng_);
+  for (int i = 0; i < nc_; ++i) out.push_back("C: " + readable_atom_name(flow_set_.atom_name(i), components));
+  for (int i = nc_; i < ng_; ++i) {
+    out.push_back("D: " + readable_atom_name(jump_set_.atom_name(i - nc_), components));
+  }
+  return out;
+}
+
+void GuardBank::start_segment(const double* x, double tol) {
+  // The engine decides on g ≥ threshold, never on a product glo·ghi, so tiny
+  // guard values (docs/numerics.md: CVODE 6.4.1's test underflows for them)
+  // need no scaling.
+  evaluate(x);
+  band_.clear();
+  for (int i = 0; i < ng_; ++i) {
+    // C atoms inside the tolerance band at the start count as true (the
+    // state is on the boundary of C), and the atoms of C's thin sets
+    // (equalities such as v = 0, held only up to rounding) hold down to −tol.
+    const bool thin = i < nc_ && flow_set_.atom_is_thin(i);
+    const bool in_band = i < nc_ && g_[i] < 0.0 && g_[i] >= -tol;
+    threshold_[i] = (thin || in_band) ? -tol : 0.0;
+    truth_[i] = truth(i, g_[i]);
+    if (in_band && !thin) band_.push_back(i);
+  }
+  std::copy(g_.begin(), g_.end(), g_prev_.begin());
+}
+
+int GuardBank::observe(const double* x) {
+  evaluate(x);
+  int changes = 0;
+  for (int i = 0; i < ng_; ++i) {
+    new_truth_[i] = truth(i, g_[i]);
+    changes += new_truth_[i] != truth_[i];
+  }
+  return changes;
+}
+
+// Under the engine's one-crossing-per-interval rule every other atom keeps
+// its truth over the interval, so just past the change (where the locator
+// would put x) C holds iff it holds here, from the same truths. D is tested
+// there with the tolerance (atoms relaxed to g ≥ −tol), so its relaxed truths
+// must not change either: a D atom in the band at one end only could be
+// relaxed-true at the located point. If C holds and relaxed D does not, the
+// located change would be dropped ("in C, not in D: flow on").
+bool GuardBank::change_cannot_matter(int i, double tol) {
+  for (int k = nc_; k < ng_; ++k) {
+    const bool relaxed = g_[k] >= -tol;
+    if (k != i && relaxed != (g_prev_[k] >= -tol)) return false;
+    scratch_truth_[k - nc_] = relaxed || k == i;  // a D atom that turned true is relaxed-true past the change
+  }
+  if (jump_set_.contains_truths(scratch_truth_.data())) return false;
+  return flow_set_.contains_truths(new_truth_.data());
+}
+
+void GuardBank::accept() {
+  // new_truth_ and g_ are rewritten in full at the next checkpoint: swapping
+  // is the copy.
+  truth_.swap(new_truth_);
+  // A band-start atom that has reached g ≥ 0 is an ordinary atom from here
+  // on: its next crossing is at 0, not at −tol (else a slip that began a
+  // hair below v = 0 would end only at v = −tol, outside D₀). Applied after
+  // this interval's events, which happened before.
+  for (const int i : band_) {
+    if (threshold_[i] < 0.0 && g_[i] >= 0.0) threshold_[i] = 0.0;
+  }
+  g_prev_.swap(g_);
+}
+
+bool GuardBank::flow_set_holds(const double* x) {
+  for (int i = 0; i < nc_; ++i) scratch_truth_[i] = truth(i, flow_set_.atom_value(i, x));
+  return flow_set_.contains_truths(scratch_truth_.data());
+}
+
+}  // namespace hybrid::engine
