@@ -42,10 +42,14 @@ inline SimulationProgress moreau_progress(const Horizon& horizon, double t, long
   return p;
 }
 
-// One run of the loop. The state lives in two fixed-size buffers swapped by
-// pointer, so the object is built in place and never copied or moved. The
-// member functions are defined in the class (inline): the compiler sees the
-// whole step, as it saw the one function they were split from.
+// One run of the loop. The hot loop is run(), with the per-step state
+// (the two state pointers, countdowns, the membership tests) in locals whose
+// addresses never escape: they stay in registers across the stepper's call,
+// where members of *this would be reloaded after it (measured: ~8
+// instructions per step). The member functions are the cold paths (resets,
+// the end, samples, the progress callback) and get that state as arguments.
+// The two state buffers are members, so the object is built in place and
+// never copied or moved.
 template <int N>
 class MoreauRun {
  public:
@@ -60,12 +64,7 @@ class MoreauRun {
         in_C_(model.flow_set, options.set_tolerance),
         buf_a_(Eigen::Map<const VecN>(x0.data(), n_)),
         buf_b_(n_),
-        x_(buf_a_.data()),
-        xn_(buf_b_.data()),
-        j_(horizon.j0),
-        t_(horizon.t0),
-        until_sample_(options.sample_every),
-        has_progress_(static_cast<bool>(options.progress)) {
+        j_(horizon.j0) {
     // N steps of exactly h; t_k = t0 + k h is computed, never accumulated.
     steps_ = static_cast<long>(std::ceil((horizon.t - horizon.t0) / options.h - 1e-9));
     if (steps_ < 1) steps_ = 1;
@@ -79,41 +78,85 @@ class MoreauRun {
   MoreauRun& operator=(const MoreauRun&) = delete;
 
   MoreauResult run() {
-    r_.arc.push_back(horizon_.t0, j_, x_);
-    out_.multiplier.push_back(kNaN);
+    const SetMembership in_D = in_D_, in_C = in_C_;
+    double* x = buf_a_.data();
+    double* xn = buf_b_.data();
+    const long steps = steps_;
+    const bool has_progress = static_cast<bool>(options_.progress);
+    // Countdowns instead of k % every: no integer division per step.
+    long until_sample = options_.sample_every;
+    long until_progress = kProgressEvery;
+    bool stored = true;  // the current state is the arc's last sample
+    double last_lambda = kNaN;
+    double t = horizon_.t0;
+    keep(t, x, kNaN);
     stepper_.start();
-    r_.cause = TerminationCause::t_reached;
-    r_.message = "reached the end of TSPAN";
+    end(TerminationCause::t_reached, "reached the end of TSPAN");
     for (long k = 0;; ++k) {
       // The test inline, the resets out of line: most steps start outside D.
-      if (in_D_.contains(x_) && apply_resets(k)) break;
-      if (k >= steps_) {
-        t_ = time_of(k);
+      if (in_D.contains(x)) {
+        const Resets res = apply_resets(k, x, stored, last_lambda);
+        stored = res.stored;
+        t = res.t;
+        if (res.ended) break;
+      }
+      if (k >= steps) {
+        t = time_of(k);
         break;
       }
-      if (take_step(k)) break;
-      keep_sample(k);
-      if (has_progress_ && --until_progress_ == 0 && cancelled(k)) break;
+      if (!in_C.contains(x)) ++out_.steps_outside_C;
+      last_lambda = stepper_.step(x, xn, out_.fixed_point_iterations);
+      ++r_.stats.steps;
+      if (!finite(xn)) {
+        t = time_of(k);
+        end(TerminationCause::state_not_finite, "state not finite after the step at t = " + std::to_string(t));
+        break;
+      }
+      std::swap(x, xn);
+      stored = false;
+      if (--until_sample == 0 || k + 1 >= steps) {  // every sample_every-th step, and the last one
+        until_sample = options_.sample_every;
+        keep(time_of(k + 1), x, last_lambda);
+        stored = true;
+      }
+      if (has_progress && --until_progress == 0) {
+        until_progress = kProgressEvery;
+        if (cancelled(time_of(k + 1), x, stored, last_lambda)) {
+          stored = true;
+          break;
+        }
+      }
     }
-    if (!stored_) keep(t_, last_lambda_);  // ended between two kept samples (j_reached, zeno, not finite)
+    if (!stored) keep(t, x, last_lambda);  // ended between two kept samples (j_reached, zeno, not finite)
     r_.stats.segments = static_cast<long>(r_.events.size()) + 1;
     return std::move(out_);
   }
 
  private:
   using VecN = Eigen::Matrix<double, N, 1>;
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  struct Resets {
+    bool ended;
+    bool stored;
+    double t;
+  };
+
   // The dimension: a compile-time constant for the fixed sizes, so the
   // loops over components unroll.
   int n() const { return N == Eigen::Dynamic ? n_ : N; }
-  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
   // t_k = t0 + k h is formed only where it is used (jumps, the end, a
   // sample): the same expression, so the same double.
   double time_of(long k) const { return horizon_.t0 + static_cast<double>(k) * options_.h; }
-  void keep(double t, double lambda) {
-    r_.arc.push_back(t, j_, x_);
+  // x·0 is ±0 for a finite x and NaN for ±∞ or NaN, and NaN survives the
+  // sum: one branch per step instead of one per component.
+  bool finite(const double* x) const {
+    double poison = 0.0;
+    for (int i = 0; i < n(); ++i) poison += x[i] * 0.0;
+    return poison == poison;
+  }
+  void keep(double t, const double* x, double lambda) {
+    r_.arc.push_back(t, j_, x);
     out_.multiplier.push_back(lambda);
-    stored_ = true;
   }
   void end(TerminationCause cause, std::string message) {
     r_.cause = cause;
@@ -121,82 +164,59 @@ class MoreauRun {
   }
 
   // Remark 5: resets at the start of step k, while x ∈ D (the caller found
-  // x ∈ D). True when the solution ends here (JSPAN, no successor, Zeno).
-  bool apply_resets(long k) {
+  // x ∈ D). Ends the solution at JSPAN's end, without a successor, or on
+  // Zeno suspicion.
+  Resets apply_resets(long k, double* x, bool stored, double last_lambda) {
     long jumps_here = 0;
+    Resets res{false, stored, time_of(k)};
     do {
-      t_ = time_of(k);
       if (j_ >= horizon_.j) {
-        end(TerminationCause::j_reached, "a jump was due at t = " + std::to_string(t_) + " but j is the end of JSPAN");
-        return true;
+        end(TerminationCause::j_reached, "a jump was due at t = " + std::to_string(res.t) + " but j is the end of JSPAN");
+        res.ended = true;
+        return res;
       }
-      if (!stored_) {
-        // Not marked stored: a jump map without successor ends the run with
-        // this sample once more (as before the loop was split).
-        r_.arc.push_back(t_, j_, x_);
-        out_.multiplier.push_back(last_lambda_);
+      // Not marked stored: a jump map without successor ends the run with
+      // this sample once more (as before the loop was split).
+      if (!res.stored) keep(res.t, x, last_lambda);
+      if (!jump(res.t, x)) {
+        res.ended = true;
+        return res;
       }
-      if (!jump()) return true;
+      res.stored = true;
       if (++jumps_here >= options_.zeno_jumps) {
         end(TerminationCause::zeno_suspected,
-            std::to_string(jumps_here) + " jumps at t = " + std::to_string(t_) + " without a step between");
-        return true;
+            std::to_string(jumps_here) + " jumps at t = " + std::to_string(res.t) + " without a step between");
+        res.ended = true;
+        return res;
       }
-    } while (in_D_.contains(x_));
-    return false;
+    } while (in_D_.contains(x));
+    return res;
   }
   // x ← the first element of G(x), logged; false when G(x) is empty.
-  bool jump() {
+  bool jump(double t, double* x) {
     successors_.clear();
-    model_.jump(model_.context, x_, successors_);
+    model_.jump(model_.context, x, successors_);
     if (successors_.size() < static_cast<std::size_t>(n())) {
       end(TerminationCause::left_C_and_D, "x is in D but the jump map returned no successor");
       return false;
     }
     EventRecord ev;
-    ev.t = ev.bracket_lo = ev.bracket_hi = t_;
+    ev.t = ev.bracket_lo = ev.bracket_hi = t;
     ev.j = j_;
     ev.successor_count = static_cast<int>(successors_.size() / n());
-    ev.x_before.assign(x_, x_ + n());
+    ev.x_before.assign(x, x + n());
     ev.x_after.assign(successors_.begin(), successors_.begin() + n());
-    std::copy(ev.x_after.begin(), ev.x_after.end(), x_);
+    std::copy(ev.x_after.begin(), ev.x_after.end(), x);
     r_.events.push_back(std::move(ev));
     ++j_;
-    keep(t_, kNaN);
+    keep(t, x, kNaN);
     return true;
   }
-  // One Moreau step from t_k; true when its state is not finite.
-  bool take_step(long k) {
-    if (!in_C_.contains(x_)) ++out_.steps_outside_C;
-    last_lambda_ = stepper_.step(x_, xn_, out_.fixed_point_iterations);
-    ++r_.stats.steps;
-    // x·0 is ±0 for a finite x and NaN for ±∞ or NaN, and NaN survives the
-    // sum: one branch per step instead of one per component.
-    double poison = 0.0;
-    for (int i = 0; i < n(); ++i) poison += xn_[i] * 0.0;
-    if (poison != poison) {
-      t_ = time_of(k);
-      end(TerminationCause::state_not_finite, "state not finite after the step at t = " + std::to_string(t_));
-      return true;
-    }
-    std::swap(x_, xn_);
-    stored_ = false;
-    return false;
-  }
-  // Every sample_every-th step, and the last one.
-  void keep_sample(long k) {
-    if (--until_sample_ == 0 || k + 1 >= steps_) {
-      until_sample_ = options_.sample_every;
-      keep(time_of(k + 1), last_lambda_);
-    }
-  }
-  // Every kProgressEvery steps: the caller's callback; true when it cancels.
-  bool cancelled(long k) {
-    until_progress_ = kProgressEvery;
-    const double t_next = time_of(k + 1);
+  // The caller's progress callback at t_next; true when it cancels (the arc
+  // then ends at the state reached, as in the event-driven engine).
+  bool cancelled(double t_next, const double* x, bool stored, double last_lambda) {
     if (options_.progress(moreau_progress(horizon_, t_next, j_))) return false;
-    // As the event-driven engine: the arc ends at the state reached.
-    if (!stored_) keep(t_next, last_lambda_);
+    if (!stored) keep(t_next, x, last_lambda);
     std::ostringstream os;
     os << "cancelled by the progress callback at (t, j) = (" << t_next << ", " << j_ << ")";
     end(TerminationCause::cancelled, os.str());
@@ -210,20 +230,11 @@ class MoreauRun {
   MoreauStepper<N> stepper_;
   const SetMembership in_D_, in_C_;
   VecN buf_a_, buf_b_;
-  double* x_;   // the state at t_k
-  double* xn_;  // the next state, written by the step
   std::vector<double> successors_;
   MoreauResult out_;
   SimulationResult& r_ = out_.simulation;
   long steps_ = 0;
   long j_;
-  double t_;
-  bool stored_ = true;  // the current state is the arc's last sample
-  double last_lambda_ = kNaN;
-  // Countdowns instead of k % every: no integer division per step.
-  long until_sample_;
-  long until_progress_ = kProgressEvery;
-  const bool has_progress_;
 };
 
 template <int N>
