@@ -48,8 +48,7 @@ inline SimulationProgress moreau_progress(const Horizon& horizon, double t, long
 // where members of *this would be reloaded after it (measured: ~8
 // instructions per step). The member functions are the cold paths (resets,
 // the end, samples, the progress callback) and get that state as arguments.
-// The two state buffers are members, so the object is built in place and
-// never copied or moved.
+// The object holds references and is built in place, never copied.
 template <int N>
 class MoreauRun {
  public:
@@ -62,8 +61,7 @@ class MoreauRun {
         stepper_(model, options),
         in_D_(model.jump_set, options.set_tolerance),
         in_C_(model.flow_set, options.set_tolerance),
-        buf_a_(Eigen::Map<const VecN>(x0.data(), n_)),
-        buf_b_(n_),
+        x0_(x0),
         j_(horizon.j0) {
     // N steps of exactly h; t_k = t0 + k h is computed, never accumulated.
     steps_ = static_cast<long>(std::ceil((horizon.t - horizon.t0) / options.h - 1e-9));
@@ -79,8 +77,12 @@ class MoreauRun {
 
   MoreauResult run() {
     const SetMembership in_D = in_D_, in_C = in_C_;
-    double* x = buf_a_.data();
-    double* xn = buf_b_.data();
+    // Two buffers, swapped by pointer after each step. Locals, not members:
+    // a store through x into *this could alias the stepper's own doubles,
+    // which the compiler would then reload (theta: 30% slower, measured).
+    VecN buf_a = Eigen::Map<const VecN>(x0_.data(), n()), buf_b(n());
+    double* x = buf_a.data();
+    double* xn = buf_b.data();
     const long steps = steps_;
     const bool has_progress = static_cast<bool>(options_.progress);
     // Countdowns instead of k % every: no integer division per step.
@@ -229,7 +231,7 @@ class MoreauRun {
   const int n_;
   MoreauStepper<N> stepper_;
   const SetMembership in_D_, in_C_;
-  VecN buf_a_, buf_b_;
+  std::span<const double> x0_;
   std::vector<double> successors_;
   MoreauResult out_;
   SimulationResult& r_ = out_.simulation;
