@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     hybridsim::initial_states(a, *model);
     hybridsim::run_horizon(a).validate();
     hybridsim::simulation_options(a, *model).validate();
-    hybridsim::moreau_options(a).validate();
+    a.moreau.validate();
   } catch (const std::exception& e) {
     fail("the file was accepted but the command line's checks refuse its values", e.what());
   }

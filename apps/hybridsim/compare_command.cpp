@@ -45,7 +45,7 @@ CLI::App* add_compare_command(CLI::App& app, CompareArguments& a) {
   c->add_option("--dt", a.dt, "Moreau step");
   // The same choices as run's --moreau-variant (run_option_schema.hpp).
   c->add_option("--moreau-variant", a.moreau_variant, "algorithm1, prox or theta")
-      ->check(CLI::IsMember(declared_option("--moreau-variant").choices));
+      ->check(CLI::IsMember(declared_choices("--moreau-variant")));
   c->add_option("--theta", a.theta, "theta variant: implicitness in [0.5, 1]");
   c->add_option("--tau", a.tau, "hybrid-time window of the (tau, eps)-closeness (default: all)");
   c->add_option("--rtol", a.rtol, "automaton rtol (default 1e-10)");

@@ -7,13 +7,14 @@ namespace hybridsim {
 
 std::string config_key_table() {
   std::string t = "| key | type | default | command line |\n|---|---|---|---|\n";
-  visit_run_options([&t](const OptionInfo& o, auto) {
+  visit_run_options([&t](const OptionInfo& o, const auto& field) {
     if (o.key.empty()) return;
     const std::string key = !o.doc_key.empty() ? o.doc_key : o.table.empty() ? o.key : o.table + "." + o.key;
     std::string type = o.type;
-    for (const auto& c : o.choices) type += (type.empty() ? "`" : ", `") + c + "`";
+    for (const auto& c : field.choice_texts()) type += (type.empty() ? "`" : ", `") + c + "`";
+    const std::string default_text = !o.default_text.empty() ? o.default_text : default_text_of(field);
     const std::string cli = !o.cli_doc.empty() ? o.cli_doc : "`" + o.flag + "`";
-    t += "| `" + key + "` | " + type + " | " + o.default_text + " | " + cli + " |\n";
+    t += "| `" + key + "` | " + type + " | " + default_text + " | " + cli + " |\n";
   });
   return t;
 }

@@ -60,13 +60,14 @@ struct Ensemble {
     options.progress = [](const hybrid::SimulationProgress&) { return !interrupted(); };
     options.validate();
     if (backend.kind == hybrid::SolverKind::time_stepping) {
-      moreau = moreau_options(a);
+      moreau = a.moreau;
       moreau->progress = options.progress;  // SIGINT cancels running Moreau solutions too
       moreau->validate();
       require_relay(model, a);
       integrator_name = a.solver;
     } else {
-      integrator_name = backend.make_integrator()->name();
+      // Not a fresh integrator's name: that is its default method's.
+      integrator_name = flow_integrator_name(backend, options);
     }
     for (std::size_t k = 0; k < states.size(); ++k) {
       check_initial_state(model, a, states[k], "x0[" + std::to_string(k) + "]", err);

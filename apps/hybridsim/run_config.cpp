@@ -10,15 +10,13 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <type_traits>
 
 #include "hybrid/errors.hpp"
-#include "hybrid/explore.hpp"
 #include "hybrid/models/registry.hpp"
-#include "hybrid/solvers/moreau_solver.hpp"
 #include "hybridsim/config_document.hpp"
 #include "hybridsim/output_paths.hpp"
 #include "hybridsim/run_option_schema.hpp"
-#include "hybridsim/run_setup.hpp"
 
 namespace hybridsim {
 
@@ -328,51 +326,40 @@ class Schema {
   }
 
   // A table of declared options (not `by_hand`), in file order: the value
-  // with its declared type and choices, then its declared library check on
-  // default options holding only this value (the command line's check and
-  // message for the same value).
+  // with its declared type and choices, then the library's check of the
+  // struct it belongs to, on default options holding only this value (the
+  // command line's check and message for the same value).
   void read_declared(const ConfigNode& table, const std::string& table_name, RunArguments& a) const {
     for (const auto& entry : table.entries) {
-      visit_run_options([&](const OptionInfo& o, auto field) {
+      visit_run_options([&](const OptionInfo& o, const auto& field) {
         if (o.by_hand || o.table != table_name || o.key != entry.key) return;
         RunArguments alone;
         const std::string key = table_name + "." + o.key;
-        a.*field = alone.*field = value_of(entry.value, key, o, a.*field);
-        check(entry.value, key, [&] { check_alone(o.check, alone); });
+        field.of(a) = field.of(alone) = value_of(entry.value, key, field);
+        check(entry.value, key, [&] { field.validate(alone); });
       });
     }
   }
-  double value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, double) const {
-    return number(n, key);
-  }
-  int value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, int) const {
-    return static_cast<int>(integer(n, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-  }
-  long value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, long) const {
-    return integer(n, key);
-  }
-  std::uint64_t value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, std::uint64_t) const {
-    const long v = integer(n, key);
-    if (v < 0) fail(n.pos, key + ": must be an integer >= 0, got " + std::to_string(v));
-    return static_cast<std::uint64_t>(v);
-  }
-  bool value_of(const ConfigNode& n, const std::string& key, const OptionInfo&, bool) const {
-    return boolean(n, key);
-  }
-  std::string value_of(const ConfigNode& n, const std::string& key, const OptionInfo& o, const std::string&) const {
-    return o.choices.empty() ? string(n, key) : choice(n, key, o.choices);
-  }
-  template <class T>
-  T value_of(const ConfigNode& n, const std::string&, const OptionInfo&, const T&) const {
-    fail(n.pos, "internal: a declared option of this type must be read by hand");
-  }
-
-  static void check_alone(OptionCheck c, const RunArguments& alone) {
-    switch (c) {
-      case OptionCheck::none: return;
-      case OptionCheck::simulation: return base_simulation_options(alone).validate();
-      case OptionCheck::moreau: return moreau_options(alone).validate();
-      case OptionCheck::explore: return hybrid::ExploreLimits{.max_solutions = alone.max_solutions}.validate();
+  template <class F>
+  typename F::value_type value_of(const ConfigNode& n, const std::string& key, const F& field) const {
+    using T = typename F::value_type;
+    if (field.is_choice()) return *field.value_of(choice(n, key, field.choice_texts()));
+    if constexpr (std::is_same_v<T, double>) {
+      return number(n, key);
+    } else if constexpr (std::is_same_v<T, int>) {
+      return static_cast<int>(integer(n, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    } else if constexpr (std::is_same_v<T, long>) {
+      return integer(n, key);
+    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      const long v = integer(n, key);
+      if (v < 0) fail(n.pos, key + ": must be an integer >= 0, got " + std::to_string(v));
+      return static_cast<std::uint64_t>(v);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return boolean(n, key);
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      return string(n, key);
+    } else {
+      fail(n.pos, "internal: a declared option of this type must be read by hand");
     }
   }
 

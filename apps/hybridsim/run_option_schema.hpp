@@ -1,13 +1,14 @@
 #pragma once
 // Every option of `hybridsim run`, declared once: its command-line flag, its
-// key in a run file (table and key), its type (the field's), its default
-// (the field's initial value in RunArguments; the text below is what the
-// docs say), its choices, the library check of its range, its help text and
+// key in a run file (table and key), the field that holds it (which gives
+// its type, its default and, for a field of a library options struct, its
+// range check: that struct's validate()), its choices, its help text and
 // whether the summary's "solver" object echoes it.
 //
 // In the manner of Drake's Serialize(Archive*): visit_run_options(v) calls
-// v(info, &RunArguments::field) once per option, in the order of the run
-// file's keys, and each consumer is one visitor:
+// v(info, field) once per option, in the order of the run file's keys,
+// where `field` (option_field.hpp) says where the value lives, and each
+// consumer is one visitor:
 //   - the CLI11 binder (run_options.cpp, add_run_options), whose help lists
 //     the options in this order;
 //   - the run-file reader (run_config.cpp): key lists, "did you mean",
@@ -15,33 +16,35 @@
 //     the output paths, ...) have their own reading code there;
 //   - the summary's "solver" object (run_setup.cpp, solver_json);
 //   - the key table of docs/config.md (config_doc.cpp; CTest
-//     docs.config_keys_are_current fails when the doc drifts).
+//     docs.config_keys_are_current fails when the doc drifts), whose
+//     default column is the field's default value unless the declaration
+//     says otherwise (default_text).
 //
-// To add an option: its field (with its default) in RunArguments, and one
-// v(OptionInfo{...}, &RunArguments::field) line in the block of the back
-// end that uses it below. That gives it a flag, a run-file key with type,
-// choice and range checks, its row in docs/config.md (regenerate with
-// config_doc_tool --write docs/config.md) and, with `echo`, its place in
-// the summary. Only what the simulators take from it is code of its own:
-// one line in base_simulation_options or moreau_options (run_setup.cpp),
-// where the command line's text becomes the library's type.
+// To add an option of a simulator, two steps:
+//   1. its field in the library's options struct (hybrid::SimulationOptions,
+//      hybrid::MoreauOptions or hybrid::ExploreLimits), with its default as
+//      the initializer and its range check in that struct's validate();
+//   2. one line in the block of the back end that uses it below:
+//        v(OptionInfo{.flag = "--my-option", .table = "solver", .key = "my_option",
+//                     .help = "...", .type = "number > 0"},
+//          in_simulation(&hybrid::SimulationOptions::my_option));
+//      (in_moreau(...) or in_explore(...) for the other structs; a choice gives
+//      its table, in_simulation(&S::field, {{"text", value}, ...}), and no
+//      .type; .echo = "key" puts it in the summary's "solver" object).
+// That gives it a flag, a run-file key with type, choice and range checks,
+// its value in the simulator's options, its row in docs/config.md
+// (regenerate with config_doc_tool --write docs/config.md) and, with
+// `echo`, its place in the summary. An option of the program itself (not
+// of a simulator) is a field of RunArguments, bound with own(&RunArguments::x).
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "hybrid/solvers/solver_registry.hpp"
+#include "hybridsim/option_field.hpp"
 #include "hybridsim/run_options.hpp"
 
 namespace hybridsim {
-
-// Which library check a value passes (alone, the other options at their
-// defaults): the one the command line reaches for the same value.
-enum class OptionCheck {
-  none,
-  simulation,  // hybrid::SimulationOptions::validate()
-  moreau,      // hybrid::MoreauOptions::validate()
-  explore,     // hybrid::ExploreLimits::validate()
-};
 
 struct OptionInfo {
   std::string flag = {};   // CLI11 name: "--rtol", "model" (positional); "" = not on the command line
@@ -49,9 +52,7 @@ struct OptionInfo {
   std::string key = {};    // run file: "rtol"; "" = not in a run file
   std::string help = {};   // command line
   std::string type = {};   // docs; "" = the choices, as `a`, `b`
-  std::string default_text = {};  // docs
-  std::vector<std::string> choices = {};
-  OptionCheck check = OptionCheck::none;
+  std::string default_text = {};  // docs; "" = the field's default value (default_text_of)
   std::string solver = {};   // the back end that uses it ("" = the engine's flow integrators or all)
   std::string echo = {};     // its key in the summary's "solver" object ("" = not echoed)
   bool by_hand = false;      // run_config.cpp reads this key with its own code
@@ -66,148 +67,153 @@ void visit_top_level_options(V& v) {
   using A = RunArguments;
   v(OptionInfo{.flag = "model", .key = "model", .help = "model name (see 'hybridsim list'); optional with --config",
                .type = "string", .default_text = "**required**", .by_hand = true, .cli_doc = "`MODEL`"},
-    &A::model);
+    own(&A::model));
   v(OptionInfo{.flag = "--config",
                .help = "read the run from FILE.toml or FILE.json (docs/config.md); other options override the file"},
-    &A::config);
+    own(&A::config));
   v(OptionInfo{.flag = "--param", .key = "parameters", .help = "set a parameter, NAME=VALUE (repeatable)",
                .type = "number, or string (a choice parameter, e.g. `reading = \"literal\"`)",
                .default_text = "the model's", .by_hand = true, .cli_doc = "`--param NAME=VALUE`",
                .doc_key = "parameters.NAME"},
-    &A::params);
+    own(&A::params));
   v(OptionInfo{.flag = "--x0", .key = "x0",
                .help = "initial state: v1,v2,... or name=value,... (default: the model's); repeat for several "
                        "solutions, computed in parallel (--threads)",
                .type = "one state, or a list of states (below)", .default_text = "the model's initial state",
                .by_hand = true, .one_value = true, .cli_doc = "`--x0` (repeatable)"},
-    &A::x0);
+    own(&A::x0));
   v(OptionInfo{.flag = "--threads", .key = "threads",
                .help = "several x0: worker threads (default 0: one per core); results do not depend on it",
                .type = "integer ≥ 0", .default_text = "0 (one per core)", .by_hand = true},
-    &A::threads);
+    own(&A::threads));
   v(OptionInfo{.flag = "--progress,!--no-progress", .key = "progress",
                .help = "progress on stderr: one run over 1 s when stderr is a terminal; several x0, \"k/N solutions "
                        "done\" when stderr is a terminal or with --progress (--no-progress: never)",
                .type = "boolean", .default_text = "stderr is a terminal", .by_hand = true,
                .cli_doc = "`--progress` / `--no-progress`"},
-    &A::progress);
+    own(&A::progress));
 }
 
-// [horizon]: two texts on the command line, four keys in a file.
+// [horizon]: two texts on the command line, four keys in a file (their
+// defaults are in the texts' initializers, "0,10" and "0,1000").
 template <class V>
 void visit_horizon_options(V& v) {
   using A = RunArguments;
-  v(OptionInfo{.flag = "--tspan", .help = "T0,T1 (default 0,10)"}, &A::tspan);
-  v(OptionInfo{.flag = "--jspan", .help = "J0,J1 (default 0,1000)"}, &A::jspan);
+  v(OptionInfo{.flag = "--tspan", .help = "T0,T1 (default 0,10)"}, own(&A::tspan));
+  v(OptionInfo{.flag = "--jspan", .help = "J0,J1 (default 0,1000)"}, own(&A::jspan));
   for (const auto& [k, d] : {std::pair{"t0", "0"}, std::pair{"t", "10"}}) {
     v(OptionInfo{.table = "horizon", .key = k, .type = "number", .default_text = d, .by_hand = true,
                  .cli_doc = "`--tspan T0,T1`"},
-      &A::tspan);
+      own(&A::tspan));
   }
   for (const auto& [k, d] : {std::pair{"j0", "0"}, std::pair{"j", "1000"}}) {
     v(OptionInfo{.table = "horizon", .key = k, .type = "integer", .default_text = d, .by_hand = true,
                  .cli_doc = "`--jspan J0,J1`"},
-      &A::jspan);
+      own(&A::jspan));
   }
 }
 
-// [solver] name: the back end (hybrid/solvers/solver_registry.hpp).
+// The back ends' names, as choices of --solver (hybrid/solvers/solver_registry.hpp).
+inline std::vector<Choice<std::string>> solver_name_choices() {
+  std::vector<Choice<std::string>> choices;
+  for (const auto& name : hybrid::solver_names()) choices.push_back({name, name});
+  return choices;
+}
+
+// [solver] name: the back end (the registry's first is the default).
 template <class V>
 void visit_backend_option(V& v) {
-  using A = RunArguments;
-  v(OptionInfo{.flag = "--solver", .table = "solver", .key = "name", .help = hybrid::solver_choices_text(),
-               .default_text = "`" + std::string(hybrid::solver_backends().front().name) + "`",
-               .choices = hybrid::solver_names()},
-    &A::solver);
+  v(OptionInfo{.flag = "--solver", .table = "solver", .key = "name", .help = hybrid::solver_choices_text()},
+    own(&RunArguments::solver, solver_name_choices()));
 }
 
 // [solver], CVODE's own block.
 template <class V>
 void visit_cvode_options(V& v) {
-  using A = RunArguments;
+  using S = hybrid::SimulationOptions;
+  using hybrid::FlowMethod;
   v(OptionInfo{.flag = "--method", .table = "solver", .key = "method", .help = "CVODE method: bdf or adams",
-               .default_text = "`bdf`", .choices = {"bdf", "adams"}, .solver = "cvode"},
-    &A::method);
+               .solver = "cvode"},
+    in_simulation(&S::method, {{"bdf", FlowMethod::bdf}, {"adams", FlowMethod::adams}}));
 }
 
 // [solver], shared by the flow integrators (cvode, odeint): tolerances and the
 // engine's rules on C ∩ D and for a set-valued G.
 template <class V>
 void visit_engine_options(V& v) {
-  using A = RunArguments;
-  using C = OptionCheck;
+  using S = hybrid::SimulationOptions;
+  using hybrid::JumpSelection;
+  using hybrid::Priority;
   v(OptionInfo{.flag = "--rtol", .table = "solver", .key = "rtol", .help = "relative tolerance of the flow integrator",
-               .type = "number in (0, 1)", .default_text = "1e-8", .check = C::simulation},
-    &A::rtol);
+               .type = "number in (0, 1)"},
+    in_simulation(&S::rtol));
   v(OptionInfo{.flag = "--atol", .table = "solver", .key = "atol", .help = "absolute tolerance of the flow integrator",
-               .type = "number > 0", .default_text = "1e-10", .check = C::simulation},
-    &A::atol);
+               .type = "number > 0"},
+    in_simulation(&S::atol));
   v(OptionInfo{.flag = "--max-step", .table = "solver", .key = "max_step", .help = "largest internal step",
-               .type = "number > 0", .default_text = "∞", .check = C::simulation},
-    &A::max_step);
+               .type = "number > 0"},
+    in_simulation(&S::max_step));
   v(OptionInfo{.flag = "--interior-samples", .table = "solver", .key = "interior_samples",
-               .help = "guard checks inside each step (double crossings)", .type = "integer ≥ 0",
-               .default_text = "0", .check = C::simulation},
-    &A::interior_samples);
+               .help = "guard checks inside each step (double crossings)", .type = "integer ≥ 0"},
+    in_simulation(&S::interior_samples));
+  // Not SimulationOptions::priority: unset (the default) means the model's
+  // rule, which is known only once the model is (simulation_options).
   v(OptionInfo{.flag = "--priority", .table = "solver", .key = "priority",
                .help = "rule on C ∩ D: jump, flow, random (one draw per visit), or model (the model's own rule); "
                        "default: the model's rule if it has one, else jump",
-               .default_text = "the model's rule, else `jump`", .choices = {"jump", "flow", "random", "model"}},
-    &A::priority);
+               .default_text = "the model's rule, else `jump`"},
+    own(&RunArguments::priority, {{"jump", Priority::jump},
+                                  {"flow", Priority::flow},
+                                  {"random", Priority::random},
+                                  {"model", Priority::model}}));
   v(OptionInfo{.flag = "--jump-probability", .table = "solver", .key = "jump_probability",
-               .help = "random priority: probability of jumping on C ∩ D", .type = "number in [0, 1]",
-               .default_text = "0.5", .check = C::simulation},
-    &A::jump_probability);
+               .help = "random priority: probability of jumping on C ∩ D", .type = "number in [0, 1]"},
+    in_simulation(&S::jump_probability));
   v(OptionInfo{.flag = "--seed", .table = "solver", .key = "seed",
                .help = "seed of the random priority and random jump selection",
-               .type = "integer ≥ 0 (up to 2⁶³ − 1)", .default_text = "0"},
-    &A::seed);
+               .type = "integer ≥ 0 (up to 2⁶³ − 1)"},
+    in_simulation(&S::seed));
   v(OptionInfo{.flag = "--jump-selection", .table = "solver", .key = "jump_selection",
-               .help = "successor of a set-valued G: first or random", .default_text = "`first`",
-               .choices = {"first", "random"}},
-    &A::jump_selection);
+               .help = "successor of a set-valued G: first or random"},
+    in_simulation(&S::jump_selection, {{"first", JumpSelection::first}, {"random", JumpSelection::random}}));
 }
 
 // [solver], Moreau time stepping's own block (echoed in the summary).
 template <class V>
 void visit_moreau_options(V& v) {
-  using A = RunArguments;
-  using C = OptionCheck;
+  using M = hybrid::MoreauOptions;
+  using hybrid::MoreauVariant;
   v(OptionInfo{.flag = "--dt", .table = "solver", .key = "h", .help = "Moreau: fixed step size",
-               .type = "number > 0 (Moreau step)", .default_text = "1e-3", .check = C::moreau, .solver = "moreau",
-               .echo = "dt"},
-    &A::dt);
+               .type = "number > 0 (Moreau step)", .solver = "moreau", .echo = "dt"},
+    in_moreau(&M::h));
   v(OptionInfo{.flag = "--moreau-variant", .table = "solver", .key = "variant",
-               .help = "Moreau: algorithm1, prox or theta", .default_text = "`prox`",
-               .choices = {"algorithm1", "prox", "theta"}, .solver = "moreau", .echo = "variant"},
-    &A::moreau_variant);
+               .help = "Moreau: algorithm1, prox or theta", .solver = "moreau", .echo = "variant"},
+    in_moreau(&M::variant, {{"algorithm1", MoreauVariant::algorithm1},
+                         {"prox", MoreauVariant::prox},
+                         {"theta", MoreauVariant::theta}}));
   v(OptionInfo{.flag = "--theta", .table = "solver", .key = "theta",
                .help = "Moreau theta variant: implicitness in [0.5, 1]", .type = "number in [0.5, 1]",
-               .default_text = "0.5", .check = C::moreau, .solver = "moreau", .echo = "theta"},
-    &A::theta);
+               .solver = "moreau", .echo = "theta"},
+    in_moreau(&M::theta));
   v(OptionInfo{.flag = "--sample-every", .table = "solver", .key = "sample_every",
                .help = "Moreau: keep every N-th step (jumps always kept)", .type = "integer ≥ 1",
-               .default_text = "1", .check = C::moreau, .solver = "moreau", .echo = "sample_every"},
-    &A::sample_every);
+               .solver = "moreau", .echo = "sample_every"},
+    in_moreau(&M::sample_every));
 }
 
 // [explore]: every maximal solution of a set-valued G.
 template <class V>
 void visit_explore_options(V& v) {
-  using A = RunArguments;
-  using C = OptionCheck;
+  using E = hybrid::ExploreLimits;
   v(OptionInfo{.flag = "--explore", .table = "explore", .key = "enabled",
-               .help = "enumerate every maximal solution of a set-valued G (up to --jspan)", .type = "boolean",
-               .default_text = "false"},
-    &A::explore);
+               .help = "enumerate every maximal solution of a set-valued G (up to --jspan)", .type = "boolean"},
+    own(&RunArguments::explore));
   v(OptionInfo{.flag = "--explore-priority", .table = "explore", .key = "branch_on_priority",
-               .help = "with --explore: also branch on flow/jump at C ∩ D", .type = "boolean",
-               .default_text = "false"},
-    &A::explore_priority);
+               .help = "with --explore: also branch on flow/jump at C ∩ D", .type = "boolean"},
+    in_explore(&E::branch_on_priority));
   v(OptionInfo{.flag = "--max-solutions", .table = "explore", .key = "max_solutions",
-               .help = "bound on the solutions --explore returns", .type = "integer > 0", .default_text = "1000",
-               .check = C::explore},
-    &A::max_solutions);
+               .help = "bound on the solutions --explore returns", .type = "integer > 0"},
+    in_explore(&E::max_solutions));
 }
 
 // [output]: paths, checked against each other by run_config.cpp.
@@ -217,18 +223,17 @@ void visit_output_options(V& v) {
   v(OptionInfo{.flag = "--out-dir", .table = "output", .key = "dir",
                .help = "folder for --out and --summary (created; default names solution.csv, summary.json)",
                .type = "string", .default_text = "none", .by_hand = true},
-    &A::out_dir);
+    own(&A::out_dir));
   v(OptionInfo{.flag = "--out", .table = "output", .key = "csv",
                .help = "write the solution as CSV (t,j,components); several x0: FILE.<k>.csv", .type = "string",
                .default_text = "none (no CSV)", .by_hand = true},
-    &A::out_csv);
+    own(&A::out_csv));
   v(OptionInfo{.flag = "--summary", .table = "output", .key = "summary", .help = "write a JSON summary",
                .type = "string", .default_text = "none (no summary)", .by_hand = true},
-    &A::summary);
+    own(&A::summary));
   v(OptionInfo{.flag = "--settle-threshold", .table = "output", .key = "settle_threshold",
-               .help = "settling time threshold on |x|_A (default 1e-3)", .type = "number > 0",
-               .default_text = "1e-3", .by_hand = true},
-    &A::settle_threshold);
+               .help = "settling time threshold on |x|_A (default 1e-3)", .type = "number > 0", .by_hand = true},
+    own(&A::settle_threshold));
 }
 
 // Every option, in the run file's order (the order of its key lists, of
@@ -245,9 +250,9 @@ void visit_run_options(V&& v) {
   visit_output_options(v);
 }
 
-// The declaration of `flag` ("--moreau-variant"), for another command's
-// option of the same meaning (compare's choices); throws std::logic_error
-// for an undeclared flag.
-OptionInfo declared_option(const std::string& flag);
+// The choices declared for `flag` ("--moreau-variant"), for another
+// command's option of the same meaning (compare's); throws std::logic_error
+// for an undeclared flag or one that is not a choice.
+std::vector<std::string> declared_choices(const std::string& flag);
 
 }  // namespace hybridsim

@@ -18,20 +18,28 @@ struct CliBinder {
   CLI::App& run;
   RunArguments& a;
 
-  template <class T>
-  void operator()(const OptionInfo& o, T RunArguments::*field) {
+  template <class F>
+  void operator()(const OptionInfo& o, const F& field) {
+    using T = typename F::value_type;
     if (o.flag.empty()) return;
-    T& value = a.*field;
-    if constexpr (std::is_same_v<T, bool>) {
+    T& value = field.of(a);
+    if (field.is_choice()) {
+      // The command line's text, checked against the declared texts, then
+      // the value it stands for (CLI11 writes it only when given).
+      run.add_option_function<std::string>(
+             o.flag, [&value, field](const std::string& text) { value = *field.value_of(text); }, o.help)
+          ->check(CLI::IsMember(field.choice_texts()));
+    } else if constexpr (std::is_same_v<T, bool>) {
       run.add_flag(o.flag, value, o.help);
     } else if constexpr (std::is_same_v<T, ProgressMode>) {
       run.add_flag_function(
           o.flag,
           [&value](std::int64_t n) { value = n > 0 ? ProgressMode::always : n < 0 ? ProgressMode::never : value; },
           o.help);
+    } else if constexpr (std::is_enum_v<typename F::choice_type>) {
+      throw std::logic_error("the option " + o.flag + " holds an enum: declare its choices");
     } else {
       CLI::Option* opt = run.add_option(o.flag, value, o.help);
-      if (!o.choices.empty()) opt->check(CLI::IsMember(o.choices));
       // One value per flag: `--x0 1,0 MODEL` still reads MODEL as the model.
       if (o.one_value) opt->allow_extra_args(false);
       if constexpr (std::is_same_v<T, std::uint64_t>) opt->check(non_negative());
@@ -52,12 +60,12 @@ struct CliBinder {
 
 void add_run_options(CLI::App& run, RunArguments& a) { visit_run_options(CliBinder{run, a}); }
 
-OptionInfo declared_option(const std::string& flag) {
-  std::optional<OptionInfo> found;
-  visit_run_options([&](const OptionInfo& o, auto) {
-    if (o.flag == flag) found = o;
+std::vector<std::string> declared_choices(const std::string& flag) {
+  std::optional<std::vector<std::string>> found;
+  visit_run_options([&](const OptionInfo& o, const auto& field) {
+    if (o.flag == flag && field.is_choice()) found = field.choice_texts();
   });
-  if (!found) throw std::logic_error("no run option is declared as " + flag);
+  if (!found) throw std::logic_error("no run option is declared as a choice " + flag);
   return *found;
 }
 

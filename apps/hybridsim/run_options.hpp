@@ -1,19 +1,24 @@
 #pragma once
-// What `hybridsim run` is asked to do, as the command line gives it: the
-// options of `run` (add_run_options) fill RunArguments, and so does a
-// config file (run_config.hpp). Values stay in the command line's form
-// (texts for spans and states) so that both go through the same checks.
+// What `hybridsim run` is asked to do: the options of `run`
+// (add_run_options) fill RunArguments, and so does a config file
+// (run_config.hpp). The options of the simulators are held in the
+// library's own options structs (SimulationOptions, MoreauOptions,
+// ExploreLimits), whose initializers are their defaults; the program's own
+// options (the model, the spans and states as texts, the outputs) are
+// fields here, with their defaults as initializers.
 //
-// A field's initializer is the option's default; everything else about an
-// option (flag, run-file key, help, checks, docs) is its one declaration in
-// run_option_schema.hpp.
+// Everything else about an option (flag, run-file key, help, choices,
+// checks, docs) is its one declaration in run_option_schema.hpp.
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hybrid/explore.hpp"
 #include "hybrid/simulation_options.hpp"
+#include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/solver_registry.hpp"
 
 namespace hybridsim {
@@ -29,28 +34,21 @@ struct RunArguments {
   std::vector<std::string> x0;      // one text per solution; empty: the model's default state
   std::string tspan = "0,10";
   std::string jspan = "0,1000";
-  double rtol = hybrid::SimulationOptions{}.rtol;
-  double atol = hybrid::SimulationOptions{}.atol;
-  double max_step = hybrid::SimulationOptions{}.max_step;
-  std::string priority;  // empty: the model's default, else jump
-  std::string method = "bdf";
-  int interior_samples = 0;
+  std::string solver{hybrid::solver_backends().front().name};  // the registry's first back end
+  // The flow integrators' options (cvode, odeint). Its `priority` is not
+  // read: the option is `priority` below; `progress` is the run's own.
+  hybrid::SimulationOptions simulation{};
+  // Unset: the model's own default rule if it has one, else jump
+  // (simulation_options in run_setup.hpp applies it once the model is known).
+  std::optional<hybrid::Priority> priority;
+  hybrid::MoreauOptions moreau{};  // --solver moreau; `progress` is the run's own
+  bool explore = false;
+  hybrid::ExploreLimits explore_limits{};
   std::string out_dir;  // --out-dir: folder of the output files (created), see docs/config.md
   std::string out_csv;
   std::string summary;
-  std::uint64_t seed = 0;
-  double jump_probability = 0.5;
-  std::string jump_selection = "first";
-  bool explore = false;
-  bool explore_priority = false;
-  long max_solutions = 1000;
   ProgressMode progress = ProgressMode::automatic;
   int threads = 0;  // several x0: worker threads, 0 = std::thread::hardware_concurrency()
-  std::string solver{hybrid::solver_backends().front().name};  // the registry's first back end
-  double dt = 1e-3;
-  std::string moreau_variant = "prox";
-  double theta = 0.5;
-  long sample_every = 1;
   double settle_threshold = 1e-3;
 };
 

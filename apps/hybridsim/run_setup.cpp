@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
 
 #include "hybrid/errors.hpp"
 #include "hybrid/models/registry.hpp"
@@ -39,36 +41,19 @@ hybrid::Horizon run_horizon(const RunArguments& a) {
   return {.t0 = t0, .t = t1, .j0 = j0, .j = j1};
 }
 
-hybrid::SimulationOptions base_simulation_options(const RunArguments& a) {
-  hybrid::SimulationOptions options;
-  options.rtol = a.rtol;
-  options.atol = a.atol;
-  options.max_step = a.max_step;
-  options.interior_samples = a.interior_samples;
-  options.priority = a.priority == "flow"     ? hybrid::Priority::flow
-                     : a.priority == "random" ? hybrid::Priority::random
-                     : a.priority == "model"  ? hybrid::Priority::model
-                                              : hybrid::Priority::jump;
-  options.seed = a.seed;
-  options.jump_probability = a.jump_probability;
-  options.jump_selection = a.jump_selection == "random" ? hybrid::JumpSelection::random : hybrid::JumpSelection::first;
-  options.method = a.method == "adams" ? hybrid::FlowMethod::adams : hybrid::FlowMethod::bdf;
-  return options;
-}
-
 hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model) {
-  hybrid::SimulationOptions options = base_simulation_options(a);
-  if (a.priority.empty()) options.priority = model.default_priority().value_or(hybrid::Priority::jump);
+  hybrid::SimulationOptions options = a.simulation;
+  options.priority = a.priority ? *a.priority : model.default_priority().value_or(hybrid::Priority::jump);
   return options;
 }
 
-hybrid::MoreauOptions moreau_options(const RunArguments& a) {
-  hybrid::MoreauOptions o;
-  o.h = a.dt;
-  o.variant = hybrid::moreau_variant_from_string(a.moreau_variant);
-  o.theta = a.theta;
-  o.sample_every = a.sample_every;
-  return o;
+std::string flow_integrator_name(const hybrid::SolverBackend& backend, const hybrid::SimulationOptions& options) {
+  const std::unique_ptr<hybrid::FlowIntegrator> integrator = backend.make_integrator();
+  const hybrid::FlowProblem still{
+      .dim = 1, .rhs = [](const void*, const double*, double* dxdt) { dxdt[0] = 0.0; }};
+  const double x0 = 0.0;
+  integrator->start(still, options, 0.0, &x0, 1.0);
+  return integrator->name();
 }
 
 namespace {
@@ -120,9 +105,22 @@ std::optional<hybrid::ErasedRelayModel> require_relay(const hybrid::RunnableMode
 nlohmann::json solver_json(const RunArguments& a, const std::string& integrator_name) {
   nlohmann::json j{{"name", integrator_name}};
   // The options the schema echoes for this back end (Moreau: dt, variant,
-  // theta, sample_every).
-  visit_run_options([&](const OptionInfo& o, auto field) {
-    if (!o.echo.empty() && o.solver == a.solver) j[o.echo] = a.*field;
+  // theta, sample_every); a choice as its text.
+  visit_run_options([&](const OptionInfo& o, const auto& field) {
+    if (o.echo.empty() || o.solver != a.solver) return;
+    using F = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<typename F::value_type, typename F::choice_type>) {
+      if (field.is_choice()) {
+        j[o.echo] = field.text_of(field.of(a));
+        return;
+      }
+    }
+    if constexpr (std::is_arithmetic_v<typename F::value_type> ||
+                  std::is_same_v<typename F::value_type, std::string>) {
+      j[o.echo] = field.of(a);
+    } else {
+      throw std::logic_error("the option " + o.flag + " cannot be echoed");
+    }
   });
   return j;
 }

@@ -13,6 +13,7 @@
 
 #include "hybrid/runnable_model.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
+#include "hybrid/solvers/solver_registry.hpp"
 #include "hybridsim/run_options.hpp"
 
 namespace hybridsim {
@@ -25,12 +26,16 @@ std::vector<std::vector<double>> initial_states(const RunArguments& a, const hyb
 
 hybrid::Horizon run_horizon(const RunArguments& a);
 
-// Without a progress callback (the caller adds its own). The base options
-// leave an empty --priority at jump (a run file's values are checked
-// without a model); simulation_options takes the model's rule for it.
-hybrid::SimulationOptions base_simulation_options(const RunArguments& a);
+// The run's SimulationOptions (a.simulation) with the priority rule: the
+// --priority given, else the model's own default rule, else jump. Without
+// a progress callback (the caller adds its own).
 hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model);
-hybrid::MoreauOptions moreau_options(const RunArguments& a);
+
+// The name a flow integrator of `backend` gives itself when it runs with
+// `options` ("cvode-bdf", "cvode-adams", "odeint-dopri5"): a fresh
+// integrator says its default's, so it is started once on x' = 0 first.
+// `options` must have passed validate().
+std::string flow_integrator_name(const hybrid::SolverBackend& backend, const hybrid::SimulationOptions& options);
 
 // Before a run from x0: the model's own refusal (an automaton's Ξ̄) is an
 // error; x0 outside C ∪ D is a one-line warning on `err` (HyEQ: the

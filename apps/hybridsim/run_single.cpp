@@ -57,8 +57,7 @@ class ProgressLine {
 int explore_model(const hybrid::RunnableModel& model, const std::vector<double>& x0, const hybrid::Horizon& horizon,
                   const hybrid::SimulationOptions& options, hybrid::FlowIntegrator& integrator, const RunArguments& a,
                   std::ostream& out) {
-  const auto ex = hybrid::explore_erased(model.erased(), x0, horizon, options, integrator,
-                                         {.max_solutions = a.max_solutions, .branch_on_priority = a.explore_priority});
+  const auto ex = hybrid::explore_erased(model.erased(), x0, horizon, options, integrator, a.explore_limits);
   nlohmann::json j;
   j["model"] = model.name();
   j["truncated"] = ex.truncated;
@@ -112,7 +111,7 @@ int run_moreau(const hybrid::RunnableModel& model, const std::vector<double>& x0
                const RunArguments& a, const std::function<bool(const hybrid::SimulationProgress&)>& progress,
                std::ostream& out, std::ostream& err) {
   const auto relay = require_relay(model, a);
-  hybrid::MoreauOptions mo = moreau_options(a);
+  hybrid::MoreauOptions mo = a.moreau;
   mo.progress = progress;  // SIGINT cancels through it (every 4096 steps)
   SigintScope sigint;
   const auto r = hybrid::simulate_moreau(*relay, x0, horizon, mo);
@@ -131,18 +130,21 @@ int run_moreau(const hybrid::RunnableModel& model, const std::vector<double>& x0
 // A flow integrator with event location (cvode, odeint): one solution, or
 // every one with --explore.
 int run_flow(const hybrid::RunnableModel& model, const std::vector<double>& x0, const hybrid::Horizon& horizon,
-             const hybrid::SimulationOptions& options, hybrid::FlowIntegrator& integrator, const RunArguments& a,
+             const hybrid::SimulationOptions& options, const hybrid::SolverBackend& backend, const RunArguments& a,
              std::ostream& out, std::ostream& err) {
+  const std::unique_ptr<hybrid::FlowIntegrator> integrator = backend.make_integrator();
   SigintScope sigint;
   if (a.explore) {
-    const int status = explore_model(model, x0, horizon, options, integrator, a, out);
+    const int status = explore_model(model, x0, horizon, options, *integrator, a, out);
     if (status == kInterrupted) err << "hybridsim: interrupted (SIGINT): wrote the solutions found so far\n";
     return status;
   }
-  const auto result = model.simulate(x0, horizon, options, integrator);
+  const auto result = model.simulate(x0, horizon, options, *integrator);
 
   nlohmann::json summary = summary_json(model, result, a.settle_threshold);
-  summary["solver"] = solver_json(a, integrator.name());
+  // The name for these options, also when the integrator never started
+  // (x0 outside C and D): as the ensemble's summary says it.
+  summary["solver"] = solver_json(a, flow_integrator_name(backend, options));
   write_outputs(model, result, summary, a, out);
   if (result.cause == hybrid::TerminationCause::cancelled && interrupted()) {
     err << "hybridsim: interrupted (SIGINT) at (t, j) = (" << std::setprecision(12) << result.arc.end_time().t << ", "
@@ -178,8 +180,7 @@ int run_model(RunArguments a, std::ostream& out, std::ostream& err) {
   check_initial_state(*model, a, x0, "x0", err);
   const hybrid::SolverBackend& backend = hybrid::solver_backend(a.solver);
   if (backend.kind == hybrid::SolverKind::time_stepping) return run_moreau(*model, x0, horizon, a, options.progress, out, err);
-  const std::unique_ptr<hybrid::FlowIntegrator> integrator = backend.make_integrator();
-  return run_flow(*model, x0, horizon, options, *integrator, a, out, err);
+  return run_flow(*model, x0, horizon, options, backend, a, out, err);
 }
 
 }  // namespace hybridsim

@@ -68,7 +68,7 @@ TEST(OptionSchema, KeyTableRowsAsTheDocHadThem) {
 TEST(OptionSchema, SummaryEchoesTheBackEndsOptions) {
   hybridsim::RunArguments a;
   a.solver = "moreau";
-  a.dt = 2e-3;
+  a.moreau.h = 2e-3;
   const auto m = hybridsim::solver_json(a, "moreau");
   EXPECT_EQ(m, (nlohmann::json{{"name", "moreau"}, {"variant", "prox"}, {"dt", 2e-3}, {"theta", 0.5},
                                {"sample_every", 1}}));

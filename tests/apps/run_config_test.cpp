@@ -291,8 +291,8 @@ TEST(RunConfigParse, TextToArgumentsInTheCommandLinesForm) {
   EXPECT_EQ(a.jspan, "0,12");
   ASSERT_EQ(a.x0.size(), 1u);
   EXPECT_EQ(a.x0[0], "height=2.25");
-  EXPECT_EQ(a.method, "adams");
-  EXPECT_DOUBLE_EQ(a.rtol, 1e-9);
+  EXPECT_EQ(a.simulation.method, hybrid::FlowMethod::adams);
+  EXPECT_DOUBLE_EQ(a.simulation.rtol, 1e-9);
   // A value that is not exact in decimal survives the trip through text.
   const auto b = hybridsim::parse_run_config(R"({"model": "bouncing_ball", "x0": [0.1, 0.30000000000000004]})",
                                              hybridsim::ConfigFormat::json, "x.json");
