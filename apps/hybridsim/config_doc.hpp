@@ -9,7 +9,9 @@
 namespace hybridsim {
 
 // "| key | type | default | command line |", the separator and one row
-// per run-file key, in the schema's order; each line ends in '\n'.
+// per run-file key, in the schema's order; each line ends in '\n'. The
+// default is the declaration's default_text, else the bound field's
+// default value (default_text_of in option_field.hpp).
 std::string config_key_table();
 
 // The markers around the generated table in docs/config.md.

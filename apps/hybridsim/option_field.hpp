@@ -105,12 +105,12 @@ OptionField<T, OwnMember<T>> own(T RunArguments::*member,
 }
 template <class T>
 OptionField<T, LibraryMember<hybrid::SimulationOptions, T>> in_simulation(T hybrid::SimulationOptions::*member,
-                                                                       std::vector<Choice<T>> choices = {}) {
+                                                                          std::vector<Choice<T>> choices = {}) {
   return {{&RunArguments::simulation, member}, std::move(choices)};
 }
 template <class T>
 OptionField<T, LibraryMember<hybrid::MoreauOptions, T>> in_moreau(T hybrid::MoreauOptions::*member,
-                                                               std::vector<Choice<T>> choices = {}) {
+                                                                  std::vector<Choice<T>> choices = {}) {
   return {{&RunArguments::moreau, member}, std::move(choices)};
 }
 template <class T>

@@ -28,14 +28,21 @@
 //        v(OptionInfo{.flag = "--my-option", .table = "solver", .key = "my_option",
 //                     .help = "...", .type = "number > 0"},
 //          in_simulation(&hybrid::SimulationOptions::my_option));
-//      (in_moreau(...) or in_explore(...) for the other structs; a choice gives
-//      its table, in_simulation(&S::field, {{"text", value}, ...}), and no
-//      .type; .echo = "key" puts it in the summary's "solver" object).
+//      (in_moreau(...) or in_explore(...) for the other structs; a choice
+//      gives its table, in_simulation(&S::field, {{"text", value}, ...}),
+//      and no .type; .echo = "key" puts it in the summary's "solver"
+//      object). The field's type is double, int, long, std::uint64_t,
+//      bool, std::string or an enum with its choices.
 // That gives it a flag, a run-file key with type, choice and range checks,
-// its value in the simulator's options, its row in docs/config.md
-// (regenerate with config_doc_tool --write docs/config.md) and, with
-// `echo`, its place in the summary. An option of the program itself (not
-// of a simulator) is a field of RunArguments, bound with own(&RunArguments::x).
+// its value in the simulator's options (no conversion code: the run hands
+// the struct over), its docs row and, with `echo`, its place in the
+// summary. What follows is generated or counted, not written: rewrite the
+// docs' table with config_doc_tool --write docs/config.md (CTest
+// docs.config_keys_are_current), and OptionSchema.FlagsAndKeysAreUnique
+// counts one more flag and key.
+//
+// An option of the program itself (not of a simulator) is a field of
+// RunArguments with its default, bound with own(&RunArguments::x).
 #include <string>
 #include <utility>
 #include <vector>
@@ -65,31 +72,50 @@ struct OptionInfo {
 template <class V>
 void visit_top_level_options(V& v) {
   using A = RunArguments;
-  v(OptionInfo{.flag = "model", .key = "model", .help = "model name (see 'hybridsim list'); optional with --config",
-               .type = "string", .default_text = "**required**", .by_hand = true, .cli_doc = "`MODEL`"},
+  v(OptionInfo{.flag = "model",
+               .key = "model",
+               .help = "model name (see 'hybridsim list'); optional with --config",
+               .type = "string",
+               .default_text = "**required**",
+               .by_hand = true,
+               .cli_doc = "`MODEL`"},
     own(&A::model));
   v(OptionInfo{.flag = "--config",
                .help = "read the run from FILE.toml or FILE.json (docs/config.md); other options override the file"},
     own(&A::config));
-  v(OptionInfo{.flag = "--param", .key = "parameters", .help = "set a parameter, NAME=VALUE (repeatable)",
+  v(OptionInfo{.flag = "--param",
+               .key = "parameters",
+               .help = "set a parameter, NAME=VALUE (repeatable)",
                .type = "number, or string (a choice parameter, e.g. `reading = \"literal\"`)",
-               .default_text = "the model's", .by_hand = true, .cli_doc = "`--param NAME=VALUE`",
+               .default_text = "the model's",
+               .by_hand = true,
+               .cli_doc = "`--param NAME=VALUE`",
                .doc_key = "parameters.NAME"},
     own(&A::params));
-  v(OptionInfo{.flag = "--x0", .key = "x0",
+  v(OptionInfo{.flag = "--x0",
+               .key = "x0",
                .help = "initial state: v1,v2,... or name=value,... (default: the model's); repeat for several "
                        "solutions, computed in parallel (--threads)",
-               .type = "one state, or a list of states (below)", .default_text = "the model's initial state",
-               .by_hand = true, .one_value = true, .cli_doc = "`--x0` (repeatable)"},
+               .type = "one state, or a list of states (below)",
+               .default_text = "the model's initial state",
+               .by_hand = true,
+               .one_value = true,
+               .cli_doc = "`--x0` (repeatable)"},
     own(&A::x0));
-  v(OptionInfo{.flag = "--threads", .key = "threads",
+  v(OptionInfo{.flag = "--threads",
+               .key = "threads",
                .help = "several x0: worker threads (default 0: one per core); results do not depend on it",
-               .type = "integer ≥ 0", .default_text = "0 (one per core)", .by_hand = true},
+               .type = "integer ≥ 0",
+               .default_text = "0 (one per core)",
+               .by_hand = true},
     own(&A::threads));
-  v(OptionInfo{.flag = "--progress,!--no-progress", .key = "progress",
+  v(OptionInfo{.flag = "--progress,!--no-progress",
+               .key = "progress",
                .help = "progress on stderr: one run over 1 s when stderr is a terminal; several x0, \"k/N solutions "
                        "done\" when stderr is a terminal or with --progress (--no-progress: never)",
-               .type = "boolean", .default_text = "stderr is a terminal", .by_hand = true,
+               .type = "boolean",
+               .default_text = "stderr is a terminal",
+               .by_hand = true,
                .cli_doc = "`--progress` / `--no-progress`"},
     own(&A::progress));
 }
@@ -102,12 +128,20 @@ void visit_horizon_options(V& v) {
   v(OptionInfo{.flag = "--tspan", .help = "T0,T1 (default 0,10)"}, own(&A::tspan));
   v(OptionInfo{.flag = "--jspan", .help = "J0,J1 (default 0,1000)"}, own(&A::jspan));
   for (const auto& [k, d] : {std::pair{"t0", "0"}, std::pair{"t", "10"}}) {
-    v(OptionInfo{.table = "horizon", .key = k, .type = "number", .default_text = d, .by_hand = true,
+    v(OptionInfo{.table = "horizon",
+                 .key = k,
+                 .type = "number",
+                 .default_text = d,
+                 .by_hand = true,
                  .cli_doc = "`--tspan T0,T1`"},
       own(&A::tspan));
   }
   for (const auto& [k, d] : {std::pair{"j0", "0"}, std::pair{"j", "1000"}}) {
-    v(OptionInfo{.table = "horizon", .key = k, .type = "integer", .default_text = d, .by_hand = true,
+    v(OptionInfo{.table = "horizon",
+                 .key = k,
+                 .type = "integer",
+                 .default_text = d,
+                 .by_hand = true,
                  .cli_doc = "`--jspan J0,J1`"},
       own(&A::jspan));
   }
@@ -132,7 +166,10 @@ template <class V>
 void visit_cvode_options(V& v) {
   using S = hybrid::SimulationOptions;
   using hybrid::FlowMethod;
-  v(OptionInfo{.flag = "--method", .table = "solver", .key = "method", .help = "CVODE method: bdf or adams",
+  v(OptionInfo{.flag = "--method",
+               .table = "solver",
+               .key = "method",
+               .help = "CVODE method: bdf or adams",
                .solver = "cvode"},
     in_simulation(&S::method, {{"bdf", FlowMethod::bdf}, {"adams", FlowMethod::adams}}));
 }
@@ -144,21 +181,35 @@ void visit_engine_options(V& v) {
   using S = hybrid::SimulationOptions;
   using hybrid::JumpSelection;
   using hybrid::Priority;
-  v(OptionInfo{.flag = "--rtol", .table = "solver", .key = "rtol", .help = "relative tolerance of the flow integrator",
+  v(OptionInfo{.flag = "--rtol",
+               .table = "solver",
+               .key = "rtol",
+               .help = "relative tolerance of the flow integrator",
                .type = "number in (0, 1)"},
     in_simulation(&S::rtol));
-  v(OptionInfo{.flag = "--atol", .table = "solver", .key = "atol", .help = "absolute tolerance of the flow integrator",
+  v(OptionInfo{.flag = "--atol",
+               .table = "solver",
+               .key = "atol",
+               .help = "absolute tolerance of the flow integrator",
                .type = "number > 0"},
     in_simulation(&S::atol));
-  v(OptionInfo{.flag = "--max-step", .table = "solver", .key = "max_step", .help = "largest internal step",
+  v(OptionInfo{.flag = "--max-step",
+               .table = "solver",
+               .key = "max_step",
+               .help = "largest internal step",
                .type = "number > 0"},
     in_simulation(&S::max_step));
-  v(OptionInfo{.flag = "--interior-samples", .table = "solver", .key = "interior_samples",
-               .help = "guard checks inside each step (double crossings)", .type = "integer ≥ 0"},
+  v(OptionInfo{.flag = "--interior-samples",
+               .table = "solver",
+               .key = "interior_samples",
+               .help = "guard checks inside each step (double crossings)",
+               .type = "integer ≥ 0"},
     in_simulation(&S::interior_samples));
   // Not SimulationOptions::priority: unset (the default) means the model's
   // rule, which is known only once the model is (simulation_options).
-  v(OptionInfo{.flag = "--priority", .table = "solver", .key = "priority",
+  v(OptionInfo{.flag = "--priority",
+               .table = "solver",
+               .key = "priority",
                .help = "rule on C ∩ D: jump, flow, random (one draw per visit), or model (the model's own rule); "
                        "default: the model's rule if it has one, else jump",
                .default_text = "the model's rule, else `jump`"},
@@ -166,14 +217,21 @@ void visit_engine_options(V& v) {
                                   {"flow", Priority::flow},
                                   {"random", Priority::random},
                                   {"model", Priority::model}}));
-  v(OptionInfo{.flag = "--jump-probability", .table = "solver", .key = "jump_probability",
-               .help = "random priority: probability of jumping on C ∩ D", .type = "number in [0, 1]"},
+  v(OptionInfo{.flag = "--jump-probability",
+               .table = "solver",
+               .key = "jump_probability",
+               .help = "random priority: probability of jumping on C ∩ D",
+               .type = "number in [0, 1]"},
     in_simulation(&S::jump_probability));
-  v(OptionInfo{.flag = "--seed", .table = "solver", .key = "seed",
+  v(OptionInfo{.flag = "--seed",
+               .table = "solver",
+               .key = "seed",
                .help = "seed of the random priority and random jump selection",
                .type = "integer ≥ 0 (up to 2⁶³ − 1)"},
     in_simulation(&S::seed));
-  v(OptionInfo{.flag = "--jump-selection", .table = "solver", .key = "jump_selection",
+  v(OptionInfo{.flag = "--jump-selection",
+               .table = "solver",
+               .key = "jump_selection",
                .help = "successor of a set-valued G: first or random"},
     in_simulation(&S::jump_selection, {{"first", JumpSelection::first}, {"random", JumpSelection::random}}));
 }
@@ -183,21 +241,38 @@ template <class V>
 void visit_moreau_options(V& v) {
   using M = hybrid::MoreauOptions;
   using hybrid::MoreauVariant;
-  v(OptionInfo{.flag = "--dt", .table = "solver", .key = "h", .help = "Moreau: fixed step size",
-               .type = "number > 0 (Moreau step)", .solver = "moreau", .echo = "dt"},
+  v(OptionInfo{.flag = "--dt",
+               .table = "solver",
+               .key = "h",
+               .help = "Moreau: fixed step size",
+               .type = "number > 0 (Moreau step)",
+               .solver = "moreau",
+               .echo = "dt"},
     in_moreau(&M::h));
-  v(OptionInfo{.flag = "--moreau-variant", .table = "solver", .key = "variant",
-               .help = "Moreau: algorithm1, prox or theta", .solver = "moreau", .echo = "variant"},
-    in_moreau(&M::variant, {{"algorithm1", MoreauVariant::algorithm1},
-                         {"prox", MoreauVariant::prox},
-                         {"theta", MoreauVariant::theta}}));
-  v(OptionInfo{.flag = "--theta", .table = "solver", .key = "theta",
-               .help = "Moreau theta variant: implicitness in [0.5, 1]", .type = "number in [0.5, 1]",
-               .solver = "moreau", .echo = "theta"},
+  v(OptionInfo{.flag = "--moreau-variant",
+               .table = "solver",
+               .key = "variant",
+               .help = "Moreau: algorithm1, prox or theta",
+               .solver = "moreau",
+               .echo = "variant"},
+    in_moreau(
+        &M::variant,
+        {{"algorithm1", MoreauVariant::algorithm1}, {"prox", MoreauVariant::prox}, {"theta", MoreauVariant::theta}}));
+  v(OptionInfo{.flag = "--theta",
+               .table = "solver",
+               .key = "theta",
+               .help = "Moreau theta variant: implicitness in [0.5, 1]",
+               .type = "number in [0.5, 1]",
+               .solver = "moreau",
+               .echo = "theta"},
     in_moreau(&M::theta));
-  v(OptionInfo{.flag = "--sample-every", .table = "solver", .key = "sample_every",
-               .help = "Moreau: keep every N-th step (jumps always kept)", .type = "integer ≥ 1",
-               .solver = "moreau", .echo = "sample_every"},
+  v(OptionInfo{.flag = "--sample-every",
+               .table = "solver",
+               .key = "sample_every",
+               .help = "Moreau: keep every N-th step (jumps always kept)",
+               .type = "integer ≥ 1",
+               .solver = "moreau",
+               .echo = "sample_every"},
     in_moreau(&M::sample_every));
 }
 
@@ -205,14 +280,23 @@ void visit_moreau_options(V& v) {
 template <class V>
 void visit_explore_options(V& v) {
   using E = hybrid::ExploreLimits;
-  v(OptionInfo{.flag = "--explore", .table = "explore", .key = "enabled",
-               .help = "enumerate every maximal solution of a set-valued G (up to --jspan)", .type = "boolean"},
+  v(OptionInfo{.flag = "--explore",
+               .table = "explore",
+               .key = "enabled",
+               .help = "enumerate every maximal solution of a set-valued G (up to --jspan)",
+               .type = "boolean"},
     own(&RunArguments::explore));
-  v(OptionInfo{.flag = "--explore-priority", .table = "explore", .key = "branch_on_priority",
-               .help = "with --explore: also branch on flow/jump at C ∩ D", .type = "boolean"},
+  v(OptionInfo{.flag = "--explore-priority",
+               .table = "explore",
+               .key = "branch_on_priority",
+               .help = "with --explore: also branch on flow/jump at C ∩ D",
+               .type = "boolean"},
     in_explore(&E::branch_on_priority));
-  v(OptionInfo{.flag = "--max-solutions", .table = "explore", .key = "max_solutions",
-               .help = "bound on the solutions --explore returns", .type = "integer > 0"},
+  v(OptionInfo{.flag = "--max-solutions",
+               .table = "explore",
+               .key = "max_solutions",
+               .help = "bound on the solutions --explore returns",
+               .type = "integer > 0"},
     in_explore(&E::max_solutions));
 }
 
@@ -220,19 +304,36 @@ void visit_explore_options(V& v) {
 template <class V>
 void visit_output_options(V& v) {
   using A = RunArguments;
-  v(OptionInfo{.flag = "--out-dir", .table = "output", .key = "dir",
+  v(OptionInfo{.flag = "--out-dir",
+               .table = "output",
+               .key = "dir",
                .help = "folder for --out and --summary (created; default names solution.csv, summary.json)",
-               .type = "string", .default_text = "none", .by_hand = true},
+               .type = "string",
+               .default_text = "none",
+               .by_hand = true},
     own(&A::out_dir));
-  v(OptionInfo{.flag = "--out", .table = "output", .key = "csv",
-               .help = "write the solution as CSV (t,j,components); several x0: FILE.<k>.csv", .type = "string",
-               .default_text = "none (no CSV)", .by_hand = true},
+  v(OptionInfo{.flag = "--out",
+               .table = "output",
+               .key = "csv",
+               .help = "write the solution as CSV (t,j,components); several x0: FILE.<k>.csv",
+               .type = "string",
+               .default_text = "none (no CSV)",
+               .by_hand = true},
     own(&A::out_csv));
-  v(OptionInfo{.flag = "--summary", .table = "output", .key = "summary", .help = "write a JSON summary",
-               .type = "string", .default_text = "none (no summary)", .by_hand = true},
+  v(OptionInfo{.flag = "--summary",
+               .table = "output",
+               .key = "summary",
+               .help = "write a JSON summary",
+               .type = "string",
+               .default_text = "none (no summary)",
+               .by_hand = true},
     own(&A::summary));
-  v(OptionInfo{.flag = "--settle-threshold", .table = "output", .key = "settle_threshold",
-               .help = "settling time threshold on |x|_A (default 1e-3)", .type = "number > 0", .by_hand = true},
+  v(OptionInfo{.flag = "--settle-threshold",
+               .table = "output",
+               .key = "settle_threshold",
+               .help = "settling time threshold on |x|_A (default 1e-3)",
+               .type = "number > 0",
+               .by_hand = true},
     own(&A::settle_threshold));
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -49,8 +50,7 @@ hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid
 
 std::string flow_integrator_name(const hybrid::SolverBackend& backend, const hybrid::SimulationOptions& options) {
   const std::unique_ptr<hybrid::FlowIntegrator> integrator = backend.make_integrator();
-  const hybrid::FlowProblem still{
-      .dim = 1, .rhs = [](const void*, const double*, double* dxdt) { dxdt[0] = 0.0; }};
+  const hybrid::FlowProblem still{.dim = 1, .rhs = [](const void*, const double*, double* dxdt) { dxdt[0] = 0.0; }};
   const double x0 = 0.0;
   integrator->start(still, options, 0.0, &x0, 1.0);
   return integrator->name();
@@ -115,8 +115,7 @@ nlohmann::json solver_json(const RunArguments& a, const std::string& integrator_
         return;
       }
     }
-    if constexpr (std::is_arithmetic_v<typename F::value_type> ||
-                  std::is_same_v<typename F::value_type, std::string>) {
+    if constexpr (std::is_arithmetic_v<typename F::value_type> || std::is_same_v<typename F::value_type, std::string>) {
       j[o.echo] = field.of(a);
     } else {
       throw std::logic_error("the option " + o.flag + " cannot be echoed");
