@@ -43,7 +43,7 @@ const std::string kHdelta =
     "logic q: 0 stick, +-1 slip; timer tau in [0, 2 delta] (dwell time between stick/slip changes)\n"
     "stick (q = 0): v = 0 and |phi| <= F, flow (sigma, phi)' = (0, sigma); slip (q = +-1): q v >= 0, v' = -kd v + phi - q F\n"
     "jumps: D_1 / D_-1 (stick, |phi| reaches F, sign of phi) -> q+ = +-1, tau+ = 0; D_0 (slip, v = 0, |phi| <= F) -> q+ = 0\n"
-    "simulated event-driven (CVODE rootfinding), priority: the model's own rule (flow unless no flow is possible)\n";
+    "simulated event-driven (events located on the flow integrator's dense output), priority: the model's own rule (flow unless no flow is possible)\n";
 const std::string kReset32 =
     "logic a in {-1, 1} with a phi >= 0, a v >= 0 (32a): the sign of the next slip; flow (32b) v' = -kd v + |q| (phi - a Fs)\n"
     "stick (32e): q = 0, v = 0, a phi <= Fs; stick to slip (32f)-(32g): a phi >= Fs, tau in [delta, 2 delta] -> q+ = a, tau+ = 0\n"

@@ -14,7 +14,7 @@ std::unique_ptr<FlowIntegrator> make() {
 }
 
 constexpr SolverBackend kBackends[] = {
-    {"cvode", "event location by rootfinding", SolverKind::flow_integrator, &make<CvodeIntegrator>},
+    {"cvode", "BDF or Adams; events located on its dense output", SolverKind::flow_integrator, &make<CvodeIntegrator>},
     {"odeint", "Dormand-Prince", SolverKind::flow_integrator, &make<OdeintIntegrator>},
     {"moreau", "relay inclusions", SolverKind::time_stepping, nullptr},
 };

@@ -30,8 +30,8 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::hybridsim;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::hybridsim;
 
 // The message without the "hybridsim: error: " prefix and the newline.
 std::string message_of(const CliRun& r) {

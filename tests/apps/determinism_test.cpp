@@ -17,7 +17,7 @@
 
 namespace {
 
-using hybrid::testing::file_bytes;
+using hybrid::test_support::file_bytes;
 
 // Runs `args` twice, the k-th time with --out PREFIX.k.csv --summary
 // PREFIX.k.json, and compares the two runs' files byte by byte.

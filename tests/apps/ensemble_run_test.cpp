@@ -17,9 +17,9 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::hybridsim;
-using hybrid::testing::file_bytes;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::hybridsim;
+using hybrid::test_support::file_bytes;
 
 // Runs `base` with every state of `states` at once (--threads 2), then
 // from each state alone, and compares the CSVs byte by byte.

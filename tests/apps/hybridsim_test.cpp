@@ -12,8 +12,8 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::hybridsim;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::hybridsim;
 
 void expect_bad_input(const std::vector<std::string>& args, const std::string& mentions) {
   const CliRun r = hybridsim(args);

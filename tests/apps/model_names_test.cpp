@@ -12,8 +12,8 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::hybridsim;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::hybridsim;
 
 TEST(ModelNames, ListShowsTheAliasNextToTheName) {
   const CliRun r = hybridsim({"list"});

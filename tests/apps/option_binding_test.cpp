@@ -26,9 +26,9 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::file_bytes;
-using hybrid::testing::hybridsim;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::file_bytes;
+using hybrid::test_support::hybridsim;
 
 // The expected texts are the definition's: the shortest digits that read
 // back, exponent unpadded, the shorter form (fixed on a tie).

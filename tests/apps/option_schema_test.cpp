@@ -21,8 +21,8 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::hybridsim;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::hybridsim;
 
 TEST(OptionSchema, FlagsAndKeysAreUnique) {
   std::set<std::string> flags, keys;
@@ -79,7 +79,7 @@ TEST(OptionSchema, SummaryEchoesTheBackEndsOptions) {
 TEST(SolverRegistry, NamesKindsAndHelp) {
   EXPECT_EQ(hybrid::solver_names(), (std::vector<std::string>{"cvode", "odeint", "moreau"}));
   EXPECT_EQ(hybrid::solver_choices_text(),
-            "cvode (event location by rootfinding), odeint (Dormand-Prince), or moreau (relay inclusions)");
+            "cvode (BDF or Adams; events located on its dense output), odeint (Dormand-Prince), or moreau (relay inclusions)");
   EXPECT_EQ(hybrid::solver_backend("moreau").kind, hybrid::SolverKind::time_stepping);
   EXPECT_EQ(hybrid::solver_backend("cvode").make_integrator()->name(), "cvode-bdf");
   EXPECT_EQ(hybrid::solver_backend("odeint").make_integrator()->name(), "odeint-dopri5");

@@ -20,9 +20,9 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::hybridsim;
-using hybrid::testing::file_bytes;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::hybridsim;
+using hybrid::test_support::file_bytes;
 
 // Atomic (temporary name, then rename): CTest runs the cases of this
 // executable as parallel processes sharing the working directory.

@@ -49,7 +49,7 @@ TEST(Registry, EveryCatalogueEntryRunsFromItsDefaultState) {
     const auto r = m->simulate(x0, Horizon{.t = 0.5, .j = 5}, {}, cvode);
     EXPECT_GE(r.arc.size(), 1u) << e.name;
     EXPECT_FALSE(r.message.empty()) << e.name;
-    testing::expect_arc_invariants(r, m->erased());
+    test_support::expect_arc_invariants(r, m->erased());
   }
 }
 

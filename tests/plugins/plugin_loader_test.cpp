@@ -11,8 +11,8 @@
 
 namespace {
 
-using hybrid::testing::CliRun;
-using hybrid::testing::hybridsim;
+using hybrid::test_support::CliRun;
+using hybrid::test_support::hybridsim;
 
 TEST(Plugin, OneLinePluginIsListedDescribedAndRun) {
   const auto list = hybridsim({"--plugin", COUNTER_PLUGIN, "list"});
@@ -44,6 +44,7 @@ TEST(Plugin, LoadingTheSameLibraryTwiceIsANameClash) {
 }
 
 struct Refused {
+  std::string name;  // the test's name: stable and readable (GoogleTest would print the bytes)
   std::vector<std::string> args;
   std::string message;
 };
@@ -60,13 +61,14 @@ TEST_P(PluginRefused, ExitsTwoWithOneLineNamingTheProblem) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, PluginRefused,
-    ::testing::Values(Refused{{"--plugin", "/no/such/libplugin.so", "list"}, "cannot load"},
-                      Refused{{"--plugin", NOT_A_PLUGIN, "list"}, "not a libhybrid plugin"},
-                      Refused{{"--plugin", WRONG_ABI_PLUGIN, "list"}, "built for plugin ABI 999"},
-                      Refused{{"--plugin", THROWING_PLUGIN, "list"}, "registration failed: no licence server"},
-                      Refused{{"--plugin", NAME_CLASH_PLUGIN, "list"}, "model name 'bouncing_ball' is already taken"},
-                      Refused{{"--plugin", EMPTY_PLUGIN, "list"}, "registers no model"},
-                      Refused{{"list", "--plugin"}, "--plugin needs the path of a shared library"},
-                      Refused{{"--plugin=", "list"}, "--plugin needs the path of a shared library"}));
+    ::testing::Values(Refused{"MissingFile", {"--plugin", "/no/such/libplugin.so", "list"}, "cannot load"},
+                      Refused{"NotAPlugin", {"--plugin", NOT_A_PLUGIN, "list"}, "not a libhybrid plugin"},
+                      Refused{"OtherAbi", {"--plugin", WRONG_ABI_PLUGIN, "list"}, "built for plugin ABI 999"},
+                      Refused{"RegistrationThrows", {"--plugin", THROWING_PLUGIN, "list"}, "registration failed: no licence server"},
+                      Refused{"NameTaken", {"--plugin", NAME_CLASH_PLUGIN, "list"}, "model name 'bouncing_ball' is already taken"},
+                      Refused{"NoModel", {"--plugin", EMPTY_PLUGIN, "list"}, "registers no model"},
+                      Refused{"PluginWithoutPath", {"list", "--plugin"}, "--plugin needs the path of a shared library"},
+                      Refused{"PluginEqualsEmpty", {"--plugin=", "list"}, "--plugin needs the path of a shared library"}),
+    [](const ::testing::TestParamInfo<Refused>& info) { return info.param.name; });
 
 }  // namespace

@@ -50,7 +50,7 @@ void check_against_closed_form(const BouncingBall& ball, double h0, FlowMethod m
   for (std::size_t k = 0; k < r.arc.size(); ++k) {
     EXPECT_GE(r.arc.x(k)[BouncingBall::height], -1e-9) << "sample " << k;
   }
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 TEST(BouncingBall, MatchesClosedFormWithBdf) { check_against_closed_form(BouncingBall{}, 1.0, FlowMethod::bdf); }
@@ -77,7 +77,7 @@ TEST(BouncingBall, EventLogRecordsBracketGuardAndStates) {
   EXPECT_EQ(r.stats.segments, 4);  // three flights to impacts 1-3, one to impact 4 (due at J = 3)
   EXPECT_GT(r.stats.steps, 0);
   EXPECT_GT(r.stats.rhs_evaluations, r.stats.steps);
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 TEST(BouncingBall, ZenoIsDetectedWhenJumpsAccumulate) {
@@ -89,7 +89,7 @@ TEST(BouncingBall, ZenoIsDetectedWhenJumpsAccumulate) {
                           {.rtol = 1e-10, .atol = 1e-12, .zeno_jumps = 20, .zeno_flow_time = 1e-9});
   EXPECT_EQ(r.cause, TerminationCause::zeno_suspected) << r.message;
   EXPECT_LE(r.arc.end_time().t, closed_form(ball, 1.0).zeno_time() + 1e-6);
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 }  // namespace

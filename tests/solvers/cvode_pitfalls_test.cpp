@@ -1,4 +1,4 @@
-// One test per CVODE pitfall of NUMERICS.md. Each model is the smallest one
+// One test per CVODE pitfall of docs/numerics.md. Each model is the smallest one
 // that shows the pitfall; the expected values are closed forms.
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ TEST(CvodePitfalls, StartOnTheFloorMovingDownJumpsAtOnce) {
       EXPECT_EQ(r.guard_names[r.events[0].guard], "C: height >= 0");
     }
     EXPECT_NEAR(r.arc.jump_times()[1], 2.0 * 0.8 / ball.gravity, 1e-9);
-    testing::expect_arc_invariants(r, ball, p);
+    test_support::expect_arc_invariants(r, ball, p);
   }
 }
 
@@ -45,7 +45,7 @@ TEST(CvodePitfalls, BallAtRestOnTheFloorDoesNotFallThrough) {
   EXPECT_EQ(r.cause, TerminationCause::zeno_suspected) << r.message;
   EXPECT_EQ(r.arc.end_time().t, 0.0);
   for (std::size_t k = 0; k < r.arc.size(); ++k) EXPECT_GE(r.arc.x(k)[0], 0.0);
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 // --- spurious re-detection after a jump ----------------------------------
@@ -68,7 +68,7 @@ TEST(CvodePitfalls, NoSpuriousRedetectionAfterJump) {
     EXPECT_NEAR(times[k], expected, 1e-8) << "impact " << k + 1;
     expected += 2.0 * std::pow(ball.restitution, k + 1) * v1 / ball.gravity;
   }
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 // --- a guard identically zero --------------------------------------------
@@ -91,7 +91,7 @@ TEST(CvodePitfalls, GuardIdenticallyZeroIsNeitherAnErrorNorAnEvent) {
   ASSERT_EQ(times.size(), 3u);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(times[k], k + 1.0, 1e-9);
   for (const auto& e : r.events) EXPECT_EQ(r.guard_names[e.guard], "D: x1 >= 1");
-  testing::expect_arc_invariants(r, m);
+  test_support::expect_arc_invariants(r, m);
 }
 
 // --- two crossings inside one step ----------------------------------------
@@ -116,7 +116,7 @@ TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsMissedWithoutInteriorSampling) 
     const auto r = simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0}, {.max_step = max_step});
     EXPECT_EQ(r.arc.jump_count(), 0) << "max_step " << max_step
                                      << ": CVODE's step pattern changed, the band was hit without sampling";
-    testing::expect_arc_invariants(r, BandCrossing{});
+    test_support::expect_arc_invariants(r, BandCrossing{});
   }
 }
 
@@ -128,7 +128,7 @@ TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsFoundWithInteriorSampling) {
   ASSERT_EQ(r.arc.jump_count(), 1) << r.message;
   // 1e-9: x = t exactly along the flow; the root is bracketed to ~1e-14.
   EXPECT_NEAR(r.arc.jump_times()[0], 2.0, 1e-9);
-  testing::expect_arc_invariants(r, BandCrossing{});
+  test_support::expect_arc_invariants(r, BandCrossing{});
 }
 
 // --- tiny guard values -----------------------------------------------------
@@ -158,7 +158,7 @@ TEST(CvodePitfalls, TinyGuardValuesAreLocated) {
   // Each crossing located by the engine: four jumps plus the fifth crossing,
   // at which the jump due at J = 4 ends the solution.
   EXPECT_EQ(r.stats.located_events, 5);
-  testing::expect_arc_invariants(r, TinyGuard{}, Priority::jump, 0.0);
+  test_support::expect_arc_invariants(r, TinyGuard{}, Priority::jump, 0.0);
 }
 
 // --- the 500-step default ---------------------------------------------------
@@ -178,7 +178,7 @@ TEST(CvodePitfalls, MoreThan500StepsInOneSegmentIsNotAFailure) {
   EXPECT_GT(r.stats.steps, 1900);
   // 1e-8: rtol 1e-10 over 2000 steps of a non-dissipative flow.
   EXPECT_NEAR(r.arc.state(r.arc.size() - 1)[0], std::cos(2.0), 1e-8);
-  testing::expect_arc_invariants(r, Oscillator{});
+  test_support::expect_arc_invariants(r, Oscillator{});
 }
 
 TEST(CvodePitfalls, StepLimitPerSegmentIsReportedWithTheFlagName) {
@@ -187,7 +187,7 @@ TEST(CvodePitfalls, StepLimitPerSegmentIsReportedWithTheFlagName) {
   EXPECT_EQ(r.cause, TerminationCause::solver_failure);
   EXPECT_NE(r.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_LT(r.arc.end_time().t, 0.2);
-  testing::expect_arc_invariants(r, Oscillator{});
+  test_support::expect_arc_invariants(r, Oscillator{});
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST(EngineSemantics, HorizonOffsetsShiftTimeAndJumpCounter) {
   EXPECT_EQ(b.arc.end_time().j, 7);
   // 1e-8: each run is accurate to ~1e-9 against the closed form.
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(b.arc.jump_times()[k], a.arc.jump_times()[k] + 5.0, 1e-8);
-  testing::expect_arc_invariants(b, ball);
+  test_support::expect_arc_invariants(b, ball);
 }
 
 TEST(EngineSemantics, StoreStepsFalseKeepsOnlyEventsAndEnds) {
@@ -36,7 +36,7 @@ TEST(EngineSemantics, StoreStepsFalseKeepsOnlyEventsAndEnds) {
   const auto r = simulate(ball, Vec<2>{1.0, 0.0}, Horizon{.t = 10.0, .j = 3}, {.store_steps = false});
   // x0, then per impact the pre- and post-jump samples, then the last event.
   EXPECT_EQ(r.arc.size(), 1u + 2u * 3u + 1u);
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 TEST(EngineSemantics, FlowPriorityGivesTheSameImpactsForTheBall) {
@@ -52,7 +52,7 @@ TEST(EngineSemantics, FlowPriorityGivesTheSameImpactsForTheBall) {
   for (std::size_t k = 0; k < a.arc.jump_times().size(); ++k) {
     EXPECT_NEAR(a.arc.jump_times()[k], b.arc.jump_times()[k], 1e-12);
   }
-  testing::expect_arc_invariants(b, ball, Priority::flow);
+  test_support::expect_arc_invariants(b, ball, Priority::flow);
 }
 
 TEST(EngineSemantics, BadInputThrowsNamingTheProblem) {
@@ -83,7 +83,7 @@ TEST(EngineSemantics, LeavingCOutsideDEndsWithLeftCAndD) {
   EXPECT_EQ(r.cause, TerminationCause::left_C_and_D) << r.message;
   EXPECT_NEAR(r.arc.end_time().t, 0.5, 1e-9);
   EXPECT_LE(r.arc.x(r.arc.size() - 1)[0], 1.0 + 1e-9);  // the last sample is not stored outside C
-  testing::expect_arc_invariants(r, Exit{});
+  test_support::expect_arc_invariants(r, Exit{});
 }
 
 TEST(EngineSemantics, AdamsAndBdfAgreeOnTheRamp) {
@@ -92,7 +92,7 @@ TEST(EngineSemantics, AdamsAndBdfAgreeOnTheRamp) {
     const auto r = simulate(m, Vec<1>{0.0}, Horizon{.t = 3.5}, {.priority = Priority::flow, .method = method});
     ASSERT_EQ(r.arc.jump_count(), 3) << r.message;
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.arc.jump_times()[k], k + 1.0, 1e-7);
-    testing::expect_arc_invariants(r, m, Priority::flow);
+    test_support::expect_arc_invariants(r, m, Priority::flow);
   }
 }
 
@@ -121,7 +121,7 @@ TEST(EngineSemantics, StartInToleranceBandWithOutwardFlowStopsAtTheBandEdge) {
   EXPECT_EQ(r.cause, TerminationCause::left_C_and_D) << r.message;
   EXPECT_LE(r.arc.end_time().t, 1e-9);
   EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], -1e-9, 1e-15);  // the edge of the band, not beyond
-  testing::expect_arc_invariants(r, out);
+  test_support::expect_arc_invariants(r, out);
 }
 
 TEST(EngineSemantics, StartInToleranceBandWithInwardFlowFlows) {
@@ -129,7 +129,7 @@ TEST(EngineSemantics, StartInToleranceBandWithInwardFlowFlows) {
   const auto r = simulate(in, Vec<1>{-1e-12}, Horizon{.t = 2.0});
   EXPECT_EQ(r.cause, TerminationCause::t_reached) << r.message;
   EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], 2.0, 1e-9);
-  testing::expect_arc_invariants(r, in);
+  test_support::expect_arc_invariants(r, in);
 }
 
 }  // namespace

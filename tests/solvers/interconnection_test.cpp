@@ -56,7 +56,7 @@ TEST(Interconnection, FirefliesSynchronizeAtTheDerivedTimes) {
   EXPECT_EQ(end[net.counter_index(0)], 11.0);
   EXPECT_EQ(end[net.counter_index(1)], 11.0);
   EXPECT_EQ(r.arc.component_names()[0], "tau1");
-  testing::expect_arc_invariants(r, net.model());
+  test_support::expect_arc_invariants(r, net.model());
 }
 
 // Two balls with no inputs: composite jumps are the union of their impacts,
@@ -98,7 +98,7 @@ TEST(Interconnection, IndependentSubsystemsKeepTheirOwnJumpCounters) {
   const auto times = r.arc.jump_times();
   ASSERT_EQ(times.size(), all.size());
   for (std::size_t k = 0; k < all.size(); ++k) EXPECT_NEAR(times[k], all[k], 1e-8);
-  testing::expect_arc_invariants(r, net.model());
+  test_support::expect_arc_invariants(r, net.model());
 }
 
 TEST(Interconnection, WiringErrorsAreReported) {

@@ -23,7 +23,7 @@ TEST(KnownAnswers, ResetEverywhereJumpPriorityJumpsJTimesAtT0) {
   for (double t : r.arc.jump_times()) EXPECT_EQ(t, 0.0);
   EXPECT_EQ(r.arc.x(1)[0], 0.0);
   EXPECT_EQ(r.stats.segments, 0);  // never flowed
-  testing::expect_arc_invariants(r, m, Priority::jump);
+  test_support::expect_arc_invariants(r, m, Priority::jump);
 }
 
 TEST(KnownAnswers, ResetEverywhereFlowPriorityFlowsToT) {
@@ -33,7 +33,7 @@ TEST(KnownAnswers, ResetEverywhereFlowPriorityFlowsToT) {
   EXPECT_EQ(r.arc.jump_count(), 0);
   EXPECT_EQ(r.arc.end_time().t, 5.0);
   EXPECT_EQ(r.arc.x(r.arc.size() - 1)[0], 1.0);  // f = 0: x stays exactly at x0
-  testing::expect_arc_invariants(r, m, Priority::flow);
+  test_support::expect_arc_invariants(r, m, Priority::flow);
 }
 
 TEST(KnownAnswers, RampFromCeilingUnderFlowPriorityJumpsFirst) {
@@ -53,7 +53,7 @@ TEST(KnownAnswers, RampFromCeilingUnderFlowPriorityJumpsFirst) {
   EXPECT_NEAR(end.t, 1.5, 1e-9);
   EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], 1.5, 1e-9);
   for (std::size_t k = 1; k < r.arc.size(); ++k) EXPECT_NEAR(r.arc.x(k)[0], r.arc.t(k), 1e-9);
-  testing::expect_arc_invariants(r, m, Priority::flow);
+  test_support::expect_arc_invariants(r, m, Priority::flow);
 }
 
 TEST(KnownAnswers, RampInsideCUnderFlowPriorityJumpsAtCeiling) {
@@ -65,7 +65,7 @@ TEST(KnownAnswers, RampInsideCUnderFlowPriorityJumpsAtCeiling) {
   ASSERT_EQ(times.size(), 3u);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(times[k], 1.5 + 2.0 * k, 1e-7);
   EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], 1.5, 1e-7);
-  testing::expect_arc_invariants(r, m, Priority::flow);
+  test_support::expect_arc_invariants(r, m, Priority::flow);
 }
 
 TEST(KnownAnswers, EmptySetsGiveAOnePointSolution) {
@@ -75,7 +75,7 @@ TEST(KnownAnswers, EmptySetsGiveAOnePointSolution) {
   ASSERT_EQ(r.arc.size(), 1u);
   EXPECT_EQ(r.arc.t(0), 0.0);
   EXPECT_EQ(r.arc.x(0)[0], 0.25);
-  testing::expect_arc_invariants(r, m);
+  test_support::expect_arc_invariants(r, m);
 }
 
 TEST(KnownAnswers, SignFlipOnlyJumps) {
@@ -87,7 +87,7 @@ TEST(KnownAnswers, SignFlipOnlyJumps) {
     EXPECT_EQ(r.arc.t(k), 0.0);
     EXPECT_EQ(r.arc.x(k)[0], (k % 2 == 0 ? 3.0 : -3.0));  // x_j = (−1)ʲ x0 exactly
   }
-  testing::expect_arc_invariants(r, m);
+  test_support::expect_arc_invariants(r, m);
 }
 
 TEST(KnownAnswers, SignFlipWithUnboundedJspanIsZeno) {
@@ -95,7 +95,7 @@ TEST(KnownAnswers, SignFlipWithUnboundedJspanIsZeno) {
   const auto r = simulate(m, Vec<1>{3.0}, Horizon{.t = 1.0}, {.zeno_jumps = 50});
   EXPECT_EQ(r.cause, TerminationCause::zeno_suspected) << r.message;
   EXPECT_EQ(r.arc.jump_count(), 50);
-  testing::expect_arc_invariants(r, m);
+  test_support::expect_arc_invariants(r, m);
 }
 
 TEST(KnownAnswers, ConstantFlowOnlyFlows) {
@@ -108,7 +108,7 @@ TEST(KnownAnswers, ConstantFlowOnlyFlows) {
   // rounding, so 1e-12 is a generous bound.
   for (std::size_t k = 0; k < r.arc.size(); ++k) EXPECT_NEAR(r.arc.x(k)[0], 2.0 * r.arc.t(k), 1e-12);
   EXPECT_NEAR(r.arc.at(1.25, 0)[0], 2.5, 1e-12);
-  testing::expect_arc_invariants(r, m);
+  test_support::expect_arc_invariants(r, m);
 }
 
 TEST(KnownAnswers, QuadraticBlowupEndsBeforeEscapeTime) {
@@ -125,7 +125,7 @@ TEST(KnownAnswers, QuadraticBlowupEndsBeforeEscapeTime) {
   // Away from the singularity the solution is accurate: x(0.5) = 2.
   EXPECT_NEAR(r.arc.at(0.5, 0)[0], 2.0, 1e-3);  // linear interpolation between samples
   for (std::size_t k = 0; k < r.arc.size(); ++k) EXPECT_TRUE(std::isfinite(r.arc.x(k)[0]));
-  testing::expect_arc_invariants(r, m);
+  test_support::expect_arc_invariants(r, m);
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ TEST(MoreauConvergence, FirstOrderForAlgorithm1AndProx) {
     std::printf("%s: e(1e-2) = %.3e, e(1e-3) = %.3e, e(1e-4) = %.3e, orders %.3f, %.3f\n",
                 std::string(to_string(v)).c_str(), l.e2, l.e3, l.e4, l.order_low(), l.order_high());
     // The window [0.9, 1.1] for the observed order of a first-order
-    // scheme (NUMERICS.md: order 1 is what dry friction shows).
+    // scheme (docs/numerics.md: order 1 is what dry friction shows).
     EXPECT_GE(l.order_low(), 0.9);
     EXPECT_LE(l.order_low(), 1.1);
     EXPECT_GE(l.order_high(), 0.9);

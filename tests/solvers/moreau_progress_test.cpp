@@ -31,7 +31,9 @@ TEST(MoreauProgress, FractionsAreNondecreasingInZeroOne) {
   for (std::size_t k = 0; k < fractions.size(); ++k) {
     EXPECT_GE(fractions[k], 0.0);
     EXPECT_LE(fractions[k], 1.0);
-    if (k > 0) EXPECT_GE(fractions[k], fractions[k - 1]);
+    if (k > 0) {
+      EXPECT_GE(fractions[k], fractions[k - 1]);
+    }
   }
 }
 

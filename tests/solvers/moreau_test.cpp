@@ -1,6 +1,6 @@
 // Moreau time-stepping (solvers/moreau_solver.hpp) on relay inclusions and
 // the paper's closed loops. Expected values: closed forms (x' ∈ −Sign x),
-// the agreement NOTES.md states (Algorithm 1's fixed point is the prox
+// the agreement docs/paper_notes.md states (Algorithm 1's fixed point is the prox
 // step), and the sets of (30c).
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ using models::TwoStepResetPid;
 
 // x' ∈ −Sign(x): B = c = 1, F = 1, f = 0. From x0 = 1 the solution is
 // max(1 − t, 0); backward Euler in the relay gives x_k = max(1 − k h, 0)
-// exactly at the nodes (NUMERICS.md).
+// exactly at the nodes (docs/numerics.md).
 struct SignInclusion {
   static constexpr int dim = 1;
   Vec<1> smooth_flow(const Vec<1>&) const { return Vec<1>::Zero(); }
@@ -53,7 +53,7 @@ TEST(Moreau, SignInclusionIsExactAtTheNodes) {
 }
 
 TEST(Moreau, Algorithm1AgreesWithTheProxStep) {
-  // NOTES.md: the fixed point of lines 7-13 solves (13)-(14) exactly; with
+  // docs/paper_notes.md: the fixed point of lines 7-13 solves (13)-(14) exactly; with
   // tolerance 1e-14 the iterates are within ~1e-14 of it, and 2e4 steps of
   // a contracting loop keep the difference below 1e-12.
   const PidLoop loop;

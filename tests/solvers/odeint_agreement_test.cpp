@@ -69,8 +69,8 @@ TEST(OdeintAgreement, BouncingBallMatchesCvodeAndClosedForm) {
   // Dopri5 costs 6 evaluations per try (FSAL), rejections and restarts more.
   EXPECT_GT(od.stats.steps, 0);
   EXPECT_GE(od.stats.rhs_evaluations, 6 * od.stats.steps);
-  testing::expect_arc_invariants(cvode, ball);
-  testing::expect_arc_invariants(od, ball);
+  test_support::expect_arc_invariants(cvode, ball);
+  test_support::expect_arc_invariants(od, ball);
 }
 
 // A two-mode automaton whose guard moves with time, so the crossing times
@@ -116,8 +116,8 @@ TEST(OdeintAgreement, MovingGuardSwitchMatchesCvode) {
   ASSERT_GT(cvode.arc.jump_count(), 5);
   ASSERT_EQ(od.arc.jump_count(), cvode.arc.jump_count());
   EXPECT_LE(max_time_difference(cvode.arc.jump_times(), od.arc.jump_times()), kAgreement);
-  testing::expect_arc_invariants(cvode, m);
-  testing::expect_arc_invariants(od, m);
+  test_support::expect_arc_invariants(cvode, m);
+  test_support::expect_arc_invariants(od, m);
 }
 
 TEST(OdeintAgreement, MaxStepIsHonored) {
@@ -134,7 +134,7 @@ TEST(OdeintAgreement, MaxStepIsHonored) {
   for (std::size_t k = 0; k + 1 < r.arc.size(); ++k) {
     EXPECT_LE(r.arc.t(k + 1) - r.arc.t(k), 0.01 + 1e-15) << "samples " << k << ", " << k + 1;
   }
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 TEST(OdeintAgreement, TooManyStepsInOneSegmentIsASolverFailure) {
@@ -145,7 +145,7 @@ TEST(OdeintAgreement, TooManyStepsInOneSegmentIsASolverFailure) {
   EXPECT_EQ(r.cause, TerminationCause::solver_failure) << r.message;
   EXPECT_NE(r.message.find("ODEINT_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_LE(r.arc.end_time().t, 10 * 1e-3 + 1e-15);
-  testing::expect_arc_invariants(r, ball);
+  test_support::expect_arc_invariants(r, ball);
 }
 
 TEST(OdeintAgreement, QuadraticBlowupEndsBeforeEscapeTime) {
@@ -166,7 +166,7 @@ TEST(OdeintAgreement, QuadraticBlowupEndsBeforeEscapeTime) {
     EXPECT_NE(r.message.find("blow-up"), std::string::npos) << r.message;
   }
   for (std::size_t k = 0; k < r.arc.size(); ++k) EXPECT_TRUE(std::isfinite(r.arc.x(k)[0])) << "sample " << k;
-  testing::expect_arc_invariants(r, m);
+  test_support::expect_arc_invariants(r, m);
 }
 
 // x' = 1 from 0; D = {−(x − 2)(x − 2.1) ≥ 0} = [2, 2.1], one atom negative at
@@ -191,7 +191,7 @@ TEST(OdeintAgreement, InteriorSamplingFindsTheBandOnTheDenseOutput) {
                                  {.max_step = 1.0, .interior_samples = 19});
   ASSERT_EQ(r.arc.jump_count(), 1) << r.message;
   EXPECT_NEAR(r.arc.jump_times()[0], 2.0, 1e-9);
-  testing::expect_arc_invariants(r, ThinBand{});
+  test_support::expect_arc_invariants(r, ThinBand{});
 }
 
 }  // namespace

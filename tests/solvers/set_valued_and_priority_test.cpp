@@ -31,7 +31,7 @@ TEST(SetValuedJumps, ExploreReturnsTheWholeTree) {
     int reached_j = 0;
     for (const auto& s : ex.solutions) {
       const auto& r = s.result;
-      testing::expect_arc_invariants(r, m);
+      test_support::expect_arc_invariants(r, m);
       if (r.cause == TerminationCause::left_C_and_D) {
         ++ended_left_by_jumps[r.arc.jump_count()];
         EXPECT_EQ(s.choices.back(), 1);  // the last branch took successor 2
@@ -117,7 +117,7 @@ TEST(RandomPriority, DrawsOncePerVisitIndependentOfStepSize) {
   // p = 0.5 over 200 visits: binomial mean 100, sd 7.1; ±35 is 5 sd.
   const long at_one = std::count(pa.begin(), pa.end(), 1);
   EXPECT_NEAR(at_one, 100, 35);
-  testing::expect_arc_invariants(a, m, Priority::flow);  // flow samples in C; D allowed (random)
+  test_support::expect_arc_invariants(a, m, Priority::flow);  // flow samples in C; D allowed (random)
 }
 
 TEST(RandomPriority, ProbabilityOneIsJumpPriorityAndZeroIsFlowPriority) {
@@ -153,7 +153,7 @@ TEST(Progress, CallbackSeesFractionsAndCanCancel) {
   ASSERT_FALSE(fractions.empty());
   EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
   EXPECT_NEAR(fractions.back(), r.arc.end_time().t / 10.0, 1e-12);
-  testing::expect_arc_invariants(r, m, Priority::flow);
+  test_support::expect_arc_invariants(r, m, Priority::flow);
 }
 
 }  // namespace

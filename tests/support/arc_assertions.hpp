@@ -5,7 +5,7 @@
 
 #include "hybrid/verification/arc_invariants.hpp"
 
-namespace hybrid::testing {
+namespace hybrid::test_support {
 
 template <class M>
 void expect_arc_invariants(const SimulationResult& r, const M& model, Priority priority = Priority::jump,
@@ -22,4 +22,4 @@ inline void expect_arc_invariants(const SimulationResult& r, const ErasedModel& 
   EXPECT_TRUE(report.ok()) << report.summary();
 }
 
-}  // namespace hybrid::testing
+}  // namespace hybrid::test_support

@@ -11,7 +11,7 @@
 
 #include "hybridsim/run_command.hpp"
 
-namespace hybrid::testing {
+namespace hybrid::test_support {
 
 struct CliRun {
   int status;
@@ -31,4 +31,4 @@ inline std::string file_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-}  // namespace hybrid::testing
+}  // namespace hybrid::test_support

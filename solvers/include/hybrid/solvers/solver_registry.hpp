@@ -24,7 +24,7 @@ enum class SolverKind {
 
 struct SolverBackend {
   std::string_view name;         // "cvode"
-  std::string_view description;  // "event location by rootfinding" (for help texts)
+  std::string_view description;  // "BDF or Adams; events located on its dense output" (for help texts)
   SolverKind kind;
   // flow_integrator only: a fresh integrator (an integrator holds the
   // state of one run; one per run, one per thread). Null for time stepping.
@@ -40,7 +40,7 @@ const SolverBackend& solver_backend(std::string_view name);
 // "cvode", "odeint", "moreau" (for a choice check).
 std::vector<std::string> solver_names();
 
-// "cvode (event location by rootfinding), odeint (Dormand-Prince), or
+// "cvode (BDF or Adams; events located on its dense output), odeint (Dormand-Prince), or
 // moreau (relay inclusions)".
 std::string solver_choices_text();
 
