@@ -153,9 +153,8 @@ std::string compare(const hybrid::SimulationResult& lib, const raw::Result& r, d
 }
 
 void impacts_counter(benchmark::State& state) {
-  state.counters["impacts_per_s"] =
-      benchmark::Counter(static_cast<double>(kJumps + 1) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
+  state.counters["impacts_per_s"] = benchmark::Counter(
+      static_cast<double>(kJumps + 1) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void CvodeVsRawLibrary(benchmark::State& state, bool every_step) {

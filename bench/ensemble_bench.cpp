@@ -86,7 +86,8 @@ void EnsembleResetPidCoulomb(benchmark::State& state) {
   if (threads == 1) {
     reference() = sig;
   } else {
-    if (reference().empty()) reference() = signature(hybrid::simulate_moreau_ensemble(relay, x0, kHorizon, kOptions, 1));
+    if (reference().empty())
+      reference() = signature(hybrid::simulate_moreau_ensemble(relay, x0, kHorizon, kOptions, 1));
     // Compared with ==, NaN-free (every final state is finite).
     if (sig != reference()) state.SkipWithError("results on several threads differ from one thread");
   }
@@ -95,8 +96,8 @@ void EnsembleResetPidCoulomb(benchmark::State& state) {
   // Cores this process actually got: ≈ threads on an idle machine; less when
   // other processes compete for the cores (then the speed-up is capped too).
   state.counters["cores_used"] = wall > 0.0 ? cpu / wall : 0.0;
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps) * static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] = benchmark::Counter(
+      static_cast<double>(steps) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 // Real time, not CPU time of the main thread: the workers' time is the point.
 BENCHMARK(EnsembleResetPidCoulomb)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);

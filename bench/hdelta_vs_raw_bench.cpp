@@ -151,7 +151,7 @@ Result hdelta_coulomb(bool every_step) {
           break;
         }
         x[q] = 0.0;  // g₀
-      } else {  // stick ends at |φ| = F_s: D_{±1} needs the dwell τ ≥ δ
+      } else {       // stick ends at |φ| = F_s: D_{±1} needs the dwell τ ≥ δ
         if (!(x[tau] - delta * (1.0 - kTimerSlack) >= -kSetTol)) {
           out.ok = false;
           break;
@@ -184,16 +184,16 @@ Result hdelta_coulomb(bool every_step) {
 
 hybrid::SimulationResult library_run(bool every_step) {
   const hybrid::models::HdeltaCoulomb h;
-  hybrid::SimulationOptions o{.priority = hybrid::Priority::model, .method = hybrid::FlowMethod::bdf,
-                              .rtol = kRtol, .atol = kAtol};
+  hybrid::SimulationOptions o{
+      .priority = hybrid::Priority::model, .method = hybrid::FlowMethod::bdf, .rtol = kRtol, .atol = kAtol};
   o.store_steps = every_step;
   const hybrid::Vec<5> x0{kX0[0], kX0[1], kX0[2], kX0[3], kX0[4]};
   return hybrid::simulate(h, x0, hybrid::Horizon{.t = kTEnd}, o);
 }
 
 bool check_parameters(const hybrid::models::HdeltaCoulomb& h) {
-  return h.p.kp == raw::kp && h.p.ki == raw::ki && h.p.kd == raw::kd && h.p.Fs == raw::Fs &&
-         h.p.delta == raw::delta && !h.slip_friction_is_Finf;
+  return h.p.kp == raw::kp && h.p.ki == raw::ki && h.p.kd == raw::kd && h.p.Fs == raw::Fs && h.p.delta == raw::delta &&
+         !h.slip_friction_is_Finf;
 }
 
 // Empty when both found the same jumps (count, times within 1e-6) and end

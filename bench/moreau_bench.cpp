@@ -19,8 +19,8 @@ void MoreauPidCoulomb(benchmark::State& state, hybrid::MoreauVariant variant) {
     steps = r.simulation.stats.steps;
     benchmark::DoNotOptimize(r);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps) * state.iterations(),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(MoreauPidCoulomb, prox, hybrid::MoreauVariant::prox)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(MoreauPidCoulomb, algorithm1, hybrid::MoreauVariant::algorithm1)->Unit(benchmark::kMillisecond);

@@ -35,9 +35,9 @@ constexpr double kp = 3.0, ki = 4.0, kd = 6.4, Fs = 1.0, m = 1.0, r = 0.0;
 constexpr double alpha = 1.0, delta = 0.01;
 constexpr double dt = 1e-4, t_end = 20.0;
 constexpr long every = 1000;
-constexpr double set_tol = 1e-9;         // MoreauOptions::set_tolerance
-constexpr double fp_tol = 1e-12;         // MoreauOptions::fixed_point_tolerance
-constexpr long fp_max = 100000;          // MoreauOptions::max_fixed_point_iterations
+constexpr double set_tol = 1e-9;  // MoreauOptions::set_tolerance
+constexpr double fp_tol = 1e-12;  // MoreauOptions::fixed_point_tolerance
+constexpr long fp_max = 100000;   // MoreauOptions::max_fixed_point_iterations
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // The library's step count: N steps of exactly h.
@@ -260,8 +260,7 @@ hybrid::MoreauOptions library_options(hybrid::MoreauVariant v) {
 
 template <class Model>
 hybrid::MoreauResult library_run(const Model& model, const std::vector<double>& x0, hybrid::MoreauVariant v) {
-  return hybrid::simulate_moreau(hybrid::erase_relay(model), x0, hybrid::Horizon{.t = hand::t_end},
-                                 library_options(v));
+  return hybrid::simulate_moreau(hybrid::erase_relay(model), x0, hybrid::Horizon{.t = hand::t_end}, library_options(v));
 }
 
 bool check_parameters(const hybrid::models::FrictionPidParameters& p) {
@@ -296,26 +295,33 @@ std::string compare(const hybrid::MoreauResult& lib, const hand::Output& h, doub
 }
 
 void report(benchmark::State& state, long steps) {
-  state.counters["steps_per_s"] =
-      benchmark::Counter(static_cast<double>(steps) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] = benchmark::Counter(
+      static_cast<double>(steps) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 enum class Case { pid_prox, pid_algorithm1, pid_theta, reset_prox };
 
 hybrid::MoreauVariant variant_of(Case c) {
   switch (c) {
-    case Case::pid_algorithm1: return hybrid::MoreauVariant::algorithm1;
-    case Case::pid_theta: return hybrid::MoreauVariant::theta;
-    default: return hybrid::MoreauVariant::prox;
+    case Case::pid_algorithm1:
+      return hybrid::MoreauVariant::algorithm1;
+    case Case::pid_theta:
+      return hybrid::MoreauVariant::theta;
+    default:
+      return hybrid::MoreauVariant::prox;
   }
 }
 
 hand::Output hand_run(Case c) {
   switch (c) {
-    case Case::pid_prox: return hand::pid_physical<false>();
-    case Case::pid_algorithm1: return hand::pid_physical<true>();
-    case Case::pid_theta: return hand::pid_theta();
-    case Case::reset_prox: return hand::reset_prox();
+    case Case::pid_prox:
+      return hand::pid_physical<false>();
+    case Case::pid_algorithm1:
+      return hand::pid_physical<true>();
+    case Case::pid_theta:
+      return hand::pid_theta();
+    case Case::reset_prox:
+      return hand::reset_prox();
   }
   return {};
 }
@@ -330,8 +336,8 @@ void MoreauVsHandLibrary(benchmark::State& state, Case c) {
   const hybrid::models::ResetPidLoop reset;
   // Erased once, as a program would: the timed part is the simulation.
   const auto relay = c == Case::reset_prox ? hybrid::erase_relay(reset) : hybrid::erase_relay(pid);
-  const std::vector<double> x0 = c == Case::reset_prox ? std::vector<double>{2.0, 0.0, 0.0, 0.0}
-                                                       : std::vector<double>{2.0, 0.0, 0.0};
+  const std::vector<double> x0 =
+      c == Case::reset_prox ? std::vector<double>{2.0, 0.0, 0.0, 0.0} : std::vector<double>{2.0, 0.0, 0.0};
   const auto o = library_options(variant_of(c));
   long steps = 0, jumps = 0;
   for (auto _ : state) {
@@ -368,8 +374,8 @@ void MoreauVsHandHand(benchmark::State& state, Case c) {
   state.counters["final_diff"] = diff;  // |x_library − x_hand|_∞ at t = 20
 }
 
-#define MOREAU_VS_HAND(name, c)                                                              \
-  BENCHMARK_CAPTURE(MoreauVsHandLibrary, name, c)->Unit(benchmark::kMillisecond);          \
+#define MOREAU_VS_HAND(name, c)                                                   \
+  BENCHMARK_CAPTURE(MoreauVsHandLibrary, name, c)->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(MoreauVsHandHand, name, c)->Unit(benchmark::kMillisecond)
 
 MOREAU_VS_HAND(pid_coulomb_prox, Case::pid_prox);

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include <cmath>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "hybrid/arc_operations.hpp"
 #include "hybrid/errors.hpp"

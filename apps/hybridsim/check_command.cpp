@@ -33,13 +33,16 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
     flow = check_flow(*relay, V, cs, fo);
     if (!relay->jump_set.is_nothing()) {
       has_jumps = true;
-      jump = check_jump(*relay, V, sample_in_set(relay->jump_set, box, {.count = a.samples, .seed = a.seed + 1, .allow_fewer = true}, proj), jo);
+      jump = check_jump(
+          *relay, V,
+          sample_in_set(relay->jump_set, box, {.count = a.samples, .seed = a.seed + 1, .allow_fewer = true}, proj), jo);
     }
   } else {
     const auto e = model.erased();
     flow = check_flow(e, V, sample_in_set(e.flow_set, box, so, proj), fo);
     has_jumps = true;
-    jump = check_jump(e, V, sample_in_set(e.jump_set, box, {.count = a.samples, .seed = a.seed + 1, .allow_fewer = true}, proj), jo);
+    jump = check_jump(
+        e, V, sample_in_set(e.jump_set, box, {.count = a.samples, .seed = a.seed + 1, .allow_fewer = true}, proj), jo);
   }
   const bool holds = flow.holds && (!has_jumps || jump.holds);
   nlohmann::json j;
@@ -63,14 +66,17 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
 
 // V of the registered certificate, bound to the model as configured; a V of
 // the leading components (V (25) on the loops with a timer) sees only those.
-Certificate bound_certificate(const plugin::CertificateEntry& e, const RunnableModel& model, const std::string& model_name) {
+Certificate bound_certificate(const plugin::CertificateEntry& e, const RunnableModel& model,
+                              const std::string& model_name) {
   const bool leading = e.leading_components && model.dim() > e.dim;
   if (e.dim != model.dim() && !leading) {
     throw InvalidArgument("certificate " + e.name + " takes " + std::to_string(e.dim) + " state components, model " +
                           model_name + " has " + std::to_string(model.dim()));
   }
   const plugin::CertificateFunctions f = e.bind(model);
-  Certificate V{.name = e.label.empty() ? e.name : e.label, .V = f.value, .gradient = f.gradient,
+  Certificate V{.name = e.label.empty() ? e.name : e.label,
+                .V = f.value,
+                .gradient = f.gradient,
                 .generalized_gradient = f.generalized_gradient};
   if (leading) {
     const auto n = static_cast<std::size_t>(e.dim);
@@ -83,7 +89,8 @@ Certificate bound_certificate(const plugin::CertificateEntry& e, const RunnableM
       };
     }
     if (full.generalized_gradient) {
-      throw InvalidArgument("certificate " + e.name + ": a generalized gradient of leading components is not supported");
+      throw InvalidArgument("certificate " + e.name +
+                            ": a generalized gradient of leading components is not supported");
     }
   }
   return V;
@@ -108,7 +115,8 @@ Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e,
     }
     return {Box{s.lo, s.hi}, proj, s.rate, s.rate_constant};
   }
-  Sampling out{Box{e.domain.lo, e.domain.hi}, {}, e.domain.rate, e.domain.rate ? "the plugin's rate" : "0 (non-increase)"};
+  Sampling out{
+      Box{e.domain.lo, e.domain.hi}, {}, e.domain.rate, e.domain.rate ? "the plugin's rate" : "0 (non-increase)"};
   if (a.rate >= 0.0) {
     const double c = a.rate;
     out.rate = [c, value = V.V](std::span<const double> x) { return c * value(x); };

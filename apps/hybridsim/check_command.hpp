@@ -15,8 +15,8 @@ struct CheckArguments {
   std::vector<std::string> params;
   long samples = 100000;
   unsigned long seed = 1;
-  double rate = -1.0;        // c in ⟨∇V, f⟩ ≤ −c v²; negative: 2 (kp kd − ki), the paper's c
-  double tolerance = 1e-9;   // relative to the size of the terms that cancel
+  double rate = -1.0;       // c in ⟨∇V, f⟩ ≤ −c v²; negative: 2 (kp kd − ki), the paper's c
+  double tolerance = 1e-9;  // relative to the size of the terms that cancel
 };
 
 CLI::App* add_check_command(CLI::App& app, CheckArguments& a);

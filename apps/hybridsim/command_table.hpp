@@ -24,7 +24,7 @@ struct CommandContext {
 };
 
 struct Command {
-  CLI::App* app = nullptr;  // the subcommand, to ask whether it was parsed
+  CLI::App* app = nullptr;   // the subcommand, to ask whether it was parsed
   std::function<int()> run;  // the exit status
 };
 

@@ -60,7 +60,8 @@ void apply_parameters(const std::vector<std::string>& params, hybrid::RunnableMo
                       hybrid::RunnableModel& automaton) {
   for (const auto& p : params) {
     const auto eq = p.find('=');
-    if (eq == std::string::npos || eq == 0) throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
+    if (eq == std::string::npos || eq == 0)
+      throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
     const std::string name = p.substr(0, eq), text = p.substr(eq + 1);
     bool used = false;
     for (auto* m : {&inclusion, &automaton}) {
@@ -176,8 +177,10 @@ int run_compare(const CompareArguments& a, std::ostream& out) {
   auto automaton = hybrid::models::make_model(a.automaton);
   apply_parameters(a.params, *inclusion, *automaton);
   const auto relay = inclusion->relay();
-  if (!relay) throw hybrid::InvalidArgument("--inclusion " + a.inclusion + " is not a relay inclusion (use e.g. pid-coulomb)");
-  if (automaton->relay()) throw hybrid::InvalidArgument("--automaton " + a.automaton + " is a relay inclusion, not an automaton");
+  if (!relay)
+    throw hybrid::InvalidArgument("--inclusion " + a.inclusion + " is not a relay inclusion (use e.g. pid-coulomb)");
+  if (automaton->relay())
+    throw hybrid::InvalidArgument("--automaton " + a.automaton + " is a relay inclusion, not an automaton");
 
   const auto inc_names = inclusion->component_names();
   const auto aut_names = automaton->component_names();

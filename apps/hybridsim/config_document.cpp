@@ -13,13 +13,20 @@ const ConfigNode* ConfigNode::find(std::string_view key) const {
 
 std::string kind_name(const ConfigNode& node) {
   switch (node.kind) {
-    case ConfigNode::Kind::table: return "table";
-    case ConfigNode::Kind::array: return "array";
-    case ConfigNode::Kind::string: return "string";
-    case ConfigNode::Kind::integer: return "integer";
-    case ConfigNode::Kind::floating: return "float";
-    case ConfigNode::Kind::boolean: return "boolean";
-    case ConfigNode::Kind::other: return node.other_name.empty() ? "unsupported value" : node.other_name;
+    case ConfigNode::Kind::table:
+      return "table";
+    case ConfigNode::Kind::array:
+      return "array";
+    case ConfigNode::Kind::string:
+      return "string";
+    case ConfigNode::Kind::integer:
+      return "integer";
+    case ConfigNode::Kind::floating:
+      return "float";
+    case ConfigNode::Kind::boolean:
+      return "boolean";
+    case ConfigNode::Kind::other:
+      return node.other_name.empty() ? "unsupported value" : node.other_name;
   }
   return "unsupported value";
 }

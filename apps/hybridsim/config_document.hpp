@@ -26,13 +26,13 @@ struct ConfigEntry;
 struct ConfigNode {
   enum class Kind { table, array, string, integer, floating, boolean, other };
   Kind kind = Kind::other;
-  SourcePos pos;            // where the value starts (array items) or its key (table entries, see below)
-  std::string text;         // string
-  std::int64_t integer = 0; // integer
-  bool out_of_range = false; // an integer beyond int64 (JSON only; `text` holds its digits)
-  double number = 0.0;      // floating
+  SourcePos pos;              // where the value starts (array items) or its key (table entries, see below)
+  std::string text;           // string
+  std::int64_t integer = 0;   // integer
+  bool out_of_range = false;  // an integer beyond int64 (JSON only; `text` holds its digits)
+  double number = 0.0;        // floating
   bool boolean = false;
-  std::string other_name;   // Kind::other: what it is ("date", "time", "null", ...), for messages
+  std::string other_name;  // Kind::other: what it is ("date", "time", "null", ...), for messages
   // Kind::table: entries in file order; an entry's node has `pos` of its key.
   // (A struct, not std::pair: a pair cannot hold the incomplete ConfigNode.)
   std::vector<ConfigEntry> entries;

@@ -28,7 +28,8 @@ ConfigNode convert(const toml::node& n, SourcePos pos, const std::string& file, 
     case toml::node_type::table:
       c.kind = ConfigNode::Kind::table;
       for (auto&& [key, value] : *n.as_table()) {
-        c.entries.push_back(ConfigEntry{std::string(key.str()), convert(value, position(key.source()), file, depth + 1)});
+        c.entries.push_back(
+            ConfigEntry{std::string(key.str()), convert(value, position(key.source()), file, depth + 1)});
       }
       break;
     case toml::node_type::array:
@@ -51,10 +52,18 @@ ConfigNode convert(const toml::node& n, SourcePos pos, const std::string& file, 
       c.kind = ConfigNode::Kind::boolean;
       c.boolean = n.as_boolean()->get();
       break;
-    case toml::node_type::date: c.other_name = "date"; break;
-    case toml::node_type::time: c.other_name = "time"; break;
-    case toml::node_type::date_time: c.other_name = "date-time"; break;
-    case toml::node_type::none: c.other_name = "nothing"; break;
+    case toml::node_type::date:
+      c.other_name = "date";
+      break;
+    case toml::node_type::time:
+      c.other_name = "time";
+      break;
+    case toml::node_type::date_time:
+      c.other_name = "date-time";
+      break;
+    case toml::node_type::none:
+      c.other_name = "nothing";
+      break;
   }
   return c;
 }
@@ -69,8 +78,8 @@ ConfigNode parse_toml_document(std::string_view text, const std::string& file) {
     // toml++'s descriptions say what went wrong ("Error while parsing
     // key-value pair: cannot redefine existing integer 'a'"), sometimes
     // quoting the text: one_line keeps the message on one line.
-    throw hybrid::InvalidArgument(location_prefix(file, position(e.source())) + "TOML syntax error: " +
-                                  one_line(e.description()));
+    throw hybrid::InvalidArgument(location_prefix(file, position(e.source())) +
+                                  "TOML syntax error: " + one_line(e.description()));
   }
   return convert(root, {1, 1}, file, 0);
 }

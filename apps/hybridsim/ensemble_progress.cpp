@@ -7,8 +7,7 @@
 
 namespace hybridsim {
 
-EnsembleProgress::EnsembleProgress(ProgressMode mode, std::ostream& err, std::size_t total)
-    : err_(err), total_(total) {
+EnsembleProgress::EnsembleProgress(ProgressMode mode, std::ostream& err, std::size_t total) : err_(err), total_(total) {
   terminal_ = &err == &std::cerr && isatty(STDERR_FILENO);
   enabled_ = mode == ProgressMode::always || (mode == ProgressMode::automatic && terminal_);
 }

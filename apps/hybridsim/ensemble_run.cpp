@@ -143,7 +143,8 @@ void write_ensemble(const Ensemble& ens, const std::vector<std::optional<Finishe
   }
   out << "model        " << model.name() << "\n";
   out << "solutions    " << n << "\n";
-  for (std::size_t k = 0; k < n; ++k) out << (finished[k] ? finished[k]->line : "  " + std::to_string(k) + ": not run\n");
+  for (std::size_t k = 0; k < n; ++k)
+    out << (finished[k] ? finished[k]->line : "  " + std::to_string(k) + ": not run\n");
 }
 
 }  // namespace

@@ -13,8 +13,8 @@
 
 namespace hybridsim::paper {
 
-using nlohmann::json;
 using hybrid::HybridArc;
+using nlohmann::json;
 
 double sgn(double x);
 

@@ -6,12 +6,12 @@
 
 namespace hybridsim::paper {
 
-double V25(std::span<const double> x);        // (25) on (σ, φ, v) of (17), (30)
-double V27(std::span<const double> x);        // (27) on (σ, φ, v, q, τ) of (23)
-double V35(std::span<const double> x);        // (35) on (σ, φ̂, v, q, τ, a) of (33)
-double V37(std::span<const double> x);        // (37) on (σ, φ, v, q, τ) of (23)+(36)
-double V47(std::span<const double> x);        // (47) on (σ, φ, v, b, q, τ) of (44)
+double V25(std::span<const double> x);           // (25) on (σ, φ, v) of (17), (30)
+double V27(std::span<const double> x);           // (27) on (σ, φ, v, q, τ) of (23)
+double V35(std::span<const double> x);           // (35) on (σ, φ̂, v, q, τ, a) of (33)
+double V37(std::span<const double> x);           // (37) on (σ, φ, v, q, τ) of (23)+(36)
+double V47(std::span<const double> x);           // (47) on (σ, φ, v, b, q, τ) of (44)
 double Vinf_of_loop(std::span<const double> x);  // (37) on (σ, φ, v) of (38), q = sign v, τ = 0
-double V27_of_44(std::span<const double> x);  // (27) on the subcomponent (σ, φ, v, q, τ) of (44)
+double V27_of_44(std::span<const double> x);     // (27) on the subcomponent (σ, φ, v, q, τ) of (44)
 
 }  // namespace hybridsim::paper

@@ -27,31 +27,41 @@ CoulombFigures coulomb_figures(const Settings& s) {
   std::vector<std::vector<double>> cic;
   for (const auto& x : coulomb_initial_conditions()) cic.push_back(to_std(x));
   return {
-      {"fig04", "Fig. 4: PID with Coulomb friction, no resets: s - r, v and u_PID against t.", "pid-coulomb", s.moreau(), cic,
-       xnames},
-      {"fig07", "Fig. 7: the solutions of Fig. 4 in the coordinates (16), and the distance |x|_A of (19).", "pid-coulomb",
+      {"fig04", "Fig. 4: PID with Coulomb friction, no resets: s - r, v and u_PID against t.", "pid-coulomb",
        s.moreau(), cic, xnames},
+      {"fig07", "Fig. 7: the solutions of Fig. 4 in the coordinates (16), and the distance |x|_A of (19).",
+       "pid-coulomb", s.moreau(), cic, xnames},
       {"fig10",
        "Fig. 10: V (25) along the solutions of Fig. 7 (17), Vbar (27) along the corresponding solutions of (23) "
        "(initial q, tau: the Lemma 3 match), and q of (23).",
        "pid-coulomb; hdelta-coulomb", s.moreau() + "; " + kCvode, cic, xnames},
       {"fig12",
-       "Fig. 12: two pairs of solutions from the initial conditions 1 and 2 of Fig. 7: PID (17) (first two colours) and "
+       "Fig. 12: two pairs of solutions from the initial conditions 1 and 2 of Fig. 7: PID (17) (first two colours) "
+       "and "
        "reset PID (30) (last two colours, same order).",
-       "pid-coulomb; reset-pid-coulomb", s.moreau(), {cic[0], cic[1]}, xnames},
+       "pid-coulomb; reset-pid-coulomb",
+       s.moreau(),
+       {cic[0], cic[1]},
+       xnames},
       {"fig13", "Fig. 13: solutions of the reset PID (30) from the initial conditions of Fig. 7 (tau0 = 2 delta).",
        "reset-pid-coulomb", s.moreau(), cic, xnames},
       {"fig14",
-       "Fig. 14: V (25) along the solutions of Fig. 13, log V, and the inter-reset times (height: time since the previous "
+       "Fig. 14: V (25) along the solutions of Fig. 13, log V, and the inter-reset times (height: time since the "
+       "previous "
        "reset).",
        "reset-pid-coulomb", s.moreau(), cic, xnames},
       {"fig16",
        "Fig. 16: solutions of (33) representing those of Fig. 13, in the coordinates (33a) (phihat = phi - a Fs), and "
-       "log Vhat (35). Each starts from the state of the Fig. 13 solution after its jumps at t = 0 (a = sign v, else the "
-       "direction of the next slip: sign phi if |phi| > Fs, else sign sigma; q = sign v; tau = 2 delta), or, where (33) "
+       "log Vhat (35). Each starts from the state of the Fig. 13 solution after its jumps at t = 0 (a = sign v, else "
+       "the "
+       "direction of the next slip: sign phi if |phi| > Fs, else sign sigma; q = sign v; tau = 2 delta), or, where "
+       "(33) "
        "does not follow (30) from there (a stick entered without overshoot: (30) does not reset, (33) always does), "
        "right after the first reset of (30) (start times below).",
-       "hdelta-reset-coulomb-shifted", kCvode, {}, {"sigma", "phihat", "v", "q", "tau", "a"}},
+       "hdelta-reset-coulomb-shifted",
+       kCvode,
+       {},
+       {"sigma", "phihat", "v", "q", "tau", "a"}},
   };
 }
 
@@ -77,16 +87,18 @@ void pid_and_hdelta(PaperRun& run, CoulombFigures& f, CoulombSolutions& sol, con
   }
   const HybridArc aut = automaton_arc(hm::HdeltaCoulomb{}, hybrid::Vec<5>{x0[0], x0[1], x0[2], q0, tau0}, s.T);
   sol.hdelta23.push_back(aut);
-  run.rep.add_arc(f.f10, derived(aut, {"V", "q"}, [&](auto x, auto y) {
-                    y[0] = V27(x);
-                    y[1] = x[3];
-                  }),
+  run.rep.add_arc(f.f10,
+                  derived(aut, {"V", "q"},
+                          [&](auto x, auto y) {
+                            y[0] = V27(x);
+                            y[1] = x[3];
+                          }),
                   "fig10_Vbar27_" + n + ".csv");
 }
 
 // (30) from (x0, 2 delta): Figs. 13 and 14, and its resets.
-HybridArc reset_pid(PaperRun& run, CoulombFigures& f, CoulombSolutions& sol, CoulombRows& rows, const hybrid::Vec<3>& x0,
-                    const std::string& n) {
+HybridArc reset_pid(PaperRun& run, CoulombFigures& f, CoulombSolutions& sol, CoulombRows& rows,
+                    const hybrid::Vec<3>& x0, const std::string& n) {
   const Settings& s = run.s;
   const hybrid::Vec<4> r0{x0[0], x0[1], x0[2], 2.0 * run.pa.delta};
   const HybridArc rst = moreau_arc(hm::ResetPidLoop{}, r0, s.T, s);
@@ -95,22 +107,29 @@ HybridArc reset_pid(PaperRun& run, CoulombFigures& f, CoulombSolutions& sol, Cou
   run.rep.add_arc(f.f14, derived(rst, {"V"}, [&](auto x, auto y) { y[0] = V25(x); }), "fig14_V25_" + n + ".csv");
   const auto jt = rst.jump_times();
   run.rep.add_arc(f.f14, inter_reset_arc(jt), "fig14_inter_reset_" + n + ".csv");
-  rows.resets.push_back({{"model", "reset-pid-coulomb"}, {"solver", "Moreau prox"}, {"h", s.h}, {"x0", to_std(r0)},
-                         {"horizon", s.T}, {"count", jt.size()}, {"reset_times", jt},
+  rows.resets.push_back({{"model", "reset-pid-coulomb"},
+                         {"solver", "Moreau prox"},
+                         {"h", s.h},
+                         {"x0", to_std(r0)},
+                         {"horizon", s.T},
+                         {"count", jt.size()},
+                         {"reset_times", jt},
                          {"inter_reset_times", inter_reset_json(jt)}});
   return rst;
 }
 
 json fit_json(const LogFit& fit) {
-  return {{"rate_per_unit_time", finite_or_null(fit.slope)}, {"t_from", finite_or_null(fit.t_from)},
-          {"t_to", finite_or_null(fit.t_to)}, {"samples", fit.samples}};
+  return {{"rate_per_unit_time", finite_or_null(fit.slope)},
+          {"t_from", finite_or_null(fit.t_from)},
+          {"t_to", finite_or_null(fit.t_to)},
+          {"samples", fit.samples}};
 }
 
 // (33) representing the (30) solution rst (Fig. 16), and the fitted decay
 // rates of ln V (25) along rst and ln Vhat (35) along (33), each from its
 // first reset on. Returns where (33) starts.
-double shifted_and_decay(PaperRun& run, CoulombFigures& f, CoulombSolutions& sol, CoulombRows& rows, const HybridArc& rst,
-                         const hybrid::Vec<3>& x0, const std::string& n) {
+double shifted_and_decay(PaperRun& run, CoulombFigures& f, CoulombSolutions& sol, CoulombRows& rows,
+                         const HybridArc& rst, const hybrid::Vec<3>& x0, const std::string& n) {
   const Settings& s = run.s;
   const auto jt = rst.jump_times();
   const LogFit fit = fit_log_decay(rst, V25, jt.empty() ? 0.0 : jt.front(), 1e-14);
@@ -138,13 +157,21 @@ json settling_row(const hybrid::Vec<3>& x0, const hm::FrictionPidParameters& pa)
   const hybrid::Vec<4> r0{x0[0], x0[1], x0[2], 2.0 * pa.delta};
   const hybrid::MoreauOptions so{.h = 1e-3, .sample_every = 100, .set_tolerance = kMoreauSetTolerance};
   const auto pid_long = hybrid::simulate_moreau(hm::PidLoop{}, x0, hybrid::Horizon{.t = 5000.0}, so);
-  const auto reset_long = hybrid::simulate_moreau(hm::ResetPidLoop{}, r0, hybrid::Horizon{.t = 500.0, .j = 1000000}, so);
+  const auto reset_long =
+      hybrid::simulate_moreau(hm::ResetPidLoop{}, r0, hybrid::Horizon{.t = 500.0, .j = 1000000}, so);
   const double tp = hybrid::verification::settling_time(pid_long.simulation.arc, dist_A, 1e-3);
   const double tr = hybrid::verification::settling_time(reset_long.simulation.arc, dist_A, 1e-3);
-  return {{"x0", to_std(x0)}, {"pid", finite_or_null(tp)}, {"reset_pid", finite_or_null(tr)},
-          {"model_pid", "pid-coulomb"}, {"model_reset", "reset-pid-coulomb"}, {"solver", "Moreau prox"},
+  return {{"x0", to_std(x0)},
+          {"pid", finite_or_null(tp)},
+          {"reset_pid", finite_or_null(tr)},
+          {"model_pid", "pid-coulomb"},
+          {"model_reset", "reset-pid-coulomb"},
+          {"solver", "Moreau prox"},
           {"resets_to_settle", resets_before(reset_long.simulation.arc, tr)},
-          {"horizon_pid", 5000.0}, {"horizon_reset", 500.0}, {"h", 1e-3}, {"threshold", 1e-3}};
+          {"horizon_pid", 5000.0},
+          {"horizon_reset", 500.0},
+          {"h", 1e-3},
+          {"threshold", 1e-3}};
 }
 
 std::vector<std::string> every_other(const std::vector<std::string>& v, std::size_t first) {
@@ -182,13 +209,15 @@ void draw_coulomb_figures(Report& rep, CoulombFigures& f) {
 
 void coulomb_tables(PaperRun& run, const CoulombRows& rows) {
   auto& md = run.md();
-  md << "Settling times to |x|_A <= 1e-3 (pid-coulomb / reset-pid-coulomb, Moreau prox, h = 1e-3, horizons 5000 / 500):\n\n"
+  md << "Settling times to |x|_A <= 1e-3 (pid-coulomb / reset-pid-coulomb, Moreau prox, h = 1e-3, horizons 5000 / "
+        "500):\n\n"
      << "| x0 | PID (17) | reset PID (30) | resets until settled |\n|---|---|---|---|\n";
   for (const auto& e : rows.settle) {
     md << "| " << fmt_json_vec(e["x0"]) << " | " << json_num(e["pid"]) << " | " << json_num(e["reset_pid"]) << " | "
        << e["resets_to_settle"].dump() << " |\n";
   }
-  md << "\nResets of (30) in the Fig. 13 window and fitted decay rates (least-squares slope of ln V from the first reset on, "
+  md << "\nResets of (30) in the Fig. 13 window and fitted decay rates (least-squares slope of ln V from the first "
+        "reset on, "
         "samples with V > 1e-14): V (25) along (30) (reset-pid-coulomb, "
      << run.s.moreau() << ") and Vhat (35) along (33) (hdelta-reset-coulomb-shifted, " << kCvode << "):\n\n"
      << "| x0 | resets in [0, " << run.s.T
@@ -198,8 +227,8 @@ void coulomb_tables(PaperRun& run, const CoulombRows& rows) {
     double mean = 0.0;
     for (const auto& x : g) mean += x.get<double>();
     mean = g.empty() ? NAN : mean / static_cast<double>(g.size());
-    md << "| " << fmt_json_vec(rows.decay[k]["x0"]) << " | " << rows.resets[k]["count"].dump() << " | " << fmt(mean) << " | "
-       << json_num(rows.decay[k]["V25_along_30"]["rate_per_unit_time"]) << " | "
+    md << "| " << fmt_json_vec(rows.decay[k]["x0"]) << " | " << rows.resets[k]["count"].dump() << " | " << fmt(mean)
+       << " | " << json_num(rows.decay[k]["V25_along_30"]["rate_per_unit_time"]) << " | "
        << json_num(rows.decay[k]["Vhat35_along_33"]["rate_per_unit_time"]) << " |\n";
   }
   md << "\n";
@@ -241,9 +270,14 @@ void conjecture1_resets(PaperRun& run) {
                                          hybrid::Horizon{.t = 30.0, .j = 1000000},
                                          {.h = s.h, .sample_every = s.every, .set_tolerance = kMoreauSetTolerance});
   const auto jt = r.simulation.arc.jump_times();
-  run.numbers["resets_30"] = {{"model", "reset-pid-coulomb"}, {"solver", "Moreau prox"}, {"x0", {2.0, 1.0, 0.0, 0.02}},
-                              {"h", s.h},                     {"horizon", 30.0},         {"count", jt.size()},
-                              {"reset_times", jt},            {"inter_reset_times", inter_reset_json(jt)}};
+  run.numbers["resets_30"] = {{"model", "reset-pid-coulomb"},
+                              {"solver", "Moreau prox"},
+                              {"x0", {2.0, 1.0, 0.0, 0.02}},
+                              {"h", s.h},
+                              {"horizon", 30.0},
+                              {"count", jt.size()},
+                              {"reset_times", jt},
+                              {"inter_reset_times", inter_reset_json(jt)}};
   // ln |x|_A between the first and the last reset, per unit time.
   double rate = NAN;
   if (jt.size() >= 3) {
@@ -253,9 +287,9 @@ void conjecture1_resets(PaperRun& run) {
     rate = (l1 - l0) / (jt.back() - jt.front());
   }
   run.numbers["decay_rate_log_distA_30"] = finite_or_null(rate);
-  run.md() << "Conjecture 1: along (30) from (sigma, phi, v) = (2, Fs, 0) (reset-pid-coulomb, " << s.moreau() << "): "
-           << jt.size() << " resets in [0, 30], inter-reset times " << inter_reset_json(jt).dump() << "; ln |x|_A falls by "
-           << fmt(rate) << " per unit time between the first and the last reset.\n\n";
+  run.md() << "Conjecture 1: along (30) from (sigma, phi, v) = (2, Fs, 0) (reset-pid-coulomb, " << s.moreau()
+           << "): " << jt.size() << " resets in [0, 30], inter-reset times " << inter_reset_json(jt).dump()
+           << "; ln |x|_A falls by " << fmt(rate) << " per unit time between the first and the last reset.\n\n";
 }
 
 }  // namespace hybridsim::paper

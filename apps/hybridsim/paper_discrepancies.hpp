@@ -10,6 +10,7 @@
 
 namespace hybridsim::paper {
 
-void discrepancies_section(PaperRun& run, const LyapunovResults& lyapunov, const std::vector<std::string>& section8_notes);
+void discrepancies_section(PaperRun& run, const LyapunovResults& lyapunov,
+                           const std::vector<std::string>& section8_notes);
 
 }  // namespace hybridsim::paper

@@ -23,10 +23,13 @@ bool in_stated_exception(const CertificateClaim& c, const json& x) {
 void sampled_table_header(const SampledCheckSettings& s, std::ostringstream& md) {
   md << "## Lyapunov checks on samples of C and D\n\n"
      << "Each row is `hybridsim check MODEL --lyapunov NAME --samples " << s.samples << " --seed " << s.seed
-     << "` (flow: sup of (<dV, f> + c v^2) / (1 + sum |terms|) on samples of C, c = 2 (kp kd - ki) = 30.4; jump: sup of "
-        "(V(g) - V(x)) / (1 + |V(x)|) on samples of D, jump samples with seed + 1; verdict: both <= 1e-9). Parameters of "
+     << "` (flow: sup of (<dV, f> + c v^2) / (1 + sum |terms|) on samples of C, c = 2 (kp kd - ki) = 30.4; jump: sup "
+        "of "
+        "(V(g) - V(x)) / (1 + |V(x)|) on samples of D, jump samples with seed + 1; verdict: both <= 1e-9). Parameters "
+        "of "
         "Table 1, delta = 0.01. 'paper' is what the paper's statement implies for that check.\n\n"
-     << "| certificate | model | paper | verdict | flow worst | at (state) | jump worst | at (state) | samples | agrees |\n"
+     << "| certificate | model | paper | verdict | flow worst | at (state) | jump worst | at (state) | samples | "
+        "agrees |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
@@ -57,11 +60,12 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
   e["tolerance"] = r.at("tolerance");
   const bool agrees = verdict == c.expects;
   e["agrees_with_paper"] = agrees;
-  if (std::string(c.certificate) == "Vinf37") e["counterexample_in_stated_exception"] = in_stated_exception(c, r["flow_counterexample"]);
+  if (std::string(c.certificate) == "Vinf37")
+    e["counterexample_in_stated_exception"] = in_stated_exception(c, r["flow_counterexample"]);
   md << "| " << c.certificate << " | " << c.model << " | " << c.expects << " | **" << verdict << "** | "
-     << fmt3_or_dash(r["flow_max"]) << " | " << fmt_json_vec(r["flow_counterexample"]) << " | " << fmt3_or_dash(r["jump_max"])
-     << " | " << fmt_json_vec(r["jump_counterexample"]) << " | " << r["flow_samples"].dump() << " + "
-     << r["jump_samples"].dump() << " | " << (agrees ? "yes" : "**no**") << " |\n";
+     << fmt3_or_dash(r["flow_max"]) << " | " << fmt_json_vec(r["flow_counterexample"]) << " | "
+     << fmt3_or_dash(r["jump_max"]) << " | " << fmt_json_vec(r["jump_counterexample"]) << " | "
+     << r["flow_samples"].dump() << " + " << r["jump_samples"].dump() << " | " << (agrees ? "yes" : "**no**") << " |\n";
 }
 
 }  // namespace
@@ -77,11 +81,12 @@ const std::vector<CertificateClaim>& certificate_claims() {
       {"V25", "pid-stribeck", "no claim: hunting (Sections 3.2, 6.1, Fig. 8)", "fails"},
       {"V25", "reset-pid-coulomb-stribeck", "no claim: (30) does not remove hunting (Section 6.2, Fig. 20)", "fails"},
       {"Vbar27", "hdelta-coulomb", "Prop. 2: (28a) <grad Vbar, f> = -c v^2 on C, (28b) Vbar(g) <= Vbar on D", "holds"},
-      {"Vhat35", "hdelta-reset-coulomb-shifted", "(35a) <grad Vhat, f> = -c v^2 on C_slip and C_stick, (35b) Vhat(g) <= Vhat on D",
-       "holds"},
-      {"Vinf37", "hdelta-stribeck-limit", "Section 6.1: (28) holds except when flowing in C_stick with |phi| in (Finf, Fs)",
-       "fails"},
-      {"Ve47", "hdelta-reset-stribeck", "Prop. 4: Clarke derivative <= -c v^2 on C, Ve(g_p) <= Ve on each D_p", "holds"}};
+      {"Vhat35", "hdelta-reset-coulomb-shifted",
+       "(35a) <grad Vhat, f> = -c v^2 on C_slip and C_stick, (35b) Vhat(g) <= Vhat on D", "holds"},
+      {"Vinf37", "hdelta-stribeck-limit",
+       "Section 6.1: (28) holds except when flowing in C_stick with |phi| in (Finf, Fs)", "fails"},
+      {"Ve47", "hdelta-reset-stribeck", "Prop. 4: Clarke derivative <= -c v^2 on C, Ve(g_p) <= Ve on each D_p",
+       "holds"}};
   return c;
 }
 
@@ -90,8 +95,9 @@ json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep) {
   auto& md = rep.md();
   sampled_table_header(s, md);
   for (const auto& c : certificate_claims()) {
-    json e{{"certificate", c.certificate}, {"model", c.model}, {"paper_statement", c.statement},
-           {"paper_expects", c.expects},   {"samples_per_set", s.samples}, {"seed", s.seed},
+    json e{{"certificate", c.certificate},     {"model", c.model},
+           {"paper_statement", c.statement},   {"paper_expects", c.expects},
+           {"samples_per_set", s.samples},     {"seed", s.seed},
            {"solver", "none (sampled states)"}};
     try {
       sampled_check(c, s, e, md);
@@ -108,18 +114,22 @@ json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep) {
   return all;
 }
 
-json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::HybridArc> arcs, const hv::StateFunction& V) {
+json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::HybridArc> arcs,
+                          const hv::StateFunction& V) {
   double scale = 0.0;
   for (const auto& a : arcs) scale = std::max(scale, V(a.x(0)));
   if (!(scale > 0.0)) scale = 1.0;
   const auto r = hv::check_along_arcs(
-      arcs, V, {.flow_tolerance = c.tolerance, .jump_tolerance = c.tolerance, .scale = scale, .first_step = c.first_step});
+      arcs, V,
+      {.flow_tolerance = c.tolerance, .jump_tolerance = c.tolerance, .scale = scale, .first_step = c.first_step});
   const bool holds = r.flow.holds && r.jump.holds;
   const auto where = [&](const hv::CheckReport& cr, const hv::ArcStep& at) {
     if (cr.samples == 0) return json(nullptr);
     return json{{"initial_condition", at.arc + 1}, {"t", at.t}, {"j", at.j}, {"state", cr.counterexample}};
   };
-  const auto worst = [](const hv::CheckReport& cr) { return cr.samples > 0 ? finite_or_null(cr.worst) : json(nullptr); };
+  const auto worst = [](const hv::CheckReport& cr) {
+    return cr.samples > 0 ? finite_or_null(cr.worst) : json(nullptr);
+  };
   json e{{"certificate", c.certificate},
          {"figure", c.figure},
          {"model", c.model},
@@ -150,20 +160,22 @@ void along_solution_table(const json& checks, std::ostringstream& md) {
   md << "## Lyapunov checks along the figures' solutions\n\n"
      << "Largest increase of V between consecutive samples, divided by the largest V at the initial states "
         "(verification `check_along_arcs`), flow steps and jump steps apart; verdict: both <= tolerance.\n\n"
-     << "| certificate | figure | model, solver | paper | tolerance | verdict | flow worst | at (IC, t, state) | jump worst | at (IC, t, state) | agrees |\n"
+     << "| certificate | figure | model, solver | paper | tolerance | verdict | flow worst | at (IC, t, state) | jump "
+        "worst | at (IC, t, state) | agrees |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto at = [](const json& w) {
     if (w.is_null()) return std::string("—");
-    return "IC " + w["initial_condition"].dump() + ", t = " + fmt(w["t"].get<double>(), 5) + ", " + fmt_json_vec(w["state"]);
+    return "IC " + w["initial_condition"].dump() + ", t = " + fmt(w["t"].get<double>(), 5) + ", " +
+           fmt_json_vec(w["state"]);
   };
   for (const auto& c : checks) {
     md << "| " << c["certificate"].get<std::string>() << " | " << c["figure"].get<std::string>() << " | `"
        << c["model"].get<std::string>() << "`, " << c["solver"].get<std::string>() << " | "
        << c["paper_expects"].get<std::string>() << " | " << fmt3_or_dash(c["tolerance"]) << " | **"
        << c["verdict"].get<std::string>() << "** | " << fmt3_or_dash(c.value("flow_worst_relative_increase", json()))
-       << " | " << at(c.value("flow_where", json())) << " | " << fmt3_or_dash(c.value("jump_worst_relative_increase", json()))
-       << " | " << at(c.value("jump_where", json())) << " | " << (c["agrees_with_paper"].get<bool>() ? "yes" : "**no**")
-       << " |\n";
+       << " | " << at(c.value("flow_where", json())) << " | "
+       << fmt3_or_dash(c.value("jump_worst_relative_increase", json())) << " | " << at(c.value("jump_where", json()))
+       << " | " << (c["agrees_with_paper"].get<bool>() ? "yes" : "**no**") << " |\n";
   }
   md << "\n";
   for (const auto& c : checks) {

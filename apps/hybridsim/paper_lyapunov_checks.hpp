@@ -29,8 +29,8 @@ using nlohmann::json;
 struct CertificateClaim {
   const char* certificate;  // --lyapunov
   const char* model;
-  const char* statement;    // where the paper says what
-  const char* expects;      // "holds" or "fails": what the statement implies for the sampled check
+  const char* statement;  // where the paper says what
+  const char* expects;    // "holds" or "fails": what the statement implies for the sampled check
 };
 
 // The pairings of check_command.cpp (certificate → models) with the paper's claims.

@@ -13,8 +13,8 @@ namespace {
 
 // Sup error over the nodes of pid-coulomb from (2, 0, 0) over [0, 20] at step h.
 double sup_error(const hybrid::verification::CoulombPidReference& ref, hybrid::MoreauVariant v, double h) {
-  const auto r = hybrid::simulate_moreau(hybrid::models::PidLoop{}, hybrid::Vec<3>{2.0, 0.0, 0.0}, hybrid::Horizon{.t = 20.0},
-                                         {.h = h, .variant = v});
+  const auto r = hybrid::simulate_moreau(hybrid::models::PidLoop{}, hybrid::Vec<3>{2.0, 0.0, 0.0},
+                                         hybrid::Horizon{.t = 20.0}, {.h = h, .variant = v});
   double worst = 0.0;
   for (std::size_t q = 0; q < r.simulation.arc.size(); ++q) {
     const Eigen::Vector3d ex = ref.state_at(std::min(r.simulation.arc.t(q), 20.0));
@@ -31,8 +31,9 @@ void moreau_orders_section(PaperRun& run) {
   json orders;
   for (auto v : {hybrid::MoreauVariant::algorithm1, hybrid::MoreauVariant::prox, hybrid::MoreauVariant::theta}) {
     const double e2 = sup_error(ref, v, 1e-2), e3 = sup_error(ref, v, 1e-3);
-    orders[std::string(hybrid::to_string(v))] = {{"model", "pid-coulomb"}, {"x0", {2.0, 0.0, 0.0}}, {"horizon", 20.0},
-                                                 {"error_h1e-2", e2}, {"error_h1e-3", e3}, {"order", std::log10(e2 / e3)}};
+    orders[std::string(hybrid::to_string(v))] = {{"model", "pid-coulomb"}, {"x0", {2.0, 0.0, 0.0}},
+                                                 {"horizon", 20.0},        {"error_h1e-2", e2},
+                                                 {"error_h1e-3", e3},      {"order", std::log10(e2 / e3)}};
   }
   run.numbers["moreau_orders_pid_coulomb"] = orders;
   auto& md = run.md();
@@ -40,8 +41,8 @@ void moreau_orders_section(PaperRun& run) {
         "solution (verification/coulomb_reference.hpp), observed order log10(e(1e-2)/e(1e-3)):\n\n"
      << "| variant | error h = 1e-2 | error h = 1e-3 | order |\n|---|---|---|---|\n";
   for (const auto& [k, v] : orders.items()) {
-    md << "| " << k << " | " << json_num(v["error_h1e-2"]) << " | " << json_num(v["error_h1e-3"]) << " | " << json_num(v["order"])
-       << " |\n";
+    md << "| " << k << " | " << json_num(v["error_h1e-2"]) << " | " << json_num(v["error_h1e-3"]) << " | "
+       << json_num(v["order"]) << " |\n";
   }
   md << "\n";
 }

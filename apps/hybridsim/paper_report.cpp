@@ -20,19 +20,28 @@ std::string join(const std::vector<std::string>& v, const std::string& sep = ", 
 
 Figure::Figure(std::string id_, std::string caption_, std::string model_, std::string solver_,
                std::vector<std::vector<double>> ics, std::vector<std::string> components)
-    : id(std::move(id_)), caption(std::move(caption_)), model(std::move(model_)), solver(std::move(solver_)),
-      initial_conditions(std::move(ics)), initial_condition_components(std::move(components)) {}
+    : id(std::move(id_)),
+      caption(std::move(caption_)),
+      model(std::move(model_)),
+      solver(std::move(solver_)),
+      initial_conditions(std::move(ics)),
+      initial_condition_components(std::move(components)) {}
 
-Report::Report(fs::path dir, std::ostream& log) : dir_(std::move(dir)), log_(log), start_(std::chrono::steady_clock::now()) {
+Report::Report(fs::path dir, std::ostream& log)
+    : dir_(std::move(dir)), log_(log), start_(std::chrono::steady_clock::now()) {
   fs::create_directories(dir_ / "csv");
   fs::create_directories(dir_ / "figures");
 }
 
 std::string Report::csv_path(const std::string& name) const { return (dir_ / "csv" / name).string(); }
 
-double Report::elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+double Report::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
 
-void Report::progress(const std::string& what) { log_ << "[paper " << fmt(elapsed(), 3) << " s] " << what << std::endl; }
+void Report::progress(const std::string& what) {
+  log_ << "[paper " << fmt(elapsed(), 3) << " s] " << what << std::endl;
+}
 
 void Report::add_arc(Figure& f, const hybrid::HybridArc& arc, const std::string& name) {
   const std::string path = csv_path(name);
@@ -57,7 +66,8 @@ void Report::draw(Figure& f, const std::string& kind, const std::string& compone
 }
 
 void Report::open_figure(const Figure& f) {
-  md_ << "### " << f.id << "\n\n" << f.caption << "\n\nModel `" << f.model << "`, " << f.solver << ". Initial conditions ("
+  md_ << "### " << f.id << "\n\n"
+      << f.caption << "\n\nModel `" << f.model << "`, " << f.solver << ". Initial conditions ("
       << join(f.initial_condition_components) << "):";
   for (std::size_t k = 0; k < f.initial_conditions.size(); ++k) {
     md_ << (k ? "; " : " ") << (k + 1) << ": " << fmt_vec(f.initial_conditions[k]);

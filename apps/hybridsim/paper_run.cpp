@@ -10,7 +10,8 @@ PaperRun::PaperRun(const std::filesystem::path& out, bool quick, std::ostream& l
 void PaperRun::add_figure(const Figure& f) { numbers["figures"][f.id] = rep.figure_json(f); }
 
 void PaperRun::write_files() {
-  numbers["run"] = {{"quick", s.quick}, {"h", s.h}, {"sample_every", s.every}, {"horizon", s.T}, {"seconds", rep.elapsed()}};
+  numbers["run"] = {
+      {"quick", s.quick}, {"h", s.h}, {"sample_every", s.every}, {"horizon", s.T}, {"seconds", rep.elapsed()}};
   std::ofstream(rep.dir() / "numbers.json") << numbers.dump(2) << "\n";
   std::ofstream(rep.dir() / "report.md") << md().str();
 }

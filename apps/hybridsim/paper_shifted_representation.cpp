@@ -68,26 +68,37 @@ Attempt attempt_from(const hybrid::HybridArc& rst, const hybrid::HybridArc& inc,
   ShiftedRun& run = a.run;
   run.t0 = t0;
   run.x0 = shifted_state(xs, p);
-  run.hat = hybrid::simulate(hm::HdeltaResetCoulombShifted{p}, run.x0, hybrid::Horizon{.t0 = t0, .t = T}, automaton_options()).arc;
+  run.hat =
+      hybrid::simulate(hm::HdeltaResetCoulombShifted{p}, run.x0, hybrid::Horizon{.t0 = t0, .t = T}, automaton_options())
+          .arc;
   const hybrid::HybridArc proj = hv::project_arc(run.hat, unshift, names);
   const hybrid::HybridArc incw = tail_from(inc, k0);
   a.close = hv::tau_epsilon_closeness(proj, incw, t0 + window);
-  const hybrid::HybridArc pw = hybrid::restrict_t(proj, t0, t0 + window), iw = hybrid::restrict_t(incw, t0, t0 + window);
-  run.row = {{"inclusion", "reset-pid-coulomb"}, {"automaton", "hdelta-reset-coulomb-shifted"},
-             {"automaton_solver", kCvode}, {"x0_inclusion", xs}, {"start_time", t0}, {"x0_automaton", to_std(run.x0)},
-             {"window", {t0, t0 + window}}, {"resets_inclusion", iw.jump_count()},
+  const hybrid::HybridArc pw = hybrid::restrict_t(proj, t0, t0 + window),
+                          iw = hybrid::restrict_t(incw, t0, t0 + window);
+  run.row = {{"inclusion", "reset-pid-coulomb"},
+             {"automaton", "hdelta-reset-coulomb-shifted"},
+             {"automaton_solver", kCvode},
+             {"x0_inclusion", xs},
+             {"start_time", t0},
+             {"x0_automaton", to_std(run.x0)},
+             {"window", {t0, t0 + window}},
+             {"resets_inclusion", iw.jump_count()},
              {"resets_automaton", pw.jump_count()},
-             {"sup_distance", hv::sup_distance_at_samples(pw, iw)}, {"tau_eps", closeness_json(a.close)}};
+             {"sup_distance", hv::sup_distance_at_samples(pw, iw)},
+             {"tau_eps", closeness_json(a.close)}};
   return a;
 }
 
 }  // namespace
 
-ShiftedRun shifted_representation(const hybrid::HybridArc& rst, double T, double window, const hm::FrictionPidParameters& p) {
+ShiftedRun shifted_representation(const hybrid::HybridArc& rst, double T, double window,
+                                  const hm::FrictionPidParameters& p) {
   const auto identity3 = [](std::span<const double> xa, std::span<double> xi) {
     for (int c = 0; c < 3; ++c) xi[c] = xa[c];
   };
-  const hybrid::HybridArc inc = hv::project_arc(rst, identity3, {"sigma", "phi", "v"});  // identity jumps (phi = 0 resets) dropped
+  const hybrid::HybridArc inc =
+      hv::project_arc(rst, identity3, {"sigma", "phi", "v"});  // identity jumps (phi = 0 resets) dropped
   ShiftedRun best;
   std::string why;
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -107,19 +118,23 @@ ShiftedRun shifted_representation(const hybrid::HybridArc& rst, double T, double
 
 void conjecture1_table(PaperRun& run, const json& rows) {
   auto& md = run.md();
-  md << "Conjecture 1's first step, (33) as a representation of (30): the Fig. 16 solutions mapped back (phi = phihat + a Fs, "
-        "identity jumps dropped) against the Fig. 13 solutions (" << run.s.moreau() << ") over a window of length "
-     << std::min(20.0, run.s.T)
+  md << "Conjecture 1's first step, (33) as a representation of (30): the Fig. 16 solutions mapped back (phi = phihat "
+        "+ a Fs, "
+        "identity jumps dropped) against the Fig. 13 solutions ("
+     << run.s.moreau() << ") over a window of length " << std::min(20.0, run.s.T)
      << " from the start time (sup distance over the window; (tau, eps) with tau = end of the window):\n\n"
-     << "| start t | (30) state | (33) state | resets (30) | resets (33) | sup distance | (tau, eps) eps |\n|---|---|---|---|---|---|---|\n";
+     << "| start t | (30) state | (33) state | resets (30) | resets (33) | sup distance | (tau, eps) eps "
+        "|\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    md << "| " << json_num(r["start_time"]) << " | " << fmt_json_vec(r["x0_inclusion"]) << " | " << fmt_json_vec(r["x0_automaton"])
-       << " | " << r["resets_inclusion"].dump() << " | " << r["resets_automaton"].dump() << " | " << json_num(r["sup_distance"])
-       << " | " << json_num(r["tau_eps"]) << " |\n";
+    md << "| " << json_num(r["start_time"]) << " | " << fmt_json_vec(r["x0_inclusion"]) << " | "
+       << fmt_json_vec(r["x0_automaton"]) << " | " << r["resets_inclusion"].dump() << " | "
+       << r["resets_automaton"].dump() << " | " << json_num(r["sup_distance"]) << " | " << json_num(r["tau_eps"])
+       << " |\n";
   }
   for (const auto& r : rows) {
     if (r.contains("why_restarted")) {
-      md << "\n- " << fmt_json_vec(r["x0_inclusion"]) << ": restarted, " << r["why_restarted"].get<std::string>() << ".";
+      md << "\n- " << fmt_json_vec(r["x0_inclusion"]) << ": restarted, " << r["why_restarted"].get<std::string>()
+         << ".";
     }
   }
   md << "\n";

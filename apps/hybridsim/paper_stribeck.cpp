@@ -30,24 +30,34 @@ StribeckFigures stribeck_figures(const PaperRun& run) {
     sic39.push_back({sic.back()[0], sic.back()[1], 0.0, 1.0});
   }
   return {
-      {"fig05", "Fig. 5: PID with Stribeck friction, no resets (hunting): s - r, v and u_PID against t.", "pid-stribeck",
+      {"fig05", "Fig. 5: PID with Stribeck friction, no resets (hunting): s - r, v and u_PID against t.",
+       "pid-stribeck", s.moreau(), sic, xnames},
+      {"fig08", "Fig. 8: the solutions of Fig. 5 in the coordinates (16), and |x|_A (hunting).", "pid-stribeck",
        s.moreau(), sic, xnames},
-      {"fig08", "Fig. 8: the solutions of Fig. 5 in the coordinates (16), and |x|_A (hunting).", "pid-stribeck", s.moreau(),
-       sic, xnames},
       {"fig19",
-       "Fig. 19: Vbar_inf (37) along the solutions of the limit automaton (23)+(36) (the steepest Stribeck curve of Fig. "
+       "Fig. 19: Vbar_inf (37) along the solutions of the limit automaton (23)+(36) (the steepest Stribeck curve of "
+       "Fig. "
        "17), with q, phi and sigma (q0 = 0, tau0 = 2 delta).",
        "hdelta-stribeck-limit", kCvode, sic, xnames},
       {"fig20",
-       "Fig. 20: the Coulomb reset law (30) on the Stribeck plant, (38): sigma and Vbar_inf (37) evaluated with q = sign v "
+       "Fig. 20: the Coulomb reset law (30) on the Stribeck plant, (38): sigma and Vbar_inf (37) evaluated with q = "
+       "sign v "
        "(tau0 = 2 delta).",
        "reset-pid-coulomb-stribeck", s.moreau(), sic, xnames},
-      {"fig21", "Fig. 21: the two-step reset PID (39) with (41)-(42) from the initial conditions of Fig. 8 (b0 = 1), and |x|_A.",
-       "reset-pid-stribeck", s.moreau(), sic39, {"sigma", "phi", "v", "b"}},
+      {"fig21",
+       "Fig. 21: the two-step reset PID (39) with (41)-(42) from the initial conditions of Fig. 8 (b0 = 1), and |x|_A.",
+       "reset-pid-stribeck",
+       s.moreau(),
+       sic39,
+       {"sigma", "phi", "v", "b"}},
       {"fig24",
-       "Fig. 24: Vbar (27) (on the subcomponent (sigma, phi, v, q, tau)) and Vbar_e (47) along the solutions of (44) that "
+       "Fig. 24: Vbar (27) (on the subcomponent (sigma, phi, v, q, tau)) and Vbar_e (47) along the solutions of (44) "
+       "that "
        "represent those of Fig. 21 (initial q, tau: the Lemma 7 match).",
-       "hdelta-reset-stribeck", kCvode, {}, {"sigma", "phi", "v", "b", "q", "tau"}},
+       "hdelta-reset-stribeck",
+       kCvode,
+       {},
+       {"sigma", "phi", "v", "b", "q", "tau"}},
       {"clegg48",
        "Not a paper figure (Fig. 28 is experimental): the Clegg integrator with dwell time (48) on the Stribeck plant, "
        "simulated from the initial conditions of Fig. 8 (tau0 = 0).",
@@ -64,7 +74,8 @@ hm::PidLoop stribeck_pid() {
 // PID (17) (Figs. 5, 8), the limit automaton (23)+(36) from q0 = 0, tau0 =
 // 2 delta (Fig. 19) and the Coulomb reset law on the Stribeck plant (38)
 // from tau0 = 2 delta (Fig. 20).
-void hunting_loops(PaperRun& run, StribeckFigures& f, StribeckSolutions& sol, const hybrid::Vec<3>& x0, const std::string& n) {
+void hunting_loops(PaperRun& run, StribeckFigures& f, StribeckSolutions& sol, const hybrid::Vec<3>& x0,
+                   const std::string& n) {
   const Settings& s = run.s;
   const double tau0 = 2.0 * run.pa.delta;
   const HybridArc rp = moreau_arc(stribeck_pid(), x0, s.T, s);
@@ -74,29 +85,33 @@ void hunting_loops(PaperRun& run, StribeckFigures& f, StribeckSolutions& sol, co
   limit.slip_friction_is_Finf = true;
   const HybridArc lim = automaton_arc(limit, hybrid::Vec<5>{x0[0], x0[1], x0[2], 0.0, tau0}, s.T);
   sol.limit23.push_back(lim);
-  run.rep.add_arc(f.f19, derived(lim, {"V", "q", "phi", "sigma"}, [&](auto x, auto y) {
-                    y[0] = V37(x);
-                    y[1] = x[3];
-                    y[2] = x[1];
-                    y[3] = x[0];
-                  }),
+  run.rep.add_arc(f.f19,
+                  derived(lim, {"V", "q", "phi", "sigma"},
+                          [&](auto x, auto y) {
+                            y[0] = V37(x);
+                            y[1] = x[3];
+                            y[2] = x[1];
+                            y[3] = x[0];
+                          }),
                   "fig19_Vinf37_" + n + ".csv");
   hm::ResetPidLoop r38;
   r38.stribeck = true;
   const HybridArc a38 = moreau_arc(r38, hybrid::Vec<4>{x0[0], x0[1], x0[2], tau0}, s.T, s);
   sol.coulomb_reset38.push_back(a38);
-  run.rep.add_arc(f.f20, derived(a38, {"sigma", "V"}, [&](auto x, auto y) {
-                    y[0] = x[0];
-                    y[1] = Vinf_of_loop(x);
-                  }),
+  run.rep.add_arc(f.f20,
+                  derived(a38, {"sigma", "V"},
+                          [&](auto x, auto y) {
+                            y[0] = x[0];
+                            y[1] = Vinf_of_loop(x);
+                          }),
                   "fig20_" + n + ".csv");
 }
 
 // The two-step reset PID (39) from b0 = 1 (Fig. 21), its automaton (44)
 // from the Lemma 7 match (q0, tau0), else q0 = 0, tau0 = 2 delta (Fig. 24),
 // and the Clegg integrator (48) from tau0 = 0: numbers.json["distA_39_48"].
-json reset_laws(PaperRun& run, StribeckFigures& f, StribeckSolutions& sol, const hybrid::Vec<3>& x0, const json& matched,
-                const std::string& n) {
+json reset_laws(PaperRun& run, StribeckFigures& f, StribeckSolutions& sol, const hybrid::Vec<3>& x0,
+                const json& matched, const std::string& n) {
   const Settings& s = run.s;
   const HybridArc r39 = moreau_arc(hm::TwoStepResetPid{}, hybrid::Vec<4>{x0[0], x0[1], x0[2], 1.0}, s.T_conv, s);
   run.rep.add_arc(f.f21, r39, "fig21_" + n + ".csv");
@@ -109,25 +124,38 @@ json reset_laws(PaperRun& run, StribeckFigures& f, StribeckSolutions& sol, const
   f.f24.initial_conditions.push_back(to_std(xi0));
   const HybridArc a44 = automaton_arc(hm::HdeltaResetStribeck{}, xi0, s.T);
   sol.hdelta44.push_back(a44);
-  run.rep.add_arc(f.f24, derived(a44, {"Vbar", "Ve"}, [&](auto x, auto y) {
-                    y[0] = V27_of_44(x);
-                    y[1] = V47(x);
-                  }),
+  run.rep.add_arc(f.f24,
+                  derived(a44, {"Vbar", "Ve"},
+                          [&](auto x, auto y) {
+                            y[0] = V27_of_44(x);
+                            y[1] = V47(x);
+                          }),
                   "fig24_" + n + ".csv");
   const HybridArc r48 = moreau_arc(hm::CleggPid{}, hybrid::Vec<4>{x0[0], x0[1], x0[2], 0.0}, s.T_conv, s);
   run.rep.add_arc(f.fcl, r48, "clegg48_" + n + ".csv");
-  return {{"x0", to_std(x0)}, {"solver", "Moreau prox"}, {"h", s.h},
-          {"reset_pid_39", {{"model", "reset-pid-stribeck"}, {"b0", 1.0}, {"distA_t50", dist_at(r39, 50.0)},
-                            {"distA_t100", dist_at(r39, 100.0)}, {"resets", r39.jump_count()}}},
-          {"clegg_48", {{"model", "clegg-pid"}, {"tau0", 0.0}, {"distA_t50", dist_at(r48, 50.0)},
-                        {"distA_t100", dist_at(r48, 100.0)}, {"resets", r48.jump_count()}}}};
+  return {{"x0", to_std(x0)},
+          {"solver", "Moreau prox"},
+          {"h", s.h},
+          {"reset_pid_39",
+           {{"model", "reset-pid-stribeck"},
+            {"b0", 1.0},
+            {"distA_t50", dist_at(r39, 50.0)},
+            {"distA_t100", dist_at(r39, 100.0)},
+            {"resets", r39.jump_count()}}},
+          {"clegg_48",
+           {{"model", "clegg-pid"},
+            {"tau0", 0.0},
+            {"distA_t50", dist_at(r48, 50.0)},
+            {"distA_t100", dist_at(r48, 100.0)},
+            {"resets", r48.jump_count()}}}};
 }
 
 // Hunting amplitude and period of s − r = −σ/k_i over [100, 200] (the limit
 // cycle; a separate, longer run). Period: the mean time between upward zero
 // crossings of σ.
 json hunting_row(const hybrid::Vec<3>& x0, const hm::FrictionPidParameters& pa) {
-  const auto hunt = hybrid::simulate_moreau(stribeck_pid(), x0, hybrid::Horizon{.t = 200.0}, {.h = 1e-3, .sample_every = 10});
+  const auto hunt =
+      hybrid::simulate_moreau(stribeck_pid(), x0, hybrid::Horizon{.t = 200.0}, {.h = 1e-3, .sample_every = 10});
   const auto late = hybrid::restrict_t(hunt.simulation.arc, 100.0, 200.0);
   double amp = 0.0;
   std::vector<double> ups;
@@ -136,7 +164,7 @@ json hunting_row(const hybrid::Vec<3>& x0, const hm::FrictionPidParameters& pa) 
     if (q && late.x(q - 1)[0] < 0.0 && late.x(q)[0] >= 0.0) ups.push_back(late.t(q));
   }
   const double period = ups.size() >= 2 ? (ups.back() - ups.front()) / static_cast<double>(ups.size() - 1) : NAN;
-  return {{"x0", to_std(x0)}, {"model", "pid-stribeck"}, {"solver", "Moreau prox"}, {"h", 1e-3},
+  return {{"x0", to_std(x0)},         {"model", "pid-stribeck"},    {"solver", "Moreau prox"},         {"h", 1e-3},
           {"window", {100.0, 200.0}}, {"amplitude_s_minus_r", amp}, {"period", finite_or_null(period)}};
 }
 
@@ -163,21 +191,26 @@ void draw_stribeck_figures(Report& rep, StribeckFigures& f) {
 
 void stribeck_tables(PaperRun& run, const json& hunting, const json& conv) {
   auto& md = run.md();
-  md << "Hunting with plain PID (pid-stribeck, Moreau prox, h = 1e-3, over [100, 200]; amplitude = max |s - r|, period = mean "
+  md << "Hunting with plain PID (pid-stribeck, Moreau prox, h = 1e-3, over [100, 200]; amplitude = max |s - r|, period "
+        "= mean "
         "time between upward zero crossings of sigma):\n\n| x0 | amplitude | period |\n|---|---|---|\n";
   for (const auto& e : hunting) {
-    md << "| " << fmt_json_vec(e["x0"]) << " | " << json_num(e["amplitude_s_minus_r"]) << " | " << json_num(e["period"]) << " |\n";
+    md << "| " << fmt_json_vec(e["x0"]) << " | " << json_num(e["amplitude_s_minus_r"]) << " | " << json_num(e["period"])
+       << " |\n";
   }
   md << "\n|x|_A at t = 50 and 100 (" << run.s.moreau() << "):\n\n"
-     << "| x0 | (39) t = 50 | (39) t = 100 | (39) resets | (48) t = 50 | (48) t = 100 | (48) resets |\n|---|---|---|---|---|---|---|\n";
+     << "| x0 | (39) t = 50 | (39) t = 100 | (39) resets | (48) t = 50 | (48) t = 100 | (48) resets "
+        "|\n|---|---|---|---|---|---|---|\n";
   for (const auto& e : conv) {
     md << "| " << fmt_json_vec(e["x0"]) << " | " << json_num(e["reset_pid_39"]["distA_t50"]) << " | "
        << json_num(e["reset_pid_39"]["distA_t100"]) << " | " << e["reset_pid_39"]["resets"].dump() << " | "
        << json_num(e["clegg_48"]["distA_t50"]) << " | " << json_num(e["clegg_48"]["distA_t100"]) << " | "
        << e["clegg_48"]["resets"].dump() << " |\n";
   }
-  md << "\nEqual values at t = 50 and 100 mean the solution sticks through [50, 100]: in stick |x|_A = |sigma| and phi ramps "
-        "at the rate sigma, so the stick phases grow as |sigma| shrinks (the non-exponential convergence of Section 6.3).\n\n";
+  md << "\nEqual values at t = 50 and 100 mean the solution sticks through [50, 100]: in stick |x|_A = |sigma| and phi "
+        "ramps "
+        "at the rate sigma, so the stick phases grow as |sigma| shrinks (the non-exponential convergence of Section "
+        "6.3).\n\n";
 }
 
 }  // namespace

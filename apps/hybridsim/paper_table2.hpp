@@ -10,8 +10,8 @@
 namespace hybridsim::paper {
 
 struct Table2Gains {
-  std::string name;           // "a", "b", "c"
-  std::array<double, 3> k;    // kp, ki, kd
+  std::string name;         // "a", "b", "c"
+  std::array<double, 3> k;  // kp, ki, kd
 };
 const std::vector<Table2Gains>& table2_gains();
 

@@ -1,9 +1,9 @@
 #include "hybridsim/plot_command.hpp"
 
-#include <cstdlib>
-#include <filesystem>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cstdlib>
+#include <filesystem>
 
 #include "hybrid/errors.hpp"
 
@@ -56,7 +56,8 @@ int run_plot_script(const std::vector<std::string>& args, std::ostream& log) {
 CLI::App* add_plot_command(CLI::App& app, PlotArguments& a) {
   auto* c = app.add_subcommand("plot", "HyEQ-style plots of solution CSV files (matplotlib)");
   c->add_option("files", a.files, "solution CSV files")->required();
-  c->add_option("--kind", a.kind, "t, j, 3d, phase or logdist")->check(CLI::IsMember({"t", "j", "3d", "phase", "logdist"}));
+  c->add_option("--kind", a.kind, "t, j, 3d, phase or logdist")
+      ->check(CLI::IsMember({"t", "j", "3d", "phase", "logdist"}));
   c->add_option("--out", a.out, "figure file (.png or .svg)")->required();
   c->add_option("--components", a.components, "components, comma separated (phase: two)");
   c->add_option("--title", a.title, "figure title");

@@ -164,8 +164,8 @@ class Schema {
         }
       }
       fail(node.pos, "unknown key '" + where + key + "' (" + hint + "keys" +
-                         (!spec.name.empty() ? " of [" + spec.name + "]" : std::string(" at the top level")) +
-                         ": " + joined(spec.keys) + ")");
+                         (!spec.name.empty() ? " of [" + spec.name + "]" : std::string(" at the top level")) + ": " +
+                         joined(spec.keys) + ")");
     }
   }
 
@@ -241,13 +241,13 @@ class Schema {
   // x0 = [v1, v2, ...] or {name = v, ...}: one state; a list of those:
   // several solutions.
   void read_x0(const ConfigNode& x, RunArguments& a) {
-    const bool one = x.kind == Kind::table ||
-                     (x.kind == Kind::array && !x.items.empty() && x.items[0].kind != Kind::array &&
-                      x.items[0].kind != Kind::table);
+    const bool one = x.kind == Kind::table || (x.kind == Kind::array && !x.items.empty() &&
+                                               x.items[0].kind != Kind::array && x.items[0].kind != Kind::table);
     if (x.kind != Kind::array && x.kind != Kind::table) {
       wrong_type(x, "x0", "an array of numbers, a table {component = number}, or a list of those");
     }
-    if (x.kind == Kind::array && x.items.empty()) fail(x.pos, "x0 is empty: give a state, or leave x0 out for the model's");
+    if (x.kind == Kind::array && x.items.empty())
+      fail(x.pos, "x0 is empty: give a state, or leave x0 out for the model's");
     if (one) {
       a.x0.push_back(state_text(x, "x0"));
       return;
@@ -265,7 +265,8 @@ class Schema {
   std::string state_text(const ConfigNode& s, const std::string& key) const {
     const auto names = model_->component_names();
     auto component = [&](const ConfigNode& v, const std::string& vkey, const std::string& name) {
-      if (v.kind == Kind::floating && std::isnan(v.number)) fail(v.pos, vkey + ": component " + name + ": NaN is not allowed");
+      if (v.kind == Kind::floating && std::isnan(v.number))
+        fail(v.pos, vkey + ": component " + name + ": NaN is not allowed");
       const double x = number(v, vkey);
       if (!std::isfinite(x)) fail(v.pos, vkey + ": x0 component " + name + " = " + exact_text(x) + " is not finite");
       return x;
@@ -285,7 +286,8 @@ class Schema {
       if (s.entries.empty()) fail(s.pos, key + " is empty: name at least one component");
       for (const auto& [name, v] : s.entries) {
         const auto it = std::find(names.begin(), names.end(), name);
-        if (it == names.end()) fail(v.pos, key + ": unknown component '" + name + "' (components: " + joined(names) + ")");
+        if (it == names.end())
+          fail(v.pos, key + ": unknown component '" + name + "' (components: " + joined(names) + ")");
         const auto i = static_cast<std::size_t>(it - names.begin());
         x[i] = component(v, key + "." + name, name);
         text += (text.empty() ? "" : ",") + name + "=" + exact_text(x[i]);
@@ -314,7 +316,7 @@ class Schema {
     } catch (const hybrid::InvalidArgument& e) {
       // Which key to point at: the one the message is about.
       const std::string m = e.what();
-      const ConfigNode* at = m.rfind("tspan start", 0) == 0 ? t0
+      const ConfigNode* at = m.rfind("tspan start", 0) == 0   ? t0
                              : m.rfind("jspan start", 0) == 0 ? j0
                              : m.rfind("jspan", 0) == 0       ? (j ? j : j0)
                                                               : (t ? t : t0);

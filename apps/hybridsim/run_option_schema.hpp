@@ -54,18 +54,18 @@
 namespace hybridsim {
 
 struct OptionInfo {
-  std::string flag = {};   // CLI11 name: "--rtol", "model" (positional); "" = not on the command line
-  std::string table = {};  // run file: "solver"; "" = the top level
-  std::string key = {};    // run file: "rtol"; "" = not in a run file
-  std::string help = {};   // command line
-  std::string type = {};   // docs; "" = the choices, as `a`, `b`
+  std::string flag = {};          // CLI11 name: "--rtol", "model" (positional); "" = not on the command line
+  std::string table = {};         // run file: "solver"; "" = the top level
+  std::string key = {};           // run file: "rtol"; "" = not in a run file
+  std::string help = {};          // command line
+  std::string type = {};          // docs; "" = the choices, as `a`, `b`
   std::string default_text = {};  // docs; "" = the field's default value (default_text_of)
-  std::string solver = {};   // the back end that uses it ("" = the engine's flow integrators or all)
-  std::string echo = {};     // its key in the summary's "solver" object ("" = not echoed)
-  bool by_hand = false;      // run_config.cpp reads this key with its own code
-  bool one_value = false;    // CLI: one value per flag (--x0 1,0 MODEL leaves MODEL positional)
-  std::string cli_doc = {};  // docs' command line column ("" = `flag`)
-  std::string doc_key = {};  // docs' key column ("" = table.key)
+  std::string solver = {};        // the back end that uses it ("" = the engine's flow integrators or all)
+  std::string echo = {};          // its key in the summary's "solver" object ("" = not echoed)
+  bool by_hand = false;           // run_config.cpp reads this key with its own code
+  bool one_value = false;         // CLI: one value per flag (--x0 1,0 MODEL leaves MODEL positional)
+  std::string cli_doc = {};       // docs' command line column ("" = `flag`)
+  std::string doc_key = {};       // docs' key column ("" = table.key)
 };
 
 // The top level of a run file: the model, its parameters and states, the workers.

@@ -34,7 +34,9 @@ struct CliBinder {
     } else if constexpr (std::is_same_v<T, ProgressMode>) {
       run.add_flag_function(
           o.flag,
-          [&value](std::int64_t n) { value = n > 0 ? ProgressMode::always : n < 0 ? ProgressMode::never : value; },
+          [&value](std::int64_t n) { value = n > 0   ? ProgressMode::always
+                                             : n < 0 ? ProgressMode::never
+                                                     : value; },
           o.help);
     } else if constexpr (std::is_enum_v<typename F::choice_type>) {
       throw std::logic_error("the option " + o.flag + " holds an enum: declare its choices");

@@ -19,9 +19,11 @@ std::unique_ptr<hybrid::RunnableModel> configured_model(const RunArguments& a) {
   auto model = hybrid::models::make_model(a.model);
   for (const auto& p : a.params) {
     const auto eq = p.find('=');
-    if (eq == std::string::npos || eq == 0) throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
+    if (eq == std::string::npos || eq == 0)
+      throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
     const std::string name = p.substr(0, eq), text = p.substr(eq + 1);
-    if (text == "nan" || text == "NaN" || text == "NAN") throw hybrid::InvalidArgument("--param " + name + ": NaN is not allowed");
+    if (text == "nan" || text == "NaN" || text == "NAN")
+      throw hybrid::InvalidArgument("--param " + name + ": NaN is not allowed");
     model->set_parameter_text(name, text);
   }
   return model;

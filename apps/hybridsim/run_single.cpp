@@ -39,9 +39,8 @@ class ProgressLine {
     if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200)) return true;
     last_ = now;
     shown_ = true;
-    std::cerr << "\rt " << std::fixed << std::setprecision(1) << 100.0 * p.t_fraction << "%  j "
-              << 100.0 * p.j_fraction << "%  (t = " << std::setprecision(4) << p.t << ", j = " << p.j << ")   "
-              << std::flush;
+    std::cerr << "\rt " << std::fixed << std::setprecision(1) << 100.0 * p.t_fraction << "%  j " << 100.0 * p.j_fraction
+              << "%  (t = " << std::setprecision(4) << p.t << ", j = " << p.j << ")   " << std::flush;
     return true;
   }
 
@@ -79,8 +78,8 @@ int explore_model(const hybrid::RunnableModel& model, const std::vector<double>&
   out << "solutions    " << ex.solutions.size() << (ex.truncated ? " (truncated: " : " (") << ex.message << ")\n";
   for (std::size_t k = 0; k < ex.solutions.size(); ++k) {
     const auto& r = ex.solutions[k].result;
-    out << "  " << k << ": " << hybrid::to_string(r.cause) << ", " << r.arc.jump_count() << " jumps, ends at t = "
-        << r.arc.end_time().t << "\n";
+    out << "  " << k << ": " << hybrid::to_string(r.cause) << ", " << r.arc.jump_count()
+        << " jumps, ends at t = " << r.arc.end_time().t << "\n";
   }
   return interrupted() ? kInterrupted : 0;
 }
@@ -179,7 +178,8 @@ int run_model(RunArguments a, std::ostream& out, std::ostream& err) {
 
   check_initial_state(*model, a, x0, "x0", err);
   const hybrid::SolverBackend& backend = hybrid::solver_backend(a.solver);
-  if (backend.kind == hybrid::SolverKind::time_stepping) return run_moreau(*model, x0, horizon, a, options.progress, out, err);
+  if (backend.kind == hybrid::SolverKind::time_stepping)
+    return run_moreau(*model, x0, horizon, a, options.progress, out, err);
   return run_flow(*model, x0, horizon, options, backend, a, out, err);
 }
 

@@ -34,9 +34,9 @@ int main() {
   const auto in_D = sample_in_set(automaton.jump_set(), box, {.count = 20000, .seed = 2}, thin);
   // Relative tolerance 1e-9: rounding of the cancelling terms, far below the
   // O(1) violation of a wrong coefficient.
-  const auto flow = check_flow(erase(automaton), V, in_C,
-                               {.tolerance = 1e-9, .rate = [c](std::span<const double> x) { return c * x[v] * x[v]; },
-                                .relative = true});
+  const auto flow = check_flow(
+      erase(automaton), V, in_C,
+      {.tolerance = 1e-9, .rate = [c](std::span<const double> x) { return c * x[v] * x[v]; }, .relative = true});
   const auto jump = check_jump(erase(automaton), V, in_D, {.tolerance = 1e-9, .relative = true});
   // describe(report) gives the whole story: sampler, acceptance, worst state.
   std::printf("Vbar (27) flow condition on %ld samples of C: %s (worst %.3g)\n", flow.samples,
@@ -48,8 +48,8 @@ int main() {
   //    automaton (23) (CVODE, rtol 1e-12) from the same state, compared at the
   //    Moreau nodes over [0, 10].
   const Horizon horizon{.t = 10.0};
-  const auto inclusion = simulate_moreau(models::PidLoop{}, Vec<3>{2.0, 0.0, 0.0}, horizon,
-                                         {.h = 1e-3, .variant = MoreauVariant::theta});
+  const auto inclusion =
+      simulate_moreau(models::PidLoop{}, Vec<3>{2.0, 0.0, 0.0}, horizon, {.h = 1e-3, .variant = MoreauVariant::theta});
   SimulationOptions options{.priority = Priority::model, .rtol = 1e-12, .atol = 1e-14};
   options.output_times = inclusion.simulation.arc.times();
   const auto automaton_run = simulate(automaton, Vec<5>{2.0, 0.0, 0.0, 0.0, 0.02}, horizon, options);

@@ -38,14 +38,12 @@ void validate_grid(const HybridArc& arc, std::span<const double> grid) {
   for (std::size_t i = 0; i < grid.size(); ++i) {
     // Written as !(inside) so that a NaN grid time is rejected too.
     if (!(grid[i] >= t_first && grid[i] <= t_last)) {
-      throw InvalidArgument("interpolate_on_grid: grid time t = " + number(grid[i]) + " (index " +
-                            std::to_string(i) + ") is outside the arc's time span [" +
-                            number(t_first) + ", " + number(t_last) + "]");
+      throw InvalidArgument("interpolate_on_grid: grid time t = " + number(grid[i]) + " (index " + std::to_string(i) +
+                            ") is outside the arc's time span [" + number(t_first) + ", " + number(t_last) + "]");
     }
     if (i > 0 && grid[i] < grid[i - 1]) {
-      throw InvalidArgument("interpolate_on_grid: the grid is not nondecreasing: times[" +
-                            std::to_string(i) + "] = " + number(grid[i]) + " < times[" +
-                            std::to_string(i - 1) + "] = " + number(grid[i - 1]));
+      throw InvalidArgument("interpolate_on_grid: the grid is not nondecreasing: times[" + std::to_string(i) + "] = " +
+                            number(grid[i]) + " < times[" + std::to_string(i - 1) + "] = " + number(grid[i - 1]));
     }
   }
 }
@@ -130,8 +128,7 @@ HybridArc restrict_t(const HybridArc& arc, double t_lo, double t_hi) {
   }
   if (out.empty()) {
     throw InvalidArgument("restrict_t: no part of the arc lies in [" + number(t_lo) + ", " + number(t_hi) +
-                          "] (the arc spans [" + number(arc.t(0)) + ", " +
-                          number(arc.t(arc.size() - 1)) + "])");
+                          "] (the arc spans [" + number(arc.t(0)) + ", " + number(arc.t(arc.size() - 1)) + "])");
   }
   return out;
 }
@@ -143,9 +140,9 @@ HybridArc restrict_j(const HybridArc& arc, long j_lo, long j_hi) {
     if (arc.j(k) >= j_lo && arc.j(k) <= j_hi) out.push_back(arc.t(k), arc.j(k), arc.x(k).data());
   }
   if (out.empty()) {
-    throw InvalidArgument("restrict_j: no sample with j in [" + std::to_string(j_lo) + ", " +
-                          std::to_string(j_hi) + "] (the arc has j from " + std::to_string(arc.j(0)) +
-                          " to " + std::to_string(arc.j(arc.size() - 1)) + ")");
+    throw InvalidArgument("restrict_j: no sample with j in [" + std::to_string(j_lo) + ", " + std::to_string(j_hi) +
+                          "] (the arc has j from " + std::to_string(arc.j(0)) + " to " +
+                          std::to_string(arc.j(arc.size() - 1)) + ")");
   }
   return out;
 }
@@ -156,8 +153,8 @@ HybridArc select_components(const HybridArc& arc, std::span<const int> indices) 
   names.reserve(indices.size());
   for (const int i : indices) {
     if (i < 0 || i >= arc.dim()) {
-      throw InvalidArgument("select_components: component index " + std::to_string(i) +
-                            " is out of range [0, " + std::to_string(arc.dim()) + ")");
+      throw InvalidArgument("select_components: component index " + std::to_string(i) + " is out of range [0, " +
+                            std::to_string(arc.dim()) + ")");
     }
     names.push_back(arc.component_names()[static_cast<std::size_t>(i)]);
   }
@@ -181,8 +178,7 @@ HybridArc select_components(const HybridArc& arc, std::span<const std::string> n
     if (it == known.end()) {
       std::string list;
       for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-      throw InvalidArgument("select_components: unknown component name '" + name + "' (the arc has: " +
-                            list + ")");
+      throw InvalidArgument("select_components: unknown component name '" + name + "' (the arc has: " + list + ")");
     }
     indices.push_back(static_cast<int>(it - known.begin()));
   }

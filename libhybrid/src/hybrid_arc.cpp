@@ -1,9 +1,9 @@
 #include "hybrid/hybrid_arc.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <cstdlib>
 #include <sstream>
 
 #include "hybrid/errors.hpp"
@@ -17,8 +17,8 @@ HybridArc::HybridArc(int dim, std::vector<std::string> component_names)
     for (int i = 0; i < dim; ++i) names_.push_back("x" + std::to_string(i + 1));
   }
   if (static_cast<int>(names_.size()) != dim) {
-    throw InvalidArgument("HybridArc: " + std::to_string(names_.size()) +
-                          " component names for dimension " + std::to_string(dim));
+    throw InvalidArgument("HybridArc: " + std::to_string(names_.size()) + " component names for dimension " +
+                          std::to_string(dim));
   }
 }
 
@@ -71,8 +71,7 @@ std::vector<FlowInterval> HybridArc::flow_intervals() const {
 
 FlowInterval HybridArc::flow_interval(long j) const {
   if (empty() || j < j_.front() || j > j_.back()) {
-    throw InvalidArgument("HybridArc::flow_interval: j = " + std::to_string(j) +
-                          " is not in the hybrid time domain");
+    throw InvalidArgument("HybridArc::flow_interval: j = " + std::to_string(j) + " is not in the hybrid time domain");
   }
   for (const FlowInterval& iv : flow_intervals()) {
     if (iv.j == j) return iv;
@@ -91,12 +90,11 @@ Eigen::VectorXd HybridArc::at(double t, long j) const {
   const std::size_t hi = static_cast<std::size_t>(last - j_.begin()) - 1;
   if (t < t_[lo] || t > t_[hi]) {
     std::ostringstream os;
-    os << "HybridArc::at: t = " << t << " is outside the flow interval [" << t_[lo] << ", "
-       << t_[hi] << "] of j = " << j;
+    os << "HybridArc::at: t = " << t << " is outside the flow interval [" << t_[lo] << ", " << t_[hi]
+       << "] of j = " << j;
     throw InvalidArgument(os.str());
   }
-  const auto it = std::lower_bound(t_.begin() + static_cast<long>(lo),
-                                   t_.begin() + static_cast<long>(hi) + 1, t);
+  const auto it = std::lower_bound(t_.begin() + static_cast<long>(lo), t_.begin() + static_cast<long>(hi) + 1, t);
   std::size_t k = static_cast<std::size_t>(it - t_.begin());
   if (t_[k] == t) return state(k);
   const std::size_t k0 = k - 1;
@@ -112,8 +110,7 @@ long HybridArc::J(double t) const {
   return j_[static_cast<std::size_t>(it - t_.begin()) - 1];
 }
 
-std::vector<double> HybridArc::evaluate(
-    const std::function<double(std::span<const double>)>& f) const {
+std::vector<double> HybridArc::evaluate(const std::function<double(std::span<const double>)>& f) const {
   std::vector<double> out;
   out.reserve(size());
   for (std::size_t k = 0; k < size(); ++k) out.push_back(f(x(k)));

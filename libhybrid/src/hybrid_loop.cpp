@@ -84,7 +84,8 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
   m_.jump(m_.context, x_.data(), successors_);
   const int count = static_cast<int>(successors_.size() / static_cast<std::size_t>(n_));
   if (count == 0) {
-    end(TerminationCause::left_C_and_D, "x is in D but the jump map returned no successor at t = " + std::to_string(t_));
+    end(TerminationCause::left_C_and_D,
+        "x is in D but the jump map returned no successor at t = " + std::to_string(t_));
     return false;
   }
   const int chosen = choose_successor(count);
@@ -115,8 +116,8 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
   if (!report_progress()) return false;
   if (zeno_run >= o_.zeno_jumps) {
     std::ostringstream os;
-    os << zeno_run << " consecutive jumps with at most " << o_.zeno_flow_time << " flow time between them, at t = " << t_
-       << " (zeno_jumps)";
+    os << zeno_run << " consecutive jumps with at most " << o_.zeno_flow_time
+       << " flow time between them, at t = " << t_ << " (zeno_jumps)";
     end(TerminationCause::zeno_suspected, os.str());
     return false;
   }
@@ -135,12 +136,20 @@ void Engine::end_without_flow(bool in_c, bool flow_blocked) {
 // (the segment stopped at an event, or no flow was possible).
 bool Engine::ended_by(SegmentEnd seg) {
   switch (seg) {
-    case SegmentEnd::reached_t: end(TerminationCause::t_reached, "reached the end of TSPAN"); return true;
-    case SegmentEnd::failure: end(TerminationCause::solver_failure, failure_); return true;
-    case SegmentEnd::not_finite: end(TerminationCause::state_not_finite, failure_); return true;
-    case SegmentEnd::cancelled: return true;  // report_progress() set the cause
+    case SegmentEnd::reached_t:
+      end(TerminationCause::t_reached, "reached the end of TSPAN");
+      return true;
+    case SegmentEnd::failure:
+      end(TerminationCause::solver_failure, failure_);
+      return true;
+    case SegmentEnd::not_finite:
+      end(TerminationCause::state_not_finite, failure_);
+      return true;
+    case SegmentEnd::cancelled:
+      return true;  // report_progress() set the cause
     case SegmentEnd::stopped:
-    case SegmentEnd::no_flow: return false;
+    case SegmentEnd::no_flow:
+      return false;
   }
   return false;
 }
@@ -162,9 +171,9 @@ SimulationResult simulate_erased(const ErasedModel& model, std::span<const doubl
   return detail::simulate_planned(model, x0, horizon, options, integrator, nullptr);
 }
 
-SimulationResult detail::simulate_planned(const ErasedModel& model, std::span<const double> x0,
-                                          const Horizon& horizon, const SimulationOptions& options,
-                                          FlowIntegrator& integrator, BranchPlan* plan) {
+SimulationResult detail::simulate_planned(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
+                                          const SimulationOptions& options, FlowIntegrator& integrator,
+                                          BranchPlan* plan) {
   options.validate();
   horizon.validate();
   if (static_cast<int>(x0.size()) != model.dim) {

@@ -63,9 +63,8 @@ std::vector<double> Interconnection::initial_state(const std::vector<std::vector
   std::vector<double> X;
   for (int k = 0; k < subsystem_count(); ++k) {
     if (static_cast<int>(states[k].size()) != subs_[k].state_dim) {
-      throw InvalidArgument("initial_state: subsystem " + subs_[k].name + " has " +
-                            std::to_string(subs_[k].state_dim) + " components, got " +
-                            std::to_string(states[k].size()));
+      throw InvalidArgument("initial_state: subsystem " + subs_[k].name + " has " + std::to_string(subs_[k].state_dim) +
+                            " components, got " + std::to_string(states[k].size()));
     }
     X.insert(X.end(), states[k].begin(), states[k].end());
   }
@@ -122,7 +121,8 @@ ErasedModel Interconnection::model() const {
   }
   ErasedModel m;
   m.dim = dim();
-  for (const auto& s : subs_) m.component_names.insert(m.component_names.end(), s.state_names.begin(), s.state_names.end());
+  for (const auto& s : subs_)
+    m.component_names.insert(m.component_names.end(), s.state_names.begin(), s.state_names.end());
   for (const auto& s : subs_) m.component_names.push_back("j_" + s.name);
   m.flow_set = StateSet::everything();
   m.jump_set = StateSet::nothing();

@@ -18,9 +18,12 @@ bool Engine::jump_preferred_on_c_and_d() {
     return c == 1;  // 1: jump, 0: flow
   }
   switch (o_.priority) {
-    case Priority::jump: return true;
-    case Priority::flow: return false;
-    case Priority::model: return m_.prefers_jump ? m_.prefers_jump(m_.context, current_point_) : true;
+    case Priority::jump:
+      return true;
+    case Priority::flow:
+      return false;
+    case Priority::model:
+      return m_.prefers_jump ? m_.prefers_jump(m_.context, current_point_) : true;
     case Priority::random:
       // One draw per visit of C ∩ D: a visit that chose to flow keeps flowing
       // until it leaves D (visit_flows_ is cleared then) or must jump.

@@ -64,21 +64,27 @@ void Horizon::validate() const {
 
 std::string_view to_string(TerminationCause cause) {
   switch (cause) {
-    case TerminationCause::t_reached: return "t_reached";
-    case TerminationCause::j_reached: return "j_reached";
-    case TerminationCause::left_C_and_D: return "left_C_and_D";
-    case TerminationCause::state_not_finite: return "state_not_finite";
-    case TerminationCause::solver_failure: return "solver_failure";
-    case TerminationCause::zeno_suspected: return "zeno_suspected";
-    case TerminationCause::cancelled: return "cancelled";
+    case TerminationCause::t_reached:
+      return "t_reached";
+    case TerminationCause::j_reached:
+      return "j_reached";
+    case TerminationCause::left_C_and_D:
+      return "left_C_and_D";
+    case TerminationCause::state_not_finite:
+      return "state_not_finite";
+    case TerminationCause::solver_failure:
+      return "solver_failure";
+    case TerminationCause::zeno_suspected:
+      return "zeno_suspected";
+    case TerminationCause::cancelled:
+      return "cancelled";
   }
   return "unknown";
 }
 
 TerminationCause termination_cause_from_string(std::string_view name) {
-  for (auto c : {TerminationCause::t_reached, TerminationCause::j_reached,
-                 TerminationCause::left_C_and_D, TerminationCause::state_not_finite,
-                 TerminationCause::solver_failure, TerminationCause::zeno_suspected,
+  for (auto c : {TerminationCause::t_reached, TerminationCause::j_reached, TerminationCause::left_C_and_D,
+                 TerminationCause::state_not_finite, TerminationCause::solver_failure, TerminationCause::zeno_suspected,
                  TerminationCause::cancelled}) {
     if (to_string(c) == name) return c;
   }

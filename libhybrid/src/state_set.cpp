@@ -36,11 +36,14 @@ StateSet StateSet::atom(std::string name, AtomFunction g, int reads) {
 int StateSet::compile(int node, int if_true, int if_false) {
   const Node& n = nodes_[node];
   switch (n.kind) {
-    case Kind::all: return if_true;
-    case Kind::none: return if_false;
+    case Kind::all:
+      return if_true;
+    case Kind::none:
+      return if_false;
     case Kind::atom: {
       const Atom& a = atoms_[n.atom];
-      program_.push_back(Step{n.atom, if_true, if_false, a.component, a.factor, a.bound, a.upper != a.negated ? -1.0 : 1.0});
+      program_.push_back(
+          Step{n.atom, if_true, if_false, a.component, a.factor, a.bound, a.upper != a.negated ? -1.0 : 1.0});
       return static_cast<int>(program_.size()) - 1;
     }
     case Kind::conjunction: {  // a && b: b only when a holds
@@ -109,11 +112,20 @@ StateSet operator!(const StateSet& a) {
   }
   for (auto& n : s.nodes_) {
     switch (n.kind) {
-      case StateSet::Kind::all: n.kind = StateSet::Kind::none; break;
-      case StateSet::Kind::none: n.kind = StateSet::Kind::all; break;
-      case StateSet::Kind::conjunction: n.kind = StateSet::Kind::disjunction; break;
-      case StateSet::Kind::disjunction: n.kind = StateSet::Kind::conjunction; break;
-      case StateSet::Kind::atom: break;
+      case StateSet::Kind::all:
+        n.kind = StateSet::Kind::none;
+        break;
+      case StateSet::Kind::none:
+        n.kind = StateSet::Kind::all;
+        break;
+      case StateSet::Kind::conjunction:
+        n.kind = StateSet::Kind::disjunction;
+        break;
+      case StateSet::Kind::disjunction:
+        n.kind = StateSet::Kind::conjunction;
+        break;
+      case StateSet::Kind::atom:
+        break;
     }
   }
   s.compile();
@@ -135,11 +147,16 @@ double StateSet::atom_value(int i, const double* x) const {
 bool StateSet::eval_truths(int node, const char* truth) const {
   const Node& n = nodes_[node];
   switch (n.kind) {
-    case Kind::all: return true;
-    case Kind::none: return false;
-    case Kind::atom: return truth[n.atom] != 0;
-    case Kind::conjunction: return eval_truths(n.lhs, truth) && eval_truths(n.rhs, truth);
-    case Kind::disjunction: return eval_truths(n.lhs, truth) || eval_truths(n.rhs, truth);
+    case Kind::all:
+      return true;
+    case Kind::none:
+      return false;
+    case Kind::atom:
+      return truth[n.atom] != 0;
+    case Kind::conjunction:
+      return eval_truths(n.lhs, truth) && eval_truths(n.rhs, truth);
+    case Kind::disjunction:
+      return eval_truths(n.lhs, truth) || eval_truths(n.rhs, truth);
   }
   return false;
 }
@@ -163,8 +180,8 @@ std::string bound_name(int component, const char* op, double value) {
 std::string StateSet::atom_text(const Atom& a, const std::vector<std::string>* components) const {
   // A component bound is renamed from its bound form, so a name such as
   // "x[1] >= 0" never has to be parsed back.
-  const bool named = components && a.component >= 0 && a.factor < 0 &&
-                     a.component < static_cast<int>(components->size());
+  const bool named =
+      components && a.component >= 0 && a.factor < 0 && a.component < static_cast<int>(components->size());
   const std::string name = named ? bound_name((*components)[a.component], a.upper ? "<=" : ">=", a.bound) : a.name;
   return a.negated ? "not(" + name + ")" : name;
 }
@@ -172,17 +189,24 @@ std::string StateSet::atom_text(const Atom& a, const std::vector<std::string>* c
 std::string StateSet::describe(int node, const std::vector<std::string>* components) const {
   const Node& n = nodes_[node];
   switch (n.kind) {
-    case Kind::all: return "everything";
-    case Kind::none: return "nothing";
-    case Kind::atom: return atom_text(atoms_[n.atom], components);
-    case Kind::conjunction: return "(" + describe(n.lhs, components) + " and " + describe(n.rhs, components) + ")";
-    case Kind::disjunction: return "(" + describe(n.lhs, components) + " or " + describe(n.rhs, components) + ")";
+    case Kind::all:
+      return "everything";
+    case Kind::none:
+      return "nothing";
+    case Kind::atom:
+      return atom_text(atoms_[n.atom], components);
+    case Kind::conjunction:
+      return "(" + describe(n.lhs, components) + " and " + describe(n.rhs, components) + ")";
+    case Kind::disjunction:
+      return "(" + describe(n.lhs, components) + " or " + describe(n.rhs, components) + ")";
   }
   return "";
 }
 
 std::string StateSet::describe() const { return describe(root_, nullptr); }
-std::string StateSet::describe(const std::vector<std::string>& components) const { return describe(root_, &components); }
+std::string StateSet::describe(const std::vector<std::string>& components) const {
+  return describe(root_, &components);
+}
 
 std::string StateSet::atom_name(int i) const { return atom_text(atoms_[i], nullptr); }
 std::string StateSet::atom_name(int i, const std::vector<std::string>& components) const {
@@ -207,7 +231,8 @@ void StateSet::require_components(int dim, const std::string& what) const {
 StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix) const {
   std::string who = prefix;  // "firefly1: " → "firefly1"
   while (!who.empty() && (who.back() == ' ' || who.back() == ':')) who.pop_back();
-  require_components(z_dim, "a set of subsystem " + (who.empty() ? std::string("(unnamed)") : who) + " over (state, inputs)");
+  require_components(z_dim,
+                     "a set of subsystem " + (who.empty() ? std::string("(unnamed)") : who) + " over (state, inputs)");
   StateSet s = *this;
   for (Atom& a : s.atoms_) {
     a.name = prefix + a.name;

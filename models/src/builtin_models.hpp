@@ -8,11 +8,11 @@
 
 namespace hybrid::models::builtin {
 
-void register_elementary_models(plugin::Registrar& r);    // elementary_models.cpp
-void register_friction_loops(plugin::Registrar& r);       // friction_loop_models.cpp
-void register_automata(plugin::Registrar& r);             // automaton_models.cpp
-void register_fireflies(plugin::Registrar& r);            // fireflies_model.cpp
-void register_paper_certificates(plugin::Registrar& r);   // paper_certificate_entries.cpp
+void register_elementary_models(plugin::Registrar& r);   // elementary_models.cpp
+void register_friction_loops(plugin::Registrar& r);      // friction_loop_models.cpp
+void register_automata(plugin::Registrar& r);            // automaton_models.cpp
+void register_fireflies(plugin::Registrar& r);           // fireflies_model.cpp
+void register_paper_certificates(plugin::Registrar& r);  // paper_certificate_entries.cpp
 
 // All of the above, in catalogue order (`hybridsim list`).
 inline void register_all(plugin::Registrar& r) {

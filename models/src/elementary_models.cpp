@@ -8,7 +8,8 @@
 namespace hybrid::models::builtin {
 
 void register_elementary_models(plugin::Registrar& r) {
-  r.add_model<BouncingBall>("bouncing-ball", "ball on a floor: C = {h >= 0}, D = {h <= 0, v <= 0}, g = (0, -restitution v)",
+  r.add_model<BouncingBall>("bouncing-ball",
+                            "ball on a floor: C = {h >= 0}, D = {h <= 0, v <= 0}, g = (0, -restitution v)",
                             {{"gravity", &BouncingBall::gravity, "gravitational acceleration (> 0)"},
                              {"restitution", &BouncingBall::restitution, "coefficient of restitution in [0, 1)"}},
                             {1.0, 0.0})
@@ -19,11 +20,13 @@ void register_elementary_models(plugin::Registrar& r) {
           "impacts accumulate at the Zeno time (closed form: t1 = sqrt(2 h0 / gravity), then a geometric series)\n");
   r.add_model<ResetOnEverything>("reset-everywhere", "C = D = R, f = 0, g = 0 (priority corner case)", {}, {1.0})
       .with_alias("reset_everywhere")
-      .with_description("C = D = R, flow x' = 0, jump x+ = 0: only the priority rule decides (jump: Zeno; flow: no jump)\n");
+      .with_description(
+          "C = D = R, flow x' = 0, jump x+ = 0: only the priority rule decides (jump: Zeno; flow: no jump)\n");
   r.add_model<RampWithReset>("ramp-reset", "C = {x <= ceiling}, D = R, f = 1, g = 0",
                              {{"ceiling", &RampWithReset::ceiling, "upper end of the flow set"}}, {0.0})
       .with_alias("ramp_reset")
-      .with_description("flow x' = 1 on C = {x <= ceiling}; jump x+ = 0 on D = R (with jump priority every point jumps)\n");
+      .with_description(
+          "flow x' = 1 on C = {x <= ceiling}; jump x+ = 0 on D = R (with jump priority every point jumps)\n");
   r.add_model<EmptySets>("empty-sets", "C = D = empty: a one-point solution", {}, {0.0})
       .with_alias("empty_sets")
       .with_description("C = D = empty: the solution is the single point x0 (left_C_and_D)\n");
@@ -42,7 +45,8 @@ void register_elementary_models(plugin::Registrar& r) {
           "far > 1 lies outside C and D and ends that branch (hybridsim run --explore lists every solution)\n");
   r.add_model<QuadraticBlowup>("quadratic-blowup", "x' = x^2: finite escape time 1/x0", {}, {1.0})
       .with_alias("quadratic_blowup")
-      .with_description("flow x' = x^2 on C = R: finite escape time 1/x0 (the run must stop with a failure, not hang)\n");
+      .with_description(
+          "flow x' = x^2 on C = R: finite escape time 1/x0 (the run must stop with a failure, not hang)\n");
 }
 
 }  // namespace hybrid::models::builtin

@@ -77,17 +77,19 @@ void register_paper_certificates(plugin::Registrar& r) {
   v25.sampling = paper_sampling<PidLoop, ResetPidLoop>(false);
 
   auto& v27 = r.add_certificate<HdeltaCoulomb>("Vbar27", {"hdelta-coulomb"}, {},
-                                              [](const HdeltaCoulomb& m) { return HdeltaLyapunov27{m.p}; });
+                                               [](const HdeltaCoulomb& m) { return HdeltaLyapunov27{m.p}; });
   v27.label = "Vbar (27)";
   v27.sampling = paper_sampling<HdeltaCoulomb>(true);
 
   auto& v35 = r.add_certificate<HdeltaResetCoulombShifted>(
-      "Vhat35", {"hdelta-reset-coulomb-shifted"}, {}, [](const HdeltaResetCoulombShifted& m) { return ShiftedLyapunov35{m.p}; });
+      "Vhat35", {"hdelta-reset-coulomb-shifted"}, {},
+      [](const HdeltaResetCoulombShifted& m) { return ShiftedLyapunov35{m.p}; });
   v35.label = "Vhat (35)";
   v35.sampling = paper_sampling<HdeltaResetCoulombShifted>(true);
 
-  auto& v37 = r.add_certificate<HdeltaCoulomb>("Vinf37", {"hdelta-stribeck-limit"}, {},
-                                              [](const HdeltaCoulomb& m) { return HdeltaLyapunov27{m.p, true}; });
+  auto& v37 = r.add_certificate<HdeltaCoulomb>("Vinf37", {"hdelta-stribeck-limit"}, {}, [](const HdeltaCoulomb& m) {
+    return HdeltaLyapunov27{m.p, true};
+  });
   v37.label = "Vbar_inf (37)";
   v37.sampling = paper_sampling<HdeltaCoulomb>(true);
 

@@ -49,10 +49,11 @@ std::vector<std::string> taken_names() {
 }
 
 void check_certificate(const plugin::CertificateEntry& c, const std::string& origin) {
-  if (!c.bind || c.dim <= 0) throw InvalidArgument("plugin " + origin + ": certificate '" + c.name + "' has no value function");
+  if (!c.bind || c.dim <= 0)
+    throw InvalidArgument("plugin " + origin + ": certificate '" + c.name + "' has no value function");
   if (c.models.empty()) throw InvalidArgument("plugin " + origin + ": certificate '" + c.name + "' names no model");
-  if (!c.sampling &&
-      (c.domain.lo.size() != static_cast<std::size_t>(c.dim) || c.domain.hi.size() != static_cast<std::size_t>(c.dim))) {
+  if (!c.sampling && (c.domain.lo.size() != static_cast<std::size_t>(c.dim) ||
+                      c.domain.hi.size() != static_cast<std::size_t>(c.dim))) {
     throw InvalidArgument("plugin " + origin + ": certificate '" + c.name + "' needs a sampling box with " +
                           std::to_string(c.dim) + " intervals");
   }

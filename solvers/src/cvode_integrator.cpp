@@ -31,14 +31,19 @@ std::string flag_name(long flag) {
 // non-finite f: the right-hand side wrapper fails for nothing else.
 FlowFailure failure_of(int flag) {
   switch (flag) {
-    case CV_TOO_MUCH_WORK: return FlowFailure::too_much_work;
-    case CV_ERR_FAILURE: return FlowFailure::error_test;
-    case CV_CONV_FAILURE: return FlowFailure::convergence;
+    case CV_TOO_MUCH_WORK:
+      return FlowFailure::too_much_work;
+    case CV_ERR_FAILURE:
+      return FlowFailure::error_test;
+    case CV_CONV_FAILURE:
+      return FlowFailure::convergence;
     case CV_RHSFUNC_FAIL:
     case CV_FIRST_RHSFUNC_ERR:
     case CV_REPTD_RHSFUNC_ERR:
-    case CV_UNREC_RHSFUNC_ERR: return FlowFailure::nonfinite_rhs;
-    default: return FlowFailure::other;
+    case CV_UNREC_RHSFUNC_ERR:
+      return FlowFailure::nonfinite_rhs;
+    default:
+      return FlowFailure::other;
   }
 }
 }  // namespace
@@ -116,8 +121,8 @@ struct CvodeIntegrator::Impl {
 
   void check(int flag, const char* call) {
     if (flag < 0) {
-      throw std::runtime_error(std::string("CVODE set-up failed in ") + call + ": " +
-                               flag_name(flag) + (last_error.empty() ? "" : " — " + last_error));
+      throw std::runtime_error(std::string("CVODE set-up failed in ") + call + ": " + flag_name(flag) +
+                               (last_error.empty() ? "" : " — " + last_error));
     }
   }
 
@@ -154,8 +159,8 @@ CvodeIntegrator::~CvodeIntegrator() {
   if (impl_->ctx) SUNContext_Free(&impl_->ctx);
 }
 
-void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions& options, double t0,
-                            const double* x0, double t_stop) {
+void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions& options, double t0, const double* x0,
+                            double t_stop) {
   Impl& s = *impl_;
   s.problem = problem;
   s.last_error.clear();

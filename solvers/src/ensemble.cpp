@@ -28,8 +28,8 @@ void validate_states(const ErasedRelayModel& model, const std::vector<std::vecto
     }
     for (int k = 0; k < model.dim; ++k) {
       if (!std::isfinite(x[k])) {
-        throw InvalidArgument("initial_states[" + std::to_string(i) + "] component " +
-                              model.component_names[k] + " is not finite");
+        throw InvalidArgument("initial_states[" + std::to_string(i) + "] component " + model.component_names[k] +
+                              " is not finite");
       }
     }
   }
@@ -47,8 +47,7 @@ int worker_count(int requested, std::size_t runs) {
 
 std::vector<MoreauResult> simulate_moreau_ensemble(const ErasedRelayModel& model,
                                                    const std::vector<std::vector<double>>& initial_states,
-                                                   const Horizon& horizon, const MoreauOptions& options,
-                                                   int threads) {
+                                                   const Horizon& horizon, const MoreauOptions& options, int threads) {
   const int workers = worker_count(threads, initial_states.size());
   // Refuse bad input on the calling thread, before any work starts.
   options.validate();

@@ -173,7 +173,8 @@ class MoreauRun {
     Resets res{false, stored, time_of(k)};
     do {
       if (j_ >= horizon_.j) {
-        end(TerminationCause::j_reached, "a jump was due at t = " + std::to_string(res.t) + " but j is the end of JSPAN");
+        end(TerminationCause::j_reached,
+            "a jump was due at t = " + std::to_string(res.t) + " but j is the end of JSPAN");
         res.ended = true;
         return res;
       }

@@ -10,9 +10,12 @@ namespace hybrid {
 
 std::string_view to_string(MoreauVariant v) {
   switch (v) {
-    case MoreauVariant::algorithm1: return "algorithm1";
-    case MoreauVariant::prox: return "prox";
-    case MoreauVariant::theta: return "theta";
+    case MoreauVariant::algorithm1:
+      return "algorithm1";
+    case MoreauVariant::prox:
+      return "prox";
+    case MoreauVariant::theta:
+      return "theta";
   }
   return "unknown";
 }
@@ -34,7 +37,8 @@ void MoreauOptions::validate() const {
   if (!(theta >= 0.5 && theta <= 1.0)) bad("theta", theta, "must be in [0.5, 1]");
   if (!(mu >= 0.0) || !std::isfinite(mu)) bad("mu", mu, "must be >= 0 (0: automatic)");
   if (!(fixed_point_tolerance > 0.0)) bad("fixed_point_tolerance", fixed_point_tolerance, "must be > 0");
-  if (max_fixed_point_iterations <= 0) bad("max_fixed_point_iterations", static_cast<double>(max_fixed_point_iterations), "must be > 0");
+  if (max_fixed_point_iterations <= 0)
+    bad("max_fixed_point_iterations", static_cast<double>(max_fixed_point_iterations), "must be > 0");
   if (sample_every <= 0) bad("sample_every", static_cast<double>(sample_every), "must be >= 1");
   if (!(set_tolerance >= 0.0)) bad("set_tolerance", set_tolerance, "must be >= 0");
   if (zeno_jumps <= 0) bad("zeno_jumps", static_cast<double>(zeno_jumps), "must be > 0");
@@ -59,13 +63,20 @@ MoreauResult simulate_moreau(const ErasedRelayModel& model, std::span<const doub
   // Fixed-size code for the dimensions of the catalogue's relay models and
   // small user models; one dynamic-size copy for the rest.
   switch (n) {
-    case 1: return detail::run_moreau<1>(model, x0, horizon, options);
-    case 2: return detail::run_moreau<2>(model, x0, horizon, options);
-    case 3: return detail::run_moreau<3>(model, x0, horizon, options);
-    case 4: return detail::run_moreau<4>(model, x0, horizon, options);
-    case 5: return detail::run_moreau<5>(model, x0, horizon, options);
-    case 6: return detail::run_moreau<6>(model, x0, horizon, options);
-    default: return detail::run_moreau<Eigen::Dynamic>(model, x0, horizon, options);
+    case 1:
+      return detail::run_moreau<1>(model, x0, horizon, options);
+    case 2:
+      return detail::run_moreau<2>(model, x0, horizon, options);
+    case 3:
+      return detail::run_moreau<3>(model, x0, horizon, options);
+    case 4:
+      return detail::run_moreau<4>(model, x0, horizon, options);
+    case 5:
+      return detail::run_moreau<5>(model, x0, horizon, options);
+    case 6:
+      return detail::run_moreau<6>(model, x0, horizon, options);
+    default:
+      return detail::run_moreau<Eigen::Dynamic>(model, x0, horizon, options);
   }
 }
 

@@ -57,8 +57,9 @@ class MoreauStepper {
     if (!(cB_ > 0.0)) throw InvalidArgument("relay model: cᵀB must be > 0 (got " + std::to_string(cB_) + ")");
     if (o.variant == MoreauVariant::theta) prepare_theta();
     if (o.variant == MoreauVariant::algorithm1 && !m.pid) {
-      throw InvalidArgument("variant algorithm1 needs a PID loop in physical coordinates (the paper's closed loops); "
-                            "use prox or theta for this model");
+      throw InvalidArgument(
+          "variant algorithm1 needs a PID loop in physical coordinates (the paper's closed loops); "
+          "use prox or theta for this model");
     }
     if (m.pid) {
       const auto& p = *m.pid;
@@ -66,8 +67,8 @@ class MoreauStepper {
       // σ, φ and v are overwritten by Algorithm 1's update, a declared dwell
       // timer is advanced inline; only the other components (logic
       // variables, undeclared timers) need the smooth flow.
-      if (p.timer >= 0 && (p.timer == p.sigma || p.timer == p.phi || p.timer == p.v || p.timer >= n() ||
-                           !(p.timer_delta > 0.0))) {
+      if (p.timer >= 0 &&
+          (p.timer == p.sigma || p.timer == p.phi || p.timer == p.v || p.timer >= n() || !(p.timer_delta > 0.0))) {
         throw InvalidArgument("PID loop: the dwell timer must be a component other than sigma, phi, v, with delta > 0");
       }
       timer_ = p.timer;
@@ -87,8 +88,12 @@ class MoreauStepper {
     const bool standard = m.pid && m.pid->sigma == 0 && m.pid->phi == 1 && m.pid->v == 2 && o.setpoint == 0.0 &&
                           !std::signbit(o.setpoint);
     switch (o.variant) {
-      case MoreauVariant::theta: kind_ = Kind::theta; break;
-      case MoreauVariant::algorithm1: kind_ = standard ? Kind::algorithm1_standard : Kind::algorithm1; break;
+      case MoreauVariant::theta:
+        kind_ = Kind::theta;
+        break;
+      case MoreauVariant::algorithm1:
+        kind_ = standard ? Kind::algorithm1_standard : Kind::algorithm1;
+        break;
       case MoreauVariant::prox:
         kind_ = !m.pid ? Kind::prox : standard ? Kind::prox_pid_standard : Kind::prox_pid;
         break;
@@ -98,12 +103,18 @@ class MoreauStepper {
   // One step from x into x_next; returns the multiplier λ.
   double step(const double* x, double* x_next, long& fp_iterations) {
     switch (kind_) {
-      case Kind::theta: return step_theta(x, x_next);
-      case Kind::algorithm1: return step_physical<true, false>(x, x_next, fp_iterations);
-      case Kind::algorithm1_standard: return step_physical<true, true>(x, x_next, fp_iterations);
-      case Kind::prox_pid: return step_physical<false, false>(x, x_next, fp_iterations);
-      case Kind::prox_pid_standard: return step_physical<false, true>(x, x_next, fp_iterations);
-      case Kind::prox: return step_prox(x, x_next);
+      case Kind::theta:
+        return step_theta(x, x_next);
+      case Kind::algorithm1:
+        return step_physical<true, false>(x, x_next, fp_iterations);
+      case Kind::algorithm1_standard:
+        return step_physical<true, true>(x, x_next, fp_iterations);
+      case Kind::prox_pid:
+        return step_physical<false, false>(x, x_next, fp_iterations);
+      case Kind::prox_pid_standard:
+        return step_physical<false, true>(x, x_next, fp_iterations);
+      case Kind::prox:
+        return step_prox(x, x_next);
     }
     return std::numeric_limits<double>::quiet_NaN();
   }
@@ -170,8 +181,8 @@ class MoreauStepper {
     // λ strictly inside [−F̄_s, F̄_s] is a stick: (13) then forces v_E = 0, the
     // limit of the iterates (whose residue is of the order of the tolerance).
     const double vE = std::abs(lambda) < c.Fs_bar ? 0.0 : free_v + c.dt_m * lambda;  // line 14
-    const double sM = sA + c.half_dt * vA;  // line 4
-    const double sE = sM + c.half_dt * vE;  // line 15
+    const double sM = sA + c.half_dt * vA;                                           // line 4
+    const double sE = sM + c.half_dt * vE;                                           // line 15
     // Line 5 of the next step needs only s_A[k] and s_A[k+1] = s_E[k]: the
     // running sum through the end of this step, stored in φ.
     const double xc_next = xc + c.half_dt * ((sA - r) + (sE - r));

@@ -149,8 +149,8 @@ OdeintIntegrator::OdeintIntegrator() : impl_(std::make_unique<Impl>()) {}
 
 OdeintIntegrator::~OdeintIntegrator() = default;
 
-void OdeintIntegrator::start(const FlowProblem& problem, const SimulationOptions& options, double t0,
-                             const double* x0, double t_stop) {
+void OdeintIntegrator::start(const FlowProblem& problem, const SimulationOptions& options, double t0, const double* x0,
+                             double t_stop) {
   Impl& s = *impl_;
   s.problem = problem;
   // max_dt = 0 is odeint's "no limit".
@@ -173,8 +173,9 @@ void OdeintIntegrator::start(const FlowProblem& problem, const SimulationOptions
 StepReport OdeintIntegrator::advance() {
   Impl& s = *impl_;
   if (s.steps >= s.max_steps) {
-    return s.failure(FlowFailure::too_much_work, "ODEINT_TOO_MUCH_WORK: more than max_internal_steps = " + std::to_string(s.max_steps) +
-                     " internal steps in one flow segment");
+    return s.failure(FlowFailure::too_much_work,
+                     "ODEINT_TOO_MUCH_WORK: more than max_internal_steps = " + std::to_string(s.max_steps) +
+                         " internal steps in one flow segment");
   }
   const double t = s.dense.current_time();
   try {
@@ -192,8 +193,9 @@ StepReport OdeintIntegrator::advance() {
     s.dense.do_step(Impl::Rhs{&s});
   } catch (const NonFiniteDerivative& e) {
     return s.failure(FlowFailure::nonfinite_rhs, "ODEINT_RHS_NOT_FINITE: the right-hand side returned component " +
-                     std::to_string(e.component) + " = " + number(e.value) + " at stage time " +
-                     number(e.stage_time) + " of a step from t = " + number(t));
+                                                     std::to_string(e.component) + " = " + number(e.value) +
+                                                     " at stage time " + number(e.stage_time) +
+                                                     " of a step from t = " + number(t));
   } catch (const odeint::step_adjustment_error& e) {
     return s.failure(FlowFailure::error_test, std::string("ODEINT_STEP_ADJUSTMENT_ERROR: ") + e.what());
   } catch (const std::exception& e) {
@@ -204,8 +206,8 @@ StepReport OdeintIntegrator::advance() {
   const State& xc = s.dense.current_state();
   for (int i = 0; i < s.dim; ++i) {
     if (!std::isfinite(xc[i])) {
-      return s.failure(FlowFailure::nonfinite_state, "ODEINT_STATE_NOT_FINITE: component " + std::to_string(i) + " = " + number(xc[i]) +
-                       " after a step from t = " + number(t));
+      return s.failure(FlowFailure::nonfinite_state, "ODEINT_STATE_NOT_FINITE: component " + std::to_string(i) + " = " +
+                                                         number(xc[i]) + " after a step from t = " + number(t));
     }
   }
   StepReport r;
@@ -230,8 +232,9 @@ StepReport OdeintIntegrator::advance() {
   // t + h == t). Below the engine's time resolution (100 ulp, the width it
   // brackets crossings to) a step tells the engine nothing.
   if (r.t - r.step_begin < 100.0 * kEps * std::abs(r.t)) {
-    StepReport f = s.failure(FlowFailure::step_too_small, "ODEINT_STEP_TOO_SMALL: accepted step h = " + number(r.t - r.step_begin) +
-                             " is below the time resolution 100 ulp(t)");
+    StepReport f = s.failure(FlowFailure::step_too_small,
+                             "ODEINT_STEP_TOO_SMALL: accepted step h = " + number(r.t - r.step_begin) +
+                                 " is below the time resolution 100 ulp(t)");
     f.t = t;  // the last time that still described the state
     return f;
   }

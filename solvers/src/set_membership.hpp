@@ -13,9 +13,11 @@ namespace hybrid::detail {
 class SetMembership {
  public:
   SetMembership(const StateSet& set, double tol)
-      : set_(set), tol_(tol), kind_(set.is_everything() ? Kind::everywhere
-                                    : set.is_nothing()  ? Kind::nowhere
-                                                        : Kind::formula) {}
+      : set_(set),
+        tol_(tol),
+        kind_(set.is_everything() ? Kind::everywhere
+              : set.is_nothing()  ? Kind::nowhere
+                                  : Kind::formula) {}
 
   bool everywhere() const { return kind_ == Kind::everywhere; }
   bool nowhere() const { return kind_ == Kind::nowhere; }

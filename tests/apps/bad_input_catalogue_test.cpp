@@ -6,6 +6,7 @@
 // the arc so far is kept and written.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,7 +14,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "hybrid/errors.hpp"
@@ -25,8 +25,8 @@
 #include "hybrid/solvers/cvode_integrator.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/odeint_integrator.hpp"
-#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
+#include "hybridsim_in_process.hpp"
 
 namespace {
 
@@ -80,7 +80,8 @@ const std::vector<BadInput>& catalogue() {
       {"UnknownSolver", {"run", "bouncing_ball", "--solver", "euler"}, "--solver: euler"},
       {"UnknownMethod", {"run", "bouncing_ball", "--method", "rk4"}, "--method: rk4"},
       {"UnknownJumpSelection", {"run", "bouncing_ball", "--jump-selection", "sometimes"}, "--jump-selection"},
-      {"UnknownMoreauVariant", {"run", "pid-coulomb", "--solver", "moreau", "--moreau-variant", "foo"},
+      {"UnknownMoreauVariant",
+       {"run", "pid-coulomb", "--solver", "moreau", "--moreau-variant", "foo"},
        "--moreau-variant: foo"},
       {"NonNumericOptionValue", {"run", "bouncing_ball", "--rtol", "abc"}, "--rtol = abc"},
       {"NegativeSeed", {"run", "bouncing_ball", "--seed", "-1"}, "--seed: must be an integer >= 0"},
@@ -88,22 +89,28 @@ const std::vector<BadInput>& catalogue() {
       {"UnknownModel", {"run", "no_such_model"}, "unknown model 'no_such_model'"},
       {"EmptyModelName", {"run", ""}, "unknown model ''"},
       {"UnknownParameter", {"run", "bouncing_ball", "--param", "mass=1"}, "has no parameter 'mass'"},
-      {"ParameterWithoutValue", {"run", "pid-coulomb", "--solver", "moreau", "--param", "kp"},
+      {"ParameterWithoutValue",
+       {"run", "pid-coulomb", "--solver", "moreau", "--param", "kp"},
        "--param: expected NAME=VALUE, got 'kp'"},
       {"ParameterWithoutName", {"run", "bouncing_ball", "--param", "=3"}, "expected NAME=VALUE, got '=3'"},
       {"ParameterEmptyValue", {"run", "bouncing_ball", "--param", "gravity="}, "parameter gravity: '' is not a number"},
-      {"ParameterNotANumber", {"run", "bouncing_ball", "--param", "restitution=abc"},
+      {"ParameterNotANumber",
+       {"run", "bouncing_ball", "--param", "restitution=abc"},
        "parameter restitution: 'abc' is not a number"},
       {"ParameterNaN", {"run", "bouncing_ball", "--param", "restitution=nan"}, "restitution: NaN is not allowed"},
       {"ParameterInfinite", {"run", "bouncing_ball", "--param", "restitution=inf"}, "restitution = inf is not finite"},
-      {"ParameterOutOfRange", {"run", "bouncing_ball", "--param", "restitution=1.5"}, "restitution = 1.500000 is invalid"},
+      {"ParameterOutOfRange",
+       {"run", "bouncing_ball", "--param", "restitution=1.5"},
+       "restitution = 1.500000 is invalid"},
       {"ParameterBadChoice", {"run", "hdelta-reset-coulomb", "--param", "reading=sometimes"}, "deterministic|literal"},
-      {"HurwitzViolated", {"run", "pid-coulomb", "--solver", "moreau", "--param", "kd=0.5"},
+      {"HurwitzViolated",
+       {"run", "pid-coulomb", "--solver", "moreau", "--param", "kd=0.5"},
        "Hurwitz condition: kp kd > ki fails"},
       // --- initial state ---
       {"X0NaN", {"run", "bouncing_ball", "--x0", "nan,0"}, "--x0 component height: NaN is not allowed"},
       {"X0Infinite", {"run", "bouncing_ball", "--x0", "inf,0"}, "x0 component height = inf is not finite"},
-      {"X0NamedMinusInfinity", {"run", "bouncing_ball", "--x0", "velocity=-inf"},
+      {"X0NamedMinusInfinity",
+       {"run", "bouncing_ball", "--x0", "velocity=-inf"},
        "x0 component velocity = -inf is not finite"},
       {"X0Overflow", {"run", "bouncing_ball", "--x0", "1e999,0"}, "x0 component height = inf is not finite"},
       {"X0TooFewComponents", {"run", "bouncing_ball", "--x0", "1"}, "the model has 2 components, got 1 values"},
@@ -111,22 +118,28 @@ const std::vector<BadInput>& catalogue() {
       {"X0UnknownComponent", {"run", "bouncing_ball", "--x0", "speed=1"}, "unknown component 'speed'"},
       {"X0NotANumber", {"run", "bouncing_ball", "--x0", "1,fast"}, "component velocity: 'fast' is not a number"},
       {"X0EmptyComponent", {"run", "bouncing_ball", "--x0", "1,"}, "component velocity: empty value"},
-      {"X0OutsideXi", {"run", "hdelta-coulomb", "--x0", "2,0,0,0.5,0"}, "outside the constraint set Xi of hdelta-coulomb"},
+      {"X0OutsideXi",
+       {"run", "hdelta-coulomb", "--x0", "2,0,0,0.5,0"},
+       "outside the constraint set Xi of hdelta-coulomb"},
       // Not an error: a warning (docs/user_guide.md, "Bad input").
-      {"X0OutsideCAndDWarns", {"run", "bouncing_ball", "--x0", "-1,1"},
-       "warning: x0 (height = -1, velocity = 1) is outside C and D", 0},
+      {"X0OutsideCAndDWarns",
+       {"run", "bouncing_ball", "--x0", "-1,1"},
+       "warning: x0 (height = -1, velocity = 1) is outside C and D",
+       0},
       // --- spans ---
       {"TspanReversed", {"run", "bouncing_ball", "--tspan", "5,1"}, "tspan [5, 1] is reversed"},
       {"TspanEmpty", {"run", "bouncing_ball", "--tspan", "1,1"}, "tspan [1, 1] is empty"},
       {"TspanMalformed", {"run", "bouncing_ball", "--tspan", "0,1,2"}, "--tspan: expected T0,T1, got '0,1,2'"},
       {"TspanNaN", {"run", "bouncing_ball", "--tspan", "nan,1"}, "--tspan start: NaN is not allowed"},
       {"TspanInfiniteStart", {"run", "bouncing_ball", "--tspan", "-inf,1"}, "tspan start = -inf is invalid"},
-      {"HorizonUnbounded", {"run", "bouncing_ball", "--tspan", "0,inf", "--jspan", "0,9223372036854775807"},
+      {"HorizonUnbounded",
+       {"run", "bouncing_ball", "--tspan", "0,inf", "--jspan", "0,9223372036854775807"},
        "horizon is unbounded"},
       {"JspanNegative", {"run", "bouncing_ball", "--jspan", "-1,5"}, "jspan start = -1 is invalid: must be >= 0"},
       {"JspanReversed", {"run", "bouncing_ball", "--jspan", "3,1"}, "jspan [3, 1] is reversed"},
       {"JspanNotIntegers", {"run", "bouncing_ball", "--jspan", "a,b"}, "--jspan start: 'a' is not an integer"},
-      {"JspanOutOfRange", {"run", "bouncing_ball", "--jspan", "0,99999999999999999999"},
+      {"JspanOutOfRange",
+       {"run", "bouncing_ball", "--jspan", "0,99999999999999999999"},
        "--jspan end: '99999999999999999999' is out of range"},
       // --- integrator options ---
       {"RtolZero", {"run", "bouncing_ball", "--rtol", "0"}, "rtol = 0 is invalid"},
@@ -136,55 +149,73 @@ const std::vector<BadInput>& catalogue() {
       {"AtolZero", {"run", "bouncing_ball", "--atol", "0"}, "atol = 0 is invalid"},
       {"MaxStepZero", {"run", "bouncing_ball", "--max-step", "0"}, "max_step = 0 is invalid"},
       {"InteriorSamplesNegative", {"run", "bouncing_ball", "--interior-samples", "-1"}, "interior_samples = -1"},
-      {"JumpProbabilityAboveOne", {"run", "ramp_reset", "--priority", "random", "--jump-probability", "2"},
+      {"JumpProbabilityAboveOne",
+       {"run", "ramp_reset", "--priority", "random", "--jump-probability", "2"},
        "jump_probability = 2 is invalid"},
       {"MaxSolutionsZero", {"run", "branching_reset", "--explore", "--max-solutions", "0"}, "max_solutions = 0"},
-      {"SettleThresholdNegative", {"run", "pid-coulomb", "--solver", "moreau", "--settle-threshold", "-1"},
+      {"SettleThresholdNegative",
+       {"run", "pid-coulomb", "--solver", "moreau", "--settle-threshold", "-1"},
        "--settle-threshold = -1.000000 is invalid"},
       // --- Moreau ---
       {"MoreauStepZero", {"run", "pid-coulomb", "--solver", "moreau", "--dt", "0"}, "h = 0 is invalid"},
       {"MoreauStepNegative", {"run", "pid-coulomb", "--solver", "moreau", "--dt", "-1e-3"}, "h = -0.001 is invalid"},
-      {"ThetaBelowHalf", {"run", "pid-coulomb", "--solver", "moreau", "--moreau-variant", "theta", "--theta", "0.2"},
+      {"ThetaBelowHalf",
+       {"run", "pid-coulomb", "--solver", "moreau", "--moreau-variant", "theta", "--theta", "0.2"},
        "theta = 0.2 is invalid: must be in [0.5, 1]"},
-      {"ThetaAboveOne", {"run", "pid-coulomb", "--solver", "moreau", "--moreau-variant", "theta", "--theta", "1.5"},
+      {"ThetaAboveOne",
+       {"run", "pid-coulomb", "--solver", "moreau", "--moreau-variant", "theta", "--theta", "1.5"},
        "theta = 1.5 is invalid"},
       {"SampleEveryZero", {"run", "pid-coulomb", "--solver", "moreau", "--sample-every", "0"}, "sample_every = 0"},
       {"RelayWithCvode", {"run", "pid-coulomb", "--solver", "cvode"}, "--solver moreau"},
       {"MoreauOnSingleValuedFlow", {"run", "bouncing_ball", "--solver", "moreau"}, "needs a relay inclusion"},
       // --- output files (checked before the run) ---
-      {"OutUnwritable", {"run", "bouncing_ball", "--out", "/nonexistent/dir/x.csv"},
+      {"OutUnwritable",
+       {"run", "bouncing_ball", "--out", "/nonexistent/dir/x.csv"},
        "--out: cannot write '/nonexistent/dir/x.csv': directory '/nonexistent/dir' does not exist"},
-      {"SummaryUnwritable", {"run", "bouncing_ball", "--summary", "/nonexistent/dir/x.json"},
+      {"SummaryUnwritable",
+       {"run", "bouncing_ball", "--summary", "/nonexistent/dir/x.json"},
        "--summary: cannot write '/nonexistent/dir/x.json'"},
       {"OutIsADirectory", {"run", "bouncing_ball", "--out", "."}, "--out: '.' is a directory"},
       // --- compare ---
-      {"CompareUnknownModel", {"compare", "--inclusion", "nope", "--automaton", "hdelta-coulomb", "--x0", "2,0,0"},
+      {"CompareUnknownModel",
+       {"compare", "--inclusion", "nope", "--automaton", "hdelta-coulomb", "--x0", "2,0,0"},
        "unknown model 'nope'"},
       {"CompareRolesSwapped",
        {"compare", "--inclusion", "hdelta-coulomb", "--automaton", "pid-coulomb", "--x0", "2,0,0"},
        "not a relay inclusion"},
-      {"CompareX0Components", {"compare", "--inclusion", "pid-coulomb", "--automaton", "hdelta-coulomb", "--x0", "2,0"},
+      {"CompareX0Components",
+       {"compare", "--inclusion", "pid-coulomb", "--automaton", "hdelta-coulomb", "--x0", "2,0"},
        "the model has 3 components, got 2 values"},
       {"CompareUnknownParameter",
        {"compare", "--inclusion", "pid-coulomb", "--automaton", "hdelta-coulomb", "--x0", "2,0,0", "--param", "mass=3"},
        "neither model has a parameter 'mass'"},
       // --- several initial states ---
-      {"EnsembleX0Components", {"run", "bouncing_ball", "--x0", "1,0", "--x0", "1,0,3"},
+      {"EnsembleX0Components",
+       {"run", "bouncing_ball", "--x0", "1,0", "--x0", "1,0,3"},
        "the model has 2 components, got 3 values"},
-      {"ThreadsNegative", {"run", "bouncing_ball", "--x0", "1,0", "--x0", "2,0", "--threads", "-1"},
+      {"ThreadsNegative",
+       {"run", "bouncing_ball", "--x0", "1,0", "--x0", "2,0", "--threads", "-1"},
        "--threads = -1 is invalid: must be >= 0"},
-      {"ExploreWithSeveralX0", {"run", "branching_reset", "--explore", "--x0", "0", "--x0", "1"},
+      {"ExploreWithSeveralX0",
+       {"run", "branching_reset", "--explore", "--x0", "0", "--x0", "1"},
        "--explore takes one initial state, got 2"},
       // --- config files (written by SetUpTestSuite; tests/apps/run_config_test.cpp has more) ---
       {"ConfigSyntaxError", {"run", "--config", "bad_cfg_syntax.toml"}, "bad_cfg_syntax.toml:3:8: TOML syntax error"},
-      {"ConfigJsonSyntaxError", {"run", "--config", "bad_cfg_syntax.json"}, "bad_cfg_syntax.json:3:24: JSON syntax error"},
+      {"ConfigJsonSyntaxError",
+       {"run", "--config", "bad_cfg_syntax.json"},
+       "bad_cfg_syntax.json:3:24: JSON syntax error"},
       {"ConfigUnknownKey", {"run", "--config", "bad_cfg_key.toml"}, "bad_cfg_key.toml:3:1: unknown key 'solver.rtoll'"},
-      {"ConfigWrongType", {"run", "--config", "bad_cfg_type.toml"},
+      {"ConfigWrongType",
+       {"run", "--config", "bad_cfg_type.toml"},
        "bad_cfg_type.toml:4:1: horizon.t must be a number, got string"},
-      {"ConfigBadValue", {"run", "--config", "bad_cfg_value.json"},
+      {"ConfigBadValue",
+       {"run", "--config", "bad_cfg_value.json"},
        "bad_cfg_value.json:3:14: solver.rtol: rtol = -1 is invalid"},
-      {"ConfigMissingModel", {"run", "--config", "bad_cfg_nomodel.toml"}, "bad_cfg_nomodel.toml:1:1: missing key 'model'"},
-      {"ConfigUnknownModel", {"run", "--config", "bad_cfg_model.toml"},
+      {"ConfigMissingModel",
+       {"run", "--config", "bad_cfg_nomodel.toml"},
+       "bad_cfg_nomodel.toml:1:1: missing key 'model'"},
+      {"ConfigUnknownModel",
+       {"run", "--config", "bad_cfg_model.toml"},
        "bad_cfg_model.toml:1:1: model: unknown model 'no_such_model'"},
       {"ConfigWrongExtension", {"run", "--config", "bad_cfg.yaml"}, "'bad_cfg.yaml' must end in .toml or .json"},
       {"ConfigMissingFile", {"run", "--config", "no_such_config.toml"}, "cannot open 'no_such_config.toml'"},
@@ -192,19 +223,26 @@ const std::vector<BadInput>& catalogue() {
       {"ArcUnknownCommand", {"arc", "frob"}, "unknown arc command 'frob'"},
       {"ArcWithoutCommand", {"arc"}, "arc needs a command"},
       {"ArcStatsMissingFile", {"arc", "stats", "no_such_file.csv"}, "cannot open 'no_such_file.csv' for reading"},
-      {"ArcStatsMalformedCell", {"arc", "stats", "bad_input_cell.csv"},
+      {"ArcStatsMalformedCell",
+       {"arc", "stats", "bad_input_cell.csv"},
        "bad_input_cell.csv:3: column j: 'abc' is not a number"},
-      {"ArcStatsShortRow", {"arc", "stats", "bad_input_short.csv"}, "bad_input_short.csv:3: 2 values, the header has 3"},
+      {"ArcStatsShortRow",
+       {"arc", "stats", "bad_input_short.csv"},
+       "bad_input_short.csv:3: 2 values, the header has 3"},
       {"ArcStatsBadHeader", {"arc", "stats", "bad_input_header.csv"}, "header must be t,j,<components>"},
       {"ArcStatsEmptyFile", {"arc", "stats", "bad_input_empty.csv"}, "bad_input_empty.csv: empty file"},
       {"ArcStatsTimeGoesBack", {"arc", "stats", "bad_input_backwards.csv"}, "not a hybrid time domain"},
       {"ArcClosenessMissingSecond", {"arc", "closeness", "bad_input_ok.csv", "no_such_file.csv"}, "no_such_file.csv"},
       {"ArcResampleZeroStep", {"arc", "resample", "bad_input_ok.csv", "--dt", "0"}, "--dt must be > 0"},
-      {"ArcResamplePolicy", {"arc", "resample", "bad_input_ok.csv", "--dt", "0.1", "--policy", "sideways"},
+      {"ArcResamplePolicy",
+       {"arc", "resample", "bad_input_ok.csv", "--dt", "0.1", "--policy", "sideways"},
        "--policy: sideways"},
-      {"ArcRestrictReversed", {"arc", "restrict", "bad_input_ok.csv", "--t", "5,1"}, "t_lo = 5 must not exceed t_hi = 1"},
+      {"ArcRestrictReversed",
+       {"arc", "restrict", "bad_input_ok.csv", "--t", "5,1"},
+       "t_lo = 5 must not exceed t_hi = 1"},
       {"ArcRestrictOneValue", {"arc", "restrict", "bad_input_ok.csv", "--t", "1"}, "--t"},
-      {"ArcSelectUnknownComponent", {"arc", "select", "bad_input_ok.csv", "--components", "mass"},
+      {"ArcSelectUnknownComponent",
+       {"arc", "select", "bad_input_ok.csv", "--components", "mass"},
        "unknown component name 'mass'"},
   };
   return cases;
@@ -235,8 +273,8 @@ TEST_P(BadInputCatalogue, ExitStatusAndOneLineNamingTheProblem) {
   const CliRun r = hybridsim(c.args);
   RecordProperty("message", r.err.substr(0, r.err.size() - (r.err.empty() ? 0 : 1)));
   EXPECT_EQ(r.status, c.status) << c << "\nstdout: " << r.out << "\nstderr: " << r.err;
-  EXPECT_NE(r.err.find(c.mentions), std::string::npos) << c << "\nexpected the message to name: " << c.mentions
-                                                       << "\ngot: " << r.err;
+  EXPECT_NE(r.err.find(c.mentions), std::string::npos)
+      << c << "\nexpected the message to name: " << c.mentions << "\ngot: " << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c << ": one line, got: " << r.err;
   EXPECT_EQ(r.err.rfind(c.status == 2 ? "hybridsim: error: " : "hybridsim: warning: ", 0), 0u) << r.err;
   if (c.status == 2) EXPECT_TRUE(r.out.empty()) << c << ": nothing on stdout for bad input, got: " << r.out;
@@ -251,8 +289,8 @@ TEST(BadInputCatalogueSize, AtLeastThirtyCases) { EXPECT_GE(catalogue().size(), 
 // run does not end with nothing written.
 TEST(BadInputCatalogueOutputs, UnwritableOutputIsRefusedBeforeTheRun) {
   std::remove("bad_input_before.json");
-  const CliRun r = hybridsim({"run", "bouncing_ball", "--summary", "bad_input_before.json", "--out",
-                              "/nonexistent/dir/x.csv"});
+  const CliRun r =
+      hybridsim({"run", "bouncing_ball", "--summary", "bad_input_before.json", "--out", "/nonexistent/dir/x.csv"});
   EXPECT_EQ(r.status, 2);
   EXPECT_FALSE(std::ifstream("bad_input_before.json").good()) << "the summary must not be written either";
 }
@@ -294,8 +332,9 @@ TEST(BadInputFromCpp, SimulateRefusesNonFiniteInitialStates) {
   EXPECT_EQ(inf_msg, "x0 component height = inf is not finite");
   // The command line says the same, with the option's dashes.
   EXPECT_EQ(message_of(hybridsim({"run", "bouncing_ball", "--x0", "inf,0"})), "--" + inf_msg);
-  const std::string nan_msg =
-      thrown_message([&] { hybrid::simulate(ball, {0.0, std::numeric_limits<double>::quiet_NaN()}, horizon); });
+  const std::string nan_msg = thrown_message([&] {
+    hybrid::simulate(ball, {0.0, std::numeric_limits<double>::quiet_NaN()}, horizon);
+  });
   EXPECT_NE(nan_msg.find("x0 component velocity"), std::string::npos) << nan_msg;
   EXPECT_NE(nan_msg.find("is not finite"), std::string::npos) << nan_msg;
 }
@@ -334,8 +373,8 @@ struct NaNFlowAfterHalf {
 };
 
 void expect_nan_flow_fault(hybrid::FlowIntegrator& integrator) {
-  const auto r = hybrid::simulate_with(NaNFlowAfterHalf{}, hybrid::Vec<1>::Constant(0.0), {.t = 2, .j = 0}, {},
-                                       integrator);
+  const auto r =
+      hybrid::simulate_with(NaNFlowAfterHalf{}, hybrid::Vec<1>::Constant(0.0), {.t = 2, .j = 0}, {}, integrator);
   // Whatever the cause, the run ends (no hang, no crash) with the arc up to
   // the fault, every kept sample finite, and a message naming the time.
   EXPECT_TRUE(r.cause == hybrid::TerminationCause::state_not_finite ||
@@ -376,7 +415,8 @@ TEST(RunFaults, CvodeFailureNamesTheFlagAndTheTime) {
   // Too few internal steps for the escape of x' = x² from x0 = 1 (at t = 1).
   hybrid::SimulationOptions o;
   o.max_internal_steps = 20;
-  const auto r = hybrid::simulate(hybrid::models::QuadraticBlowup{}, hybrid::Vec<1>::Constant(1.0), {.t = 2, .j = 0}, o);
+  const auto r =
+      hybrid::simulate(hybrid::models::QuadraticBlowup{}, hybrid::Vec<1>::Constant(1.0), {.t = 2, .j = 0}, o);
   EXPECT_EQ(r.cause, hybrid::TerminationCause::solver_failure);
   EXPECT_NE(r.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("at t = "), std::string::npos) << r.message;
@@ -387,8 +427,8 @@ TEST(RunFaults, CvodeFailureNamesTheFlagAndTheTime) {
 TEST(RunFaults, QuadraticBlowupWritesTheArcSoFar) {
   std::remove("bad_input_blowup.csv");
   std::remove("bad_input_blowup.json");
-  const CliRun r = hybridsim({"run", "quadratic_blowup", "--out", "bad_input_blowup.csv", "--summary",
-                              "bad_input_blowup.json"});
+  const CliRun r =
+      hybridsim({"run", "quadratic_blowup", "--out", "bad_input_blowup.csv", "--summary", "bad_input_blowup.json"});
   EXPECT_EQ(r.status, 0) << r.err;  // the run itself went as it should: a finite escape time
   std::ifstream f("bad_input_blowup.json");
   ASSERT_TRUE(f.good());

@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (current == doc) return 0;
-    std::cerr << argv[2] << " is out of date: run config_doc_tool --write " << argv[2]
-              << "; the key table is now:\n" << hybridsim::config_key_table();
+    std::cerr << argv[2] << " is out of date: run config_doc_tool --write " << argv[2] << "; the key table is now:\n"
+              << hybridsim::config_key_table();
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "config_doc_tool: " << argv[2] << ": " << e.what() << "\n";

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
+#include "hybridsim_in_process.hpp"
 
 namespace {
 
@@ -24,7 +24,8 @@ using hybrid::test_support::file_bytes;
 void expect_identical_runs(const std::string& prefix, std::vector<std::string> args) {
   std::string stdout_of[2];
   for (int k = 0; k < 2; ++k) {
-    const std::string csv = prefix + "." + std::to_string(k) + ".csv", json = prefix + "." + std::to_string(k) + ".json";
+    const std::string csv = prefix + "." + std::to_string(k) + ".csv",
+                      json = prefix + "." + std::to_string(k) + ".json";
     std::remove(csv.c_str());
     std::remove(json.c_str());
     std::vector<std::string> a = args;
@@ -50,13 +51,13 @@ TEST(Determinism, EventDrivenRunIsByteIdentical) {
 }
 
 TEST(Determinism, MoreauRunIsByteIdentical) {
-  expect_identical_runs("determinism_moreau", {"run", "reset-pid-coulomb", "--solver", "moreau", "--dt", "1e-3",
-                                               "--tspan", "0,5"});
+  expect_identical_runs("determinism_moreau",
+                        {"run", "reset-pid-coulomb", "--solver", "moreau", "--dt", "1e-3", "--tspan", "0,5"});
 }
 
 TEST(Determinism, RandomPriorityWithASeedIsByteIdentical) {
-  expect_identical_runs("determinism_random", {"run", "ramp_reset", "--param", "ceiling=2", "--x0", "0.5",
-                                               "--priority", "random", "--seed", "7", "--tspan", "0,30"});
+  expect_identical_runs("determinism_random", {"run", "ramp_reset", "--param", "ceiling=2", "--x0", "0.5", "--priority",
+                                               "random", "--seed", "7", "--tspan", "0,30"});
 }
 
 // Several initial states: the same command with --threads 1 and --threads
@@ -86,7 +87,8 @@ void expect_thread_count_does_not_matter(const std::string& prefix, std::vector<
   // The summaries name their own CSVs (".t1." / ".t2."): compare them with
   // the names made equal.
   std::string s1 = file_bytes(prefix + ".t1.json"), s2 = file_bytes(prefix + ".t2.json");
-  for (std::size_t p = 0; (p = s2.find(prefix + ".t2.", p)) != std::string::npos;) s2.replace(p, prefix.size() + 4, prefix + ".t1.");
+  for (std::size_t p = 0; (p = s2.find(prefix + ".t2.", p)) != std::string::npos;)
+    s2.replace(p, prefix.size() + 4, prefix + ".t1.");
   EXPECT_GT(s1.size(), 100u);
   EXPECT_TRUE(s1 == s2) << prefix << ": the summaries differ";
   EXPECT_EQ(stdout_of[0], stdout_of[1]);
@@ -95,27 +97,27 @@ void expect_thread_count_does_not_matter(const std::string& prefix, std::vector<
 const std::vector<std::string> kBallStates = {"1,0", "2,0", "0.5,1", "3,-1", "1.5,2", "2.5,0", "0.2,0", "4,0"};
 
 TEST(Determinism, CvodeEnsembleDoesNotDependOnTheThreadCount) {
-  expect_thread_count_does_not_matter("determinism_ens_cvode", {"run", "bouncing_ball", "--tspan", "0,5", "--jspan", "0,40"},
-                                      kBallStates);
+  expect_thread_count_does_not_matter("determinism_ens_cvode",
+                                      {"run", "bouncing_ball", "--tspan", "0,5", "--jspan", "0,40"}, kBallStates);
 }
 
 TEST(Determinism, OdeintEnsembleDoesNotDependOnTheThreadCount) {
-  expect_thread_count_does_not_matter("determinism_ens_odeint",
-                                      {"run", "bouncing_ball", "--solver", "odeint", "--tspan", "0,5", "--jspan", "0,40"},
-                                      kBallStates);
+  expect_thread_count_does_not_matter(
+      "determinism_ens_odeint", {"run", "bouncing_ball", "--solver", "odeint", "--tspan", "0,5", "--jspan", "0,40"},
+      kBallStates);
 }
 
 TEST(Determinism, MoreauEnsembleDoesNotDependOnTheThreadCount) {
-  expect_thread_count_does_not_matter("determinism_ens_moreau",
-                                      {"run", "reset-pid-coulomb", "--solver", "moreau", "--dt", "2e-3", "--tspan", "0,2"},
-                                      {"2,0,0,0", "1,0.5,0,0", "-1,0,0,0", "0.5,-0.5,0,0", "1.5,0,0.1,0", "-2,1,0,0"});
+  expect_thread_count_does_not_matter(
+      "determinism_ens_moreau", {"run", "reset-pid-coulomb", "--solver", "moreau", "--dt", "2e-3", "--tspan", "0,2"},
+      {"2,0,0,0", "1,0.5,0,0", "-1,0,0,0", "0.5,-0.5,0,0", "1.5,0,0.1,0", "-2,1,0,0"});
 }
 
 TEST(Determinism, RandomPriorityEnsembleDoesNotDependOnTheThreadCount) {
-  expect_thread_count_does_not_matter("determinism_ens_random",
-                                      {"run", "ramp_reset", "--param", "ceiling=2", "--priority", "random", "--seed", "7",
-                                       "--tspan", "0,30"},
-                                      {"0.5", "0.1", "1.5", "0.9", "1.2"});
+  expect_thread_count_does_not_matter(
+      "determinism_ens_random",
+      {"run", "ramp_reset", "--param", "ceiling=2", "--priority", "random", "--seed", "7", "--tspan", "0,30"},
+      {"0.5", "0.1", "1.5", "0.9", "1.2"});
 }
 
 }  // namespace

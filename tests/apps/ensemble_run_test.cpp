@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
+#include "hybridsim_in_process.hpp"
 
 namespace {
 
 using hybrid::test_support::CliRun;
-using hybrid::test_support::hybridsim;
 using hybrid::test_support::file_bytes;
+using hybrid::test_support::hybridsim;
 
 // Runs `base` with every state of `states` at once (--threads 2), then
 // from each state alone, and compares the CSVs byte by byte.
@@ -62,20 +62,20 @@ TEST(EnsembleRun, CvodeSolutionsEqualSingleRuns) {
 }
 
 TEST(EnsembleRun, OdeintSolutionsEqualSingleRuns) {
-  expect_ensemble_equals_single_runs("ens_odeint",
-                                     {"run", "bouncing_ball", "--solver", "odeint", "--tspan", "0,4", "--jspan", "0,30"},
-                                     {"1,0", "2,0", "0.5,1"});
+  expect_ensemble_equals_single_runs(
+      "ens_odeint", {"run", "bouncing_ball", "--solver", "odeint", "--tspan", "0,4", "--jspan", "0,30"},
+      {"1,0", "2,0", "0.5,1"});
 }
 
 TEST(EnsembleRun, MoreauSolutionsEqualSingleRuns) {
-  expect_ensemble_equals_single_runs("ens_moreau",
-                                     {"run", "reset-pid-coulomb", "--solver", "moreau", "--dt", "2e-3", "--tspan", "0,2"},
-                                     {"2,0,0,0", "1,0.5,0,0", "-1,0,0,0"});
+  expect_ensemble_equals_single_runs(
+      "ens_moreau", {"run", "reset-pid-coulomb", "--solver", "moreau", "--dt", "2e-3", "--tspan", "0,2"},
+      {"2,0,0,0", "1,0.5,0,0", "-1,0,0,0"});
 }
 
 TEST(EnsembleRun, SummaryListsEverySolutionWithItsInitialState) {
-  const CliRun r = hybridsim({"run", "bouncing_ball", "--x0", "1,0", "--x0", "height=2", "--jspan", "0,3", "--summary",
-                              "ens_summary.json"});
+  const CliRun r = hybridsim(
+      {"run", "bouncing_ball", "--x0", "1,0", "--x0", "height=2", "--jspan", "0,3", "--summary", "ens_summary.json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(file_bytes("ens_summary.json"));
   EXPECT_EQ(j["model"], "bouncing-ball");  // run by its alias, summarized under its catalogue name
@@ -101,7 +101,8 @@ TEST(EnsembleRun, ConfigListGivesTheSameFilesAsRepeatedX0) {
                 .status,
             0);
   for (const char* k : {"0", "1"}) {
-    EXPECT_EQ(file_bytes(std::string("ens_list_file.") + k + ".csv"), file_bytes(std::string("ens_list_cli.") + k + ".csv"));
+    EXPECT_EQ(file_bytes(std::string("ens_list_file.") + k + ".csv"),
+              file_bytes(std::string("ens_list_cli.") + k + ".csv"));
   }
 }
 
@@ -114,8 +115,8 @@ TEST(EnsembleRun, OneX0KeepsTheOldFileNames) {
 }
 
 TEST(EnsembleRun, ProgressLineOnlyWhenAskedOrOnATerminal) {
-  const std::vector<std::string> base = {"run", "bouncing_ball", "--x0", "1,0", "--x0", "2,0", "--x0", "3,0",
-                                         "--jspan", "0,2", "--threads", "2"};
+  const std::vector<std::string> base = {"run",  "bouncing_ball", "--x0",    "1,0", "--x0",      "2,0",
+                                         "--x0", "3,0",           "--jspan", "0,2", "--threads", "2"};
   auto with = [&](const char* flag) {
     auto a = base;
     if (*flag) a.push_back(flag);

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
+#include "hybridsim_in_process.hpp"
 
 namespace {
 
@@ -30,9 +30,9 @@ TEST(Hybridsim, ListShowsModelsAndParameters) {
 }
 
 TEST(Hybridsim, RunWritesSummaryAndCsv) {
-  const CliRun r = hybridsim({"run", "bouncing_ball", "--param", "restitution=0.5", "--x0", "height=2",
-                           "--tspan", "0,10", "--jspan", "0,3", "--rtol", "1e-10", "--atol", "1e-12", "--out",
-                           "ball.csv", "--summary", "ball.json"});
+  const CliRun r =
+      hybridsim({"run", "bouncing_ball", "--param", "restitution=0.5", "--x0", "height=2", "--tspan", "0,10", "--jspan",
+                 "0,3", "--rtol", "1e-10", "--atol", "1e-12", "--out", "ball.csv", "--summary", "ball.json"});
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream f("ball.json");
   const auto j = nlohmann::json::parse(f);
@@ -74,8 +74,8 @@ TEST(Hybridsim, BadInputIsOneLineWithStatus2) {
 TEST(Hybridsim, ExploreWritesOneEntryPerSolution) {
   // branching_reset with J = 3 has J + 1 = 4 maximal solutions (see
   // models/elementary_systems.hpp): three end left_C_and_D, one j_reached.
-  const CliRun r = hybridsim({"run", "branching_reset", "--explore", "--jspan", "0,3", "--tspan", "0,10",
-                              "--summary", "explore.json", "--out", "explore.csv"});
+  const CliRun r = hybridsim({"run", "branching_reset", "--explore", "--jspan", "0,3", "--tspan", "0,10", "--summary",
+                              "explore.json", "--out", "explore.csv"});
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream f("explore.json");
   const auto j = nlohmann::json::parse(f);
@@ -147,7 +147,8 @@ TEST(Hybridsim, MoreauRunsThePaperModelsWithDistanceToA) {
 
 TEST(Hybridsim, ArcCommandsWorkOnSolutionFiles) {
   ASSERT_EQ(hybridsim({"run", "bouncing_ball", "--jspan", "0,3", "--out", "arc_a.csv"}).status, 0);
-  ASSERT_EQ(hybridsim({"run", "bouncing_ball", "--jspan", "0,3", "--param", "gravity=9.9", "--out", "arc_b.csv"}).status, 0);
+  ASSERT_EQ(
+      hybridsim({"run", "bouncing_ball", "--jspan", "0,3", "--param", "gravity=9.9", "--out", "arc_b.csv"}).status, 0);
   const CliRun stats = hybridsim({"arc", "stats", "arc_a.csv"});
   ASSERT_EQ(stats.status, 0) << stats.err;
   const auto s = nlohmann::json::parse(stats.out);

@@ -70,8 +70,8 @@ TEST(OptionSchema, SummaryEchoesTheBackEndsOptions) {
   a.solver = "moreau";
   a.moreau.h = 2e-3;
   const auto m = hybridsim::solver_json(a, "moreau");
-  EXPECT_EQ(m, (nlohmann::json{{"name", "moreau"}, {"variant", "prox"}, {"dt", 2e-3}, {"theta", 0.5},
-                               {"sample_every", 1}}));
+  EXPECT_EQ(
+      m, (nlohmann::json{{"name", "moreau"}, {"variant", "prox"}, {"dt", 2e-3}, {"theta", 0.5}, {"sample_every", 1}}));
   a.solver = "cvode";
   EXPECT_EQ(hybridsim::solver_json(a, "cvode-bdf"), (nlohmann::json{{"name", "cvode-bdf"}}));
 }
@@ -79,7 +79,8 @@ TEST(OptionSchema, SummaryEchoesTheBackEndsOptions) {
 TEST(SolverRegistry, NamesKindsAndHelp) {
   EXPECT_EQ(hybrid::solver_names(), (std::vector<std::string>{"cvode", "odeint", "moreau"}));
   EXPECT_EQ(hybrid::solver_choices_text(),
-            "cvode (BDF or Adams; events located on its dense output), odeint (Dormand-Prince), or moreau (relay inclusions)");
+            "cvode (BDF or Adams; events located on its dense output), odeint (Dormand-Prince), or moreau (relay "
+            "inclusions)");
   EXPECT_EQ(hybrid::solver_backend("moreau").kind, hybrid::SolverKind::time_stepping);
   EXPECT_EQ(hybrid::solver_backend("cvode").make_integrator()->name(), "cvode-bdf");
   EXPECT_EQ(hybrid::solver_backend("odeint").make_integrator()->name(), "odeint-dopri5");
@@ -130,7 +131,8 @@ TEST(ParallelFor, SmallestFailingIndexWins) {
 
 TEST(ParallelFor, StopStartsNoMoreRuns) {
   std::atomic<int> ran{0};
-  const auto started = hybrid::parallel_for(10, 1, [&](std::size_t) { ++ran; }, {.on_done = {}, .stop = [&] { return ran >= 3; }});
+  const auto started =
+      hybrid::parallel_for(10, 1, [&](std::size_t) { ++ran; }, {.on_done = {}, .stop = [&] { return ran >= 3; }});
   EXPECT_EQ(ran, 3);
   EXPECT_TRUE(started[2]);
   EXPECT_FALSE(started[3]);

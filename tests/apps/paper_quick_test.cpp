@@ -40,10 +40,10 @@ void expect_finite(const json& v, const std::string& path, const std::string& ke
 bool is_finite_number(const json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
 
 void EveryKeyPresentAndEveryNumberFinite(const json& numbers_, [[maybe_unused]] const std::string& report_) {
-  for (const char* key : {"eigenvalues_A", "settling_time_coulomb", "resets_30", "resets_30_fig13", "decay_rate_log_distA_30",
-                          "decay_rate_log_V", "hunting_pid_stribeck", "distA_39_48", "resets_gains_bc",
-                          "moreau_orders_pid_coulomb", "lyapunov_checks", "lyapunov_along_solutions", "representation",
-                          "figures", "run"}) {
+  for (const char* key :
+       {"eigenvalues_A", "settling_time_coulomb", "resets_30", "resets_30_fig13", "decay_rate_log_distA_30",
+        "decay_rate_log_V", "hunting_pid_stribeck", "distA_39_48", "resets_gains_bc", "moreau_orders_pid_coulomb",
+        "lyapunov_checks", "lyapunov_along_solutions", "representation", "figures", "run"}) {
     EXPECT_TRUE(numbers_.contains(key)) << key;
   }
   expect_finite(numbers_, "numbers");
@@ -55,8 +55,8 @@ void EveryKeyPresentAndEveryNumberFinite(const json& numbers_, [[maybe_unused]] 
 }
 
 void EveryFigureOfThePaperHasItsFiles(const json& numbers_, [[maybe_unused]] const std::string& report_) {
-  for (const char* id : {"fig04", "fig05", "fig07", "fig08", "fig10", "fig12", "fig13", "fig14", "fig16", "fig19", "fig20",
-                         "fig21", "fig24", "fig29", "fig30", "fig31", "fig32"}) {
+  for (const char* id : {"fig04", "fig05", "fig07", "fig08", "fig10", "fig12", "fig13", "fig14", "fig16", "fig19",
+                         "fig20", "fig21", "fig24", "fig29", "fig30", "fig31", "fig32"}) {
     ASSERT_TRUE(numbers_["figures"].contains(id)) << id;
     const auto& f = numbers_["figures"][id];
     EXPECT_FALSE(f["png"].empty()) << id;
@@ -189,7 +189,8 @@ TEST(PaperMeasures, InterResetTimesAreTheGapsAndThePlotArcIsNeverEmpty) {
 TEST(PaperQuick, WritesEveryFigureEveryKeyAndFiniteNumbers) {
   fs::remove_all("paper_quick");
   std::ostringstream out, err;
-  ASSERT_EQ(hybridsim::hybridsim_main({"paper", "--out", "paper_quick", "--quick"}, out, err), 0) << err.str() << out.str();
+  ASSERT_EQ(hybridsim::hybridsim_main({"paper", "--out", "paper_quick", "--quick"}, out, err), 0)
+      << err.str() << out.str();
   std::ifstream nf("paper_quick/numbers.json");
   ASSERT_TRUE(nf.good());
   const json numbers = json::parse(nf);

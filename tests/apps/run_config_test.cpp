@@ -5,24 +5,24 @@
 // Malformed files are also cases of bad_input_catalogue_test.cpp.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
-#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
 #include "hybridsim/run_config.hpp"
+#include "hybridsim_in_process.hpp"
 
 namespace {
 
 using hybrid::test_support::CliRun;
-using hybrid::test_support::hybridsim;
 using hybrid::test_support::file_bytes;
+using hybrid::test_support::hybridsim;
 
 // Atomic (temporary name, then rename): CTest runs the cases of this
 // executable as parallel processes sharing the working directory.
@@ -40,10 +40,30 @@ void remove_files(const std::vector<std::string>& paths) {
 }
 
 // Every option of `run` that changes the solution, not at its default.
-const std::vector<std::string> kBallCommandLine = {
-    "run",        "bouncing_ball", "--param", "restitution=0.7", "--param", "gravity=9.5", "--x0", "height=2.25",
-    "--tspan",    "0.5,6",         "--jspan", "0,12",            "--rtol",  "1e-9",        "--atol", "1e-11",
-    "--max-step", "0.05",          "--method", "adams",          "--interior-samples", "2", "--priority", "flow"};
+const std::vector<std::string> kBallCommandLine = {"run",
+                                                   "bouncing_ball",
+                                                   "--param",
+                                                   "restitution=0.7",
+                                                   "--param",
+                                                   "gravity=9.5",
+                                                   "--x0",
+                                                   "height=2.25",
+                                                   "--tspan",
+                                                   "0.5,6",
+                                                   "--jspan",
+                                                   "0,12",
+                                                   "--rtol",
+                                                   "1e-9",
+                                                   "--atol",
+                                                   "1e-11",
+                                                   "--max-step",
+                                                   "0.05",
+                                                   "--method",
+                                                   "adams",
+                                                   "--interior-samples",
+                                                   "2",
+                                                   "--priority",
+                                                   "flow"};
 
 const char* kBallToml = R"(# the same run as kBallCommandLine
 model = "bouncing_ball"
@@ -93,9 +113,11 @@ TEST(RunConfig, TomlAndJsonGiveTheCommandLinesFilesByteForByte) {
   cli.insert(cli.end(), {"--out", "cfg_cli.csv", "--summary", "cfg_cli.json"});
   const CliRun a = hybridsim(cli);
   ASSERT_EQ(a.status, 0) << a.err;
-  const CliRun b = hybridsim({"run", "--config", "cfg_ball.toml", "--out", "cfg_toml.csv", "--summary", "cfg_toml.json"});
+  const CliRun b =
+      hybridsim({"run", "--config", "cfg_ball.toml", "--out", "cfg_toml.csv", "--summary", "cfg_toml.json"});
   ASSERT_EQ(b.status, 0) << b.err;
-  const CliRun c = hybridsim({"run", "--config", "cfg_ball.json", "--out", "cfg_json.csv", "--summary", "cfg_json.json"});
+  const CliRun c =
+      hybridsim({"run", "--config", "cfg_ball.json", "--out", "cfg_json.csv", "--summary", "cfg_json.json"});
   ASSERT_EQ(c.status, 0) << c.err;
   expect_same_files("cfg_cli.csv", "cfg_toml.csv");
   expect_same_files("cfg_cli.csv", "cfg_json.csv");
@@ -162,8 +184,8 @@ summary = "cfg_never_written.json"
             0);
   EXPECT_EQ(file_bytes("cfg_ov.json"), file_bytes("cfg_ov_ref.json"));
   // The model on the command line replaces the file's.
-  const CliRun other = hybridsim({"run", "--config", "cfg_override.toml", "constant_flow", "--x0", "0", "--param",
-                                  "restitution=0.6"});
+  const CliRun other =
+      hybridsim({"run", "--config", "cfg_override.toml", "constant_flow", "--x0", "0", "--param", "restitution=0.6"});
   EXPECT_EQ(other.status, 2) << "constant_flow has no restitution: " << other.out;
   EXPECT_NE(other.err.find("constant-flow"), std::string::npos) << other.err;  // the alias's catalogue name
 }
@@ -221,19 +243,22 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Malformed{"TomlSyntax", "cfg_bad_syntax.toml", "model = \"bouncing_ball\"\n[solver]\nrtol = = 1\n",
                   "cfg_bad_syntax.toml:3:8: TOML syntax error"},
-        Malformed{"JsonSyntax", "cfg_bad_syntax.json", "{\n  \"model\": \"bouncing_ball\",\n  \"solver\": {\"rtol\": 1,}\n}\n",
+        Malformed{"JsonSyntax", "cfg_bad_syntax.json",
+                  "{\n  \"model\": \"bouncing_ball\",\n  \"solver\": {\"rtol\": 1,}\n}\n",
                   "cfg_bad_syntax.json:3:24: JSON syntax error"},
-        Malformed{"JsonSyntaxMissingComma", "cfg_bad_comma.json", "{\n  \"model\": \"bouncing_ball\"\n  \"x0\": [1, 0]\n}\n",
-                  "cfg_bad_comma.json:3:"},
+        Malformed{"JsonSyntaxMissingComma", "cfg_bad_comma.json",
+                  "{\n  \"model\": \"bouncing_ball\"\n  \"x0\": [1, 0]\n}\n", "cfg_bad_comma.json:3:"},
         Malformed{"TomlUnknownKey", "cfg_bad_key.toml", "model = \"bouncing_ball\"\n\n[solver]\nrtoll = 1e-6\n",
                   "cfg_bad_key.toml:4:1: unknown key 'solver.rtoll' (did you mean 'solver.rtol'?"},
-        Malformed{"JsonUnknownKey", "cfg_bad_key.json", "{\n  \"model\": \"bouncing_ball\",\n  \"horizon\": {\n    \"T\": 3\n  }\n}\n",
+        Malformed{"JsonUnknownKey", "cfg_bad_key.json",
+                  "{\n  \"model\": \"bouncing_ball\",\n  \"horizon\": {\n    \"T\": 3\n  }\n}\n",
                   "cfg_bad_key.json:4:5: unknown key 'horizon.T'"},
         Malformed{"TopLevelKeyInTheWrongTable", "cfg_bad_place.toml", "model = \"bouncing_ball\"\nrtol = 1e-6\n",
                   "cfg_bad_place.toml:2:1: unknown key 'rtol' (it belongs in [solver]"},
         Malformed{"TomlWrongType", "cfg_bad_type.toml", "model = \"bouncing_ball\"\n\n[horizon]\nt = \"ten\"\n",
                   "cfg_bad_type.toml:4:1: horizon.t must be a number, got string"},
-        Malformed{"JsonWrongType", "cfg_bad_type.json", "{\n  \"model\": \"bouncing_ball\",\n  \"explore\": {\"enabled\": 1}\n}\n",
+        Malformed{"JsonWrongType", "cfg_bad_type.json",
+                  "{\n  \"model\": \"bouncing_ball\",\n  \"explore\": {\"enabled\": 1}\n}\n",
                   "cfg_bad_type.json:3:15: explore.enabled must be true or false, got integer"},
         Malformed{"IntegerExpected", "cfg_bad_int.toml", "model = \"bouncing_ball\"\nhorizon.j = 2.5\n",
                   "cfg_bad_int.toml:2:9: horizon.j must be an integer, got float"},
@@ -247,13 +272,15 @@ INSTANTIATE_TEST_SUITE_P(
                   "cfg_bad_span.toml:4:1: horizon.t: tspan [5, 1] is reversed"},
         Malformed{"BadParameter", "cfg_bad_param.toml", "model = \"bouncing_ball\"\n[parameters]\nrestitution = 1.5\n",
                   "cfg_bad_param.toml:3:1: parameters.restitution: restitution = 1.500000 is invalid"},
-        Malformed{"UnknownParameter", "cfg_bad_param2.json", "{\"model\": \"bouncing_ball\", \"parameters\": {\"mass\": 1}}",
+        Malformed{"UnknownParameter", "cfg_bad_param2.json",
+                  "{\"model\": \"bouncing_ball\", \"parameters\": {\"mass\": 1}}",
                   "cfg_bad_param2.json:1:43: parameters.mass: model bouncing-ball has no parameter 'mass'"},
         Malformed{"X0WrongLength", "cfg_bad_x0.toml", "model = \"bouncing_ball\"\nx0 = [[1, 0], [1, 0, 3]]\n",
                   "cfg_bad_x0.toml:2:15: x0[1]: the model has 2 components, got 3 values"},
         Malformed{"X0NaN", "cfg_bad_x0nan.toml", "model = \"bouncing_ball\"\nx0 = [1, nan]\n",
                   "cfg_bad_x0nan.toml:2:10: x0[1]: component velocity: NaN is not allowed"},
-        Malformed{"X0UnknownComponent", "cfg_bad_x0name.toml", "model = \"bouncing_ball\"\n[[x0]]\nheight = 1\n[[x0]]\nspeed = 2\n",
+        Malformed{"X0UnknownComponent", "cfg_bad_x0name.toml",
+                  "model = \"bouncing_ball\"\n[[x0]]\nheight = 1\n[[x0]]\nspeed = 2\n",
                   "cfg_bad_x0name.toml:5:1: x0[1]: unknown component 'speed'"},
         Malformed{"X0OutsideXi", "cfg_bad_xi.toml", "model = \"hdelta-coulomb\"\nx0 = [2, 0, 0, 0.5, 0]\n",
                   "cfg_bad_xi.toml:2:1: x0: initial state"},
@@ -261,13 +288,15 @@ INSTANTIATE_TEST_SUITE_P(
                   "cfg_bad_nomodel.toml:1:1: missing key 'model'"},
         Malformed{"UnknownModel", "cfg_bad_model.json", "{\n  \"model\": \"no_such_model\"\n}\n",
                   "cfg_bad_model.json:2:3: model: unknown model 'no_such_model'"},
-        Malformed{"DuplicateJsonKey", "cfg_bad_dup.json", "{\"model\": \"bouncing_ball\",\n \"model\": \"bouncing_ball\"}",
+        Malformed{"DuplicateJsonKey", "cfg_bad_dup.json",
+                  "{\"model\": \"bouncing_ball\",\n \"model\": \"bouncing_ball\"}",
                   "cfg_bad_dup.json:2:2: duplicate key 'model'"},
         Malformed{"NotATable", "cfg_bad_root.json", "[1, 2]", "cfg_bad_root.json:1:1: the file must hold a table"},
-        Malformed{"OutputUnwritable", "cfg_bad_out.toml", "model = \"bouncing_ball\"\n[output]\ncsv = \"/nonexistent/x.csv\"\n",
+        Malformed{"OutputUnwritable", "cfg_bad_out.toml",
+                  "model = \"bouncing_ball\"\n[output]\ncsv = \"/nonexistent/x.csv\"\n",
                   "cfg_bad_out.toml:3:1: output.csv: cannot write '/nonexistent/x.csv'"},
-        Malformed{"ControlCharacterInKeyStaysOneLine", "cfg_bad_ctrl.json", "{\"model\": \"bouncing_ball\", \"a\\nb\": 1}",
-                  "unknown key 'a\\nb'"}),
+        Malformed{"ControlCharacterInKeyStaysOneLine", "cfg_bad_ctrl.json",
+                  "{\"model\": \"bouncing_ball\", \"a\\nb\": 1}", "unknown key 'a\\nb'"}),
     [](const ::testing::TestParamInfo<Malformed>& info) { return std::string(info.param.name); });
 
 TEST(RunConfigFile, ExtensionMissingFileAndDirectory) {

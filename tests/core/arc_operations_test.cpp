@@ -92,8 +92,8 @@ TEST(InterpolateOnGrid, AfterTakesTheLastSampleOfEachJumpInstant) {
 
 TEST(InterpolateOnGrid, BothEmitsEveryJumpAndIsAValidArc) {
   const HybridArc out = interpolate_on_grid(arc_m(), kGrid, JumpPolicy::both);
-  expect_rows(out, {{0, 0, 5}, {0, 1, 0}, {0.5, 1, 1}, {2, 1, 4}, {2, 2, 10}, {2, 3, 20}, {2.5, 3, 21},
-                    {3, 3, 22}, {3, 4, 0}});
+  expect_rows(
+      out, {{0, 0, 5}, {0, 1, 0}, {0.5, 1, 1}, {2, 1, 4}, {2, 2, 10}, {2, 3, 20}, {2.5, 3, 21}, {3, 3, 22}, {3, 4, 0}});
   EXPECT_TRUE(steps_are_valid(out));
   EXPECT_EQ(out.jump_count(), 4);
 }
@@ -159,14 +159,12 @@ TEST(RestrictT, BothBoundsInsideOneFlowStep) {
 }
 
 TEST(RestrictT, AJumpInstantKeepsAllItsSamples) {
-  expect_rows(restrict_t(arc_m(), 0, 0), {{0, 0, 5}, {0, 1, 0}});  // the jump at t_0
+  expect_rows(restrict_t(arc_m(), 0, 0), {{0, 0, 5}, {0, 1, 0}});   // the jump at t_0
   expect_rows(restrict_t(arc_m(), 3, 3), {{3, 3, 22}, {3, 4, 0}});  // the jump at T
   expect_rows(restrict_t(arc_m(), 2, 2), {{2, 1, 4}, {2, 2, 10}, {2, 3, 20}});
 }
 
-TEST(RestrictT, BoundsBeyondTheSpanKeepTheArcsEnds) {
-  EXPECT_EQ(restrict_t(arc_m(), -1, 10).size(), arc_m().size());
-}
+TEST(RestrictT, BoundsBeyondTheSpanKeepTheArcsEnds) { EXPECT_EQ(restrict_t(arc_m(), -1, 10).size(), arc_m().size()); }
 
 TEST(RestrictT, RejectsAnEmptyResultAndSwappedBounds) {
   EXPECT_NE(message_of([] { restrict_t(arc_m(), 4, 5); }).find("no part"), std::string::npos);
@@ -215,9 +213,8 @@ TEST(SelectComponents, RejectsUnknownComponents) {
 
 // sum = a + b + c: 1+2+3, 4+5+6, 7+8+9.
 TEST(Transform, MapsEverySampleAndKeepsTheDomain) {
-  const HybridArc s = transform(arc_abc(), 1, {"sum"}, [](std::span<const double> x, std::span<double> y) {
-    y[0] = x[0] + x[1] + x[2];
-  });
+  const HybridArc s = transform(arc_abc(), 1, {"sum"},
+                                [](std::span<const double> x, std::span<double> y) { y[0] = x[0] + x[1] + x[2]; });
   EXPECT_EQ(s.component_names(), (std::vector<std::string>{"sum"}));
   ASSERT_EQ(s.size(), 3u);
   EXPECT_EQ(s.x(0)[0], 6.0);

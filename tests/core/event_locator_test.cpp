@@ -97,8 +97,8 @@ TEST(EventLocator, NonFiniteValuesInsideTheBracketAreBisectedAround) {
   // g is NaN past 0.8: NaN ≥ 0 is false, the same truth as after the root
   // 0.25 of the finite part; the secant is skipped while an end is NaN.
   const double r = 0.25;
-  const Bracket b = locate_change(
-      [r](double t) { return t > 0.8 ? std::numeric_limits<double>::quiet_NaN() : r - t; }, 0.0, 1.0, true);
+  const Bracket b = locate_change([r](double t) { return t > 0.8 ? std::numeric_limits<double>::quiet_NaN() : r - t; },
+                                  0.0, 1.0, true);
   // g(r) = 0 still holds (g ≥ 0), so here lo ≤ r < hi.
   EXPECT_LE(b.lo, r);
   EXPECT_GT(b.hi, r);

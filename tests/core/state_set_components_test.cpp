@@ -20,7 +20,9 @@ namespace {
 // cannot be formed). This is what makes at_least<dim>(3, 0.0) in a
 // 1-dimensional model a compile error.
 template <int N, int I>
-concept IndexFits = requires { typename std::integral_constant<int, Component<N>(I).index>; };
+concept IndexFits = requires {
+  typename std::integral_constant<int, Component<N>(I).index>;
+};
 
 static_assert(IndexFits<1, 0>);
 static_assert(IndexFits<6, 5>);
@@ -71,7 +73,10 @@ TEST(StateSetComponents, ComponentsReadIsTheLargestIndexPlusOne) {
   EXPECT_EQ((at_least(0, 0.0) && !at_most(2, 1.0)).components_read(), 3);
   EXPECT_EQ(StateSet::atom("g", [](const Vec<3>& x) { return x[0]; }).components_read(), 3);
   EXPECT_EQ(StateSet::atom("g", [](const double* x) { return x[0]; }).components_read(), 0);  // not known
-  EXPECT_EQ(StateSet::atom("g", [](const double* x) { return x[1]; }, 2).components_read(), 2);
+  EXPECT_EQ(StateSet::atom(
+                "g", [](const double* x) { return x[1]; }, 2)
+                .components_read(),
+            2);
 }
 
 TEST(StateSetComponents, RequireComponentsNamesTheSetTheIndexAndTheAtom) {

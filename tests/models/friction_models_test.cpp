@@ -114,8 +114,8 @@ TEST(FrictionModels, CatalogueNamesComponentsAndParametersAreTheContract) {
     EXPECT_EQ(m->component_names(), components) << name;
     std::vector<std::string> params;
     for (const auto& p : m->parameters()) params.push_back(p.name);
-    EXPECT_EQ(params, (std::vector<std::string>{"kp", "ki", "kd", "Fs", "L2", "eps_v", "Finf", "kappa", "alpha",
-                                                "delta", "m"}))
+    EXPECT_EQ(params,
+              (std::vector<std::string>{"kp", "ki", "kd", "Fs", "L2", "eps_v", "Finf", "kappa", "alpha", "delta", "m"}))
         << name;
     EXPECT_EQ(m->parameters()[9].value, 0.01) << name;  // delta default
     ASSERT_TRUE(m->relay().has_value()) << name;

@@ -14,11 +14,14 @@
 namespace hybrid {
 namespace {
 
-const std::vector<std::pair<std::string, std::string>> kRenamed{
-    {"bouncing-ball", "bouncing_ball"},     {"reset-everywhere", "reset_everywhere"},
-    {"ramp-reset", "ramp_reset"},           {"empty-sets", "empty_sets"},
-    {"sign-flip", "sign_flip"},             {"constant-flow", "constant_flow"},
-    {"branching-reset", "branching_reset"}, {"quadratic-blowup", "quadratic_blowup"}};
+const std::vector<std::pair<std::string, std::string>> kRenamed{{"bouncing-ball", "bouncing_ball"},
+                                                                {"reset-everywhere", "reset_everywhere"},
+                                                                {"ramp-reset", "ramp_reset"},
+                                                                {"empty-sets", "empty_sets"},
+                                                                {"sign-flip", "sign_flip"},
+                                                                {"constant-flow", "constant_flow"},
+                                                                {"branching-reset", "branching_reset"},
+                                                                {"quadratic-blowup", "quadratic_blowup"}};
 
 TEST(Registration, EveryBuiltInNameIsKebabCase) {
   const std::regex kebab("[a-z0-9]+(-[a-z0-9]+)*");

@@ -26,7 +26,7 @@ TEST(Registry, RejectsUnknownNamesAndBadValues) {
   EXPECT_THROW(models::make_model("no_such_model"), InvalidArgument);
   auto m = models::make_model("bouncing_ball");
   EXPECT_THROW(m->set_parameter("mass", 1.0), InvalidArgument);
-  EXPECT_THROW(m->set_parameter("gravity", -1.0), InvalidArgument);    // the model's validate()
+  EXPECT_THROW(m->set_parameter("gravity", -1.0), InvalidArgument);  // the model's validate()
   EXPECT_THROW(m->set_parameter("restitution", 1.5), InvalidArgument);
   EXPECT_THROW(m->set_parameter("gravity", NAN), InvalidArgument);
   EXPECT_EQ(m->parameters()[0].value, 9.81);  // a rejected value leaves the model unchanged

@@ -15,4 +15,5 @@ struct Counter {
   }
 };
 
-HYBRID_REGISTER_MODEL(Counter, "test-counter", "x' = rate, x -> 0 at x >= 1", {{"rate", &Counter::rate, "slope"}}, {0.0})
+HYBRID_REGISTER_MODEL(Counter, "test-counter", "x' = rate, x -> 0 at x >= 1", {{"rate", &Counter::rate, "slope"}},
+                      {0.0})

@@ -6,8 +6,8 @@
 
 #include <sstream>
 
-#include "hybridsim_in_process.hpp"
 #include "hybridsim/run_command.hpp"
+#include "hybridsim_in_process.hpp"
 
 namespace {
 
@@ -61,14 +61,15 @@ TEST_P(PluginRefused, ExitsTwoWithOneLineNamingTheProblem) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, PluginRefused,
-    ::testing::Values(Refused{"MissingFile", {"--plugin", "/no/such/libplugin.so", "list"}, "cannot load"},
-                      Refused{"NotAPlugin", {"--plugin", NOT_A_PLUGIN, "list"}, "not a libhybrid plugin"},
-                      Refused{"OtherAbi", {"--plugin", WRONG_ABI_PLUGIN, "list"}, "built for plugin ABI 999"},
-                      Refused{"RegistrationThrows", {"--plugin", THROWING_PLUGIN, "list"}, "registration failed: no licence server"},
-                      Refused{"NameTaken", {"--plugin", NAME_CLASH_PLUGIN, "list"}, "model name 'bouncing_ball' is already taken"},
-                      Refused{"NoModel", {"--plugin", EMPTY_PLUGIN, "list"}, "registers no model"},
-                      Refused{"PluginWithoutPath", {"list", "--plugin"}, "--plugin needs the path of a shared library"},
-                      Refused{"PluginEqualsEmpty", {"--plugin=", "list"}, "--plugin needs the path of a shared library"}),
+    ::testing::Values(
+        Refused{"MissingFile", {"--plugin", "/no/such/libplugin.so", "list"}, "cannot load"},
+        Refused{"NotAPlugin", {"--plugin", NOT_A_PLUGIN, "list"}, "not a libhybrid plugin"},
+        Refused{"OtherAbi", {"--plugin", WRONG_ABI_PLUGIN, "list"}, "built for plugin ABI 999"},
+        Refused{"RegistrationThrows", {"--plugin", THROWING_PLUGIN, "list"}, "registration failed: no licence server"},
+        Refused{"NameTaken", {"--plugin", NAME_CLASH_PLUGIN, "list"}, "model name 'bouncing_ball' is already taken"},
+        Refused{"NoModel", {"--plugin", EMPTY_PLUGIN, "list"}, "registers no model"},
+        Refused{"PluginWithoutPath", {"list", "--plugin"}, "--plugin needs the path of a shared library"},
+        Refused{"PluginEqualsEmpty", {"--plugin=", "list"}, "--plugin needs the path of a shared library"}),
     [](const ::testing::TestParamInfo<Refused>& info) { return info.param.name; });
 
 }  // namespace

@@ -63,8 +63,7 @@ TEST(BouncingBall, MatchesClosedFormForOtherParameters) {
 
 TEST(BouncingBall, EventLogRecordsBracketGuardAndStates) {
   const BouncingBall ball;
-  const auto r = simulate(ball, Vec<2>{1.0, 0.0}, Horizon{.t = 100.0, .j = 3},
-                          {.rtol = 1e-10, .atol = 1e-12});
+  const auto r = simulate(ball, Vec<2>{1.0, 0.0}, Horizon{.t = 100.0, .j = 3}, {.rtol = 1e-10, .atol = 1e-12});
   ASSERT_EQ(r.events.size(), 3u);
   for (const auto& e : r.events) {
     EXPECT_LE(e.bracket_lo, e.bracket_hi);

@@ -21,8 +21,8 @@ TEST(CvodePitfalls, StartOnTheFloorMovingDownJumpsAtOnce) {
   // 2·0.8/γ before the next impact.
   const BouncingBall ball;
   for (Priority p : {Priority::jump, Priority::flow}) {
-    const auto r = simulate(ball, Vec<2>{0.0, -1.0}, Horizon{.t = 10.0, .j = 2},
-                            {.priority = p, .rtol = 1e-10, .atol = 1e-12});
+    const auto r =
+        simulate(ball, Vec<2>{0.0, -1.0}, Horizon{.t = 10.0, .j = 2}, {.priority = p, .rtol = 1e-10, .atol = 1e-12});
     ASSERT_EQ(r.arc.jump_count(), 2) << r.message;
     EXPECT_EQ(r.arc.jump_times()[0], 0.0);
     if (p == Priority::jump) {
@@ -123,8 +123,8 @@ TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsMissedWithoutInteriorSampling) 
 TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsFoundWithInteriorSampling) {
   // max_step 1 and 19 interior samples: consecutive checks are at most 0.05
   // apart, below the band width 0.1, so the entry at x = 2 (t = 2) is found.
-  const auto r = simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0, .j = 1},
-                          {.max_step = 1.0, .interior_samples = 19});
+  const auto r =
+      simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0, .j = 1}, {.max_step = 1.0, .interior_samples = 19});
   ASSERT_EQ(r.arc.jump_count(), 1) << r.message;
   // 1e-9: x = t exactly along the flow; the root is bracketed to ~1e-14.
   EXPECT_NEAR(r.arc.jump_times()[0], 2.0, 1e-9);
@@ -172,8 +172,8 @@ struct Oscillator {  // x'' = −x, no jumps: x(t) = cos t from (1, 0)
 };
 
 TEST(CvodePitfalls, MoreThan500StepsInOneSegmentIsNotAFailure) {
-  const auto r = simulate(Oscillator{}, Vec<2>{1.0, 0.0}, Horizon{.t = 2.0},
-                          {.rtol = 1e-10, .atol = 1e-12, .max_step = 1e-3});
+  const auto r =
+      simulate(Oscillator{}, Vec<2>{1.0, 0.0}, Horizon{.t = 2.0}, {.rtol = 1e-10, .atol = 1e-12, .max_step = 1e-3});
   EXPECT_EQ(r.cause, TerminationCause::t_reached) << r.message;
   EXPECT_GT(r.stats.steps, 1900);
   // 1e-8: rtol 1e-10 over 2000 steps of a non-dissipative flow.
@@ -182,8 +182,8 @@ TEST(CvodePitfalls, MoreThan500StepsInOneSegmentIsNotAFailure) {
 }
 
 TEST(CvodePitfalls, StepLimitPerSegmentIsReportedWithTheFlagName) {
-  const auto r = simulate(Oscillator{}, Vec<2>{1.0, 0.0}, Horizon{.t = 2.0},
-                          {.max_step = 1e-3, .max_internal_steps = 100});
+  const auto r =
+      simulate(Oscillator{}, Vec<2>{1.0, 0.0}, Horizon{.t = 2.0}, {.max_step = 1e-3, .max_internal_steps = 100});
   EXPECT_EQ(r.cause, TerminationCause::solver_failure);
   EXPECT_NE(r.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_LT(r.arc.end_time().t, 0.2);

@@ -123,7 +123,8 @@ TEST(Ensemble, RunFailureIsRethrownDeterministically) {
   o.variant = MoreauVariant::algorithm1;
   o.max_fixed_point_iterations = 1;
   const std::vector<std::vector<double>> x0{{0.0, 0.0, 0.0, 0.0}, {2.0, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
-  for (int threads : {1, 2, 3}) EXPECT_THROW(simulate_moreau_ensemble(relay, x0, kHorizon, o, threads), InvalidArgument);
+  for (int threads : {1, 2, 3})
+    EXPECT_THROW(simulate_moreau_ensemble(relay, x0, kHorizon, o, threads), InvalidArgument);
 }
 
 }  // namespace

@@ -118,7 +118,7 @@ TYPED_TEST(FlowIntegratorContract, CountsStepsAndRightHandSidesPerSegment) {
 TYPED_TEST(FlowIntegratorContract, AccumulatesStatisticsOverSegments) {
   const auto one = this->simulate_ball({1.0, 0.0}, Horizon{.t = 100.0, .j = 1});
   const auto three = this->simulate_ball({1.0, 0.0}, Horizon{.t = 100.0, .j = 3});
-  EXPECT_EQ(one.stats.segments, 2);    // to impact 1, then to impact 2 (due at J = 1)
+  EXPECT_EQ(one.stats.segments, 2);  // to impact 1, then to impact 2 (due at J = 1)
   EXPECT_EQ(three.stats.segments, 4);
   EXPECT_GT(one.stats.steps, 0);
   EXPECT_GE(one.stats.rhs_evaluations, one.stats.steps);

@@ -76,8 +76,8 @@ TEST(Interconnection, IndependentSubsystemsKeepTheirOwnJumpCounters) {
   net.add(make_subsystem("a", Ball{.restitution = 0.8}));
   net.add(make_subsystem("b", Ball{.restitution = 0.5}));
   // T = 1.5 stays clear of ball b's Zeno time 3 t1 = 1.92 (λ = 0.5, h0 = 2).
-  const auto r = run(net, net.initial_state({{1.0, 0.0}, {2.0, 0.0}}), Horizon{.t = 1.5},
-                     {.rtol = 1e-10, .atol = 1e-12});
+  const auto r =
+      run(net, net.initial_state({{1.0, 0.0}, {2.0, 0.0}}), Horizon{.t = 1.5}, {.rtol = 1e-10, .atol = 1e-12});
   // Closed form per ball: impacts at t1 + Σ 2 λ^i v1 / g (bouncing_ball_test).
   auto impacts = [](double h0, double lambda, double T) {
     std::vector<double> out;

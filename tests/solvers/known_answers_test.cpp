@@ -41,8 +41,8 @@ TEST(KnownAnswers, RampFromCeilingUnderFlowPriorityJumpsFirst) {
   // flow is possible, so the solution jumps to 0 at t = 0, flows x = t until
   // t = 1.5, and the next jump would exceed J = 1.
   const RampWithReset m;
-  const auto r = simulate(m, Vec<1>{1.5}, Horizon{.t = 10.0, .j = 1},
-                          {.priority = Priority::flow, .rtol = 1e-10, .atol = 1e-12});
+  const auto r =
+      simulate(m, Vec<1>{1.5}, Horizon{.t = 10.0, .j = 1}, {.priority = Priority::flow, .rtol = 1e-10, .atol = 1e-12});
   EXPECT_EQ(r.cause, TerminationCause::j_reached) << r.message;
   ASSERT_EQ(r.arc.jump_count(), 1);
   EXPECT_EQ(r.arc.jump_times()[0], 0.0);

@@ -164,8 +164,8 @@ TEST(Moreau, StribeckHuntsWithPidAndConvergesWithTheTwoStepReset) {
 
 TEST(Moreau, DecimationKeepsJumpSamples) {
   const auto full = simulate_moreau(ResetPidLoop{}, Vec<4>{2.0, 0.0, 0.0, 0.0}, Horizon{.t = 20.0}, {.h = 1e-3});
-  const auto thin = simulate_moreau(ResetPidLoop{}, Vec<4>{2.0, 0.0, 0.0, 0.0}, Horizon{.t = 20.0},
-                                    {.h = 1e-3, .sample_every = 100});
+  const auto thin =
+      simulate_moreau(ResetPidLoop{}, Vec<4>{2.0, 0.0, 0.0, 0.0}, Horizon{.t = 20.0}, {.h = 1e-3, .sample_every = 100});
   ASSERT_EQ(full.simulation.arc.jump_count(), thin.simulation.arc.jump_count());
   EXPECT_EQ(full.simulation.arc.jump_times(), thin.simulation.arc.jump_times());
   const auto ji = thin.simulation.arc.jump_sample_indices();

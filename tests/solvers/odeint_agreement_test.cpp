@@ -140,8 +140,8 @@ TEST(OdeintAgreement, MaxStepIsHonored) {
 TEST(OdeintAgreement, TooManyStepsInOneSegmentIsASolverFailure) {
   // The first flight lasts ≈ 0.45, i.e. ≈ 450 steps of 1e-3: far over 10.
   const BouncingBall ball;
-  const auto r = simulate_odeint(ball, Vec<2>{1.0, 0.0}, Horizon{.t = 10.0},
-                                 {.max_step = 1e-3, .max_internal_steps = 10});
+  const auto r =
+      simulate_odeint(ball, Vec<2>{1.0, 0.0}, Horizon{.t = 10.0}, {.max_step = 1e-3, .max_internal_steps = 10});
   EXPECT_EQ(r.cause, TerminationCause::solver_failure) << r.message;
   EXPECT_NE(r.message.find("ODEINT_TOO_MUCH_WORK"), std::string::npos) << r.message;
   EXPECT_LE(r.arc.end_time().t, 10 * 1e-3 + 1e-15);
@@ -187,8 +187,8 @@ TEST(OdeintAgreement, InteriorSamplingFindsTheBandOnTheDenseOutput) {
   // x' = 1 has zero error estimate, so Dopri5 runs at max_step = 1 within a
   // few steps; 19 interior samples put checks ≤ 0.05 apart, below the band
   // width 0.1. Expected entry t = 2 by analysis (x = t); bracketing ~1e-14.
-  const auto r = simulate_odeint(ThinBand{}, Vec<1>{0.0}, Horizon{.t = 20.0, .j = 1},
-                                 {.max_step = 1.0, .interior_samples = 19});
+  const auto r =
+      simulate_odeint(ThinBand{}, Vec<1>{0.0}, Horizon{.t = 20.0, .j = 1}, {.max_step = 1.0, .interior_samples = 19});
   ASSERT_EQ(r.arc.jump_count(), 1) << r.message;
   EXPECT_NEAR(r.arc.jump_times()[0], 2.0, 1e-9);
   test_support::expect_arc_invariants(r, ThinBand{});

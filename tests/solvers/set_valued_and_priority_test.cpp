@@ -133,7 +133,9 @@ TEST(RandomPriority, ProbabilityOneIsJumpPriorityAndZeroIsFlowPriority) {
 TEST(RandomPriority, SameSeedSameArcOtherSeedOtherArc) {
   const Overlap m;
   const Horizon h{.t = 1e6, .j = 60};
-  auto run = [&](std::uint64_t seed) { return jump_positions(simulate(m, Vec<1>{0.0}, h, {.priority = Priority::random, .seed = seed})); };
+  auto run = [&](std::uint64_t seed) {
+    return jump_positions(simulate(m, Vec<1>{0.0}, h, {.priority = Priority::random, .seed = seed}));
+  };
   EXPECT_EQ(run(3), run(3));
   EXPECT_NE(run(3), run(4));  // 60 fair draws agree by chance with probability 2^-60
 }

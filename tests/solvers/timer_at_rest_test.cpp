@@ -42,8 +42,9 @@ TEST(TimerAtRest, HdeltaCoulombFlowsOnWithTheTimerResting) {
 
 TEST(TimerAtRest, InitialTimerAboveTwoDeltaIsStillRefused) {
   // Ξ̄ keeps τ ∈ [0, 2δ] for initial states (the upper bound left C and D only).
-  EXPECT_THROW(simulate(models::HdeltaCoulomb{}, Vec<5>{2.0, 0.0, 0.0, 0.0, 0.03}, kFive, {.priority = Priority::model}),
-               InvalidArgument);
+  EXPECT_THROW(
+      simulate(models::HdeltaCoulomb{}, Vec<5>{2.0, 0.0, 0.0, 0.0, 0.03}, kFive, {.priority = Priority::model}),
+      InvalidArgument);
 }
 
 }  // namespace

@@ -95,7 +95,8 @@ TEST(TauEpsilonCloseness, ShiftedJumpTimeGivesTheShift) {
       for (const bool middle : {false, true}) {
         const double jump_b = 1.0 + delta;
         const double d = jump_b - 1.0;
-        const ClosenessReport r = tau_epsilon_closeness(sawtooth(1.0, steps, middle), sawtooth(jump_b, steps, middle), 10.0);
+        const ClosenessReport r =
+            tau_epsilon_closeness(sawtooth(1.0, steps, middle), sawtooth(jump_b, steps, middle), 10.0);
         const std::string what = "delta " + std::to_string(delta) + ", steps " + std::to_string(steps);
         expect_relative(r.epsilon, d, 1e-12, what);
         ASSERT_EQ(r.epsilon_per_j.size(), middle ? 3u : 2u) << what;
@@ -284,7 +285,7 @@ TEST(GraphSupDistance, AgreesWithABruteForceOnRandomPolylines) {
     }
     const double exact = graph_sup_distance(a, b);
     const double brute = std::max(brute_directed(a, b), brute_directed(b, a));
-    EXPECT_GE(exact, brute - 1e-12) << "trial " << trial;  // never below an attained distance
+    EXPECT_GE(exact, brute - 1e-12) << "trial " << trial;       // never below an attained distance
     EXPECT_LE(exact, brute + 0.5 / 1000) << "trial " << trial;  // steps are at most 1 long in N
   }
 }

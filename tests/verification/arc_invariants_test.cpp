@@ -47,8 +47,7 @@ TEST(ArcInvariants, RejectsAFlowSampleOutsideC) {
 
 TEST(ArcInvariants, RejectsAFlowSampleInsideDUnderJumpPriority) {
   // (0, −1) ∈ D is passed through as an interior flow sample.
-  EXPECT_NE(check(arc_of({{0, 0, 0.1, -1}, {0.1, 0, 0.0, -1}, {0.2, 0, 0.0, -1}})).find("inside D"),
-            std::string::npos);
+  EXPECT_NE(check(arc_of({{0, 0, 0.1, -1}, {0.1, 0, 0.0, -1}, {0.2, 0, 0.0, -1}})).find("inside D"), std::string::npos);
 }
 
 TEST(ArcInvariants, RejectsAJumpThatIsNotG) {

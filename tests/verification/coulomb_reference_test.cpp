@@ -253,7 +253,7 @@ TEST(CoulombReference, SlipsAfterStickAllLastTheSameTime) {
     ++slips;
   }
   EXPECT_GE(slips, 3);
-  EXPECT_LT(ratio, 0.0);  // σ changes sign: the mass overshoots
+  EXPECT_LT(ratio, 0.0);   // σ changes sign: the mass overshoots
   EXPECT_GT(ratio, -1.0);  // and |σ| shrinks (Theorem 1)
 }
 

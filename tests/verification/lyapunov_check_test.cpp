@@ -60,7 +60,9 @@ struct Relay {
   StateSet jump_set() const { return nowhere(); }
 };
 
-Certificate square(GradientFunction gradient = [](std::span<const double> x, std::span<double> g) { g[0] = 2 * x[0]; }) {
+Certificate square(GradientFunction gradient = [](std::span<const double> x, std::span<double> g) {
+  g[0] = 2 * x[0];
+}) {
   return {.name = "x^2", .V = [](std::span<const double> x) { return x[0] * x[0]; }, .gradient = std::move(gradient)};
 }
 
@@ -124,7 +126,8 @@ TEST(LyapunovSamplers, AThinSetNeedsAProjectorAndGetsItsEqualitiesExactly) {
 TEST(LyapunovSamplers, TheAttemptCapIsAnError) {
   const StateSet tiny = at_least(0, 0.999);  // acceptance ≈ 5e-4 in [−1, 1]
   EXPECT_THROW(sample_in_set(tiny, {{-1}, {1}}, {.count = 100, .max_attempts = 1000}), InvalidArgument);
-  const auto few = sample_in_set(tiny, {{-1}, {1}}, {.count = 100, .seed = 5, .max_attempts = 20000, .allow_fewer = true});
+  const auto few =
+      sample_in_set(tiny, {{-1}, {1}}, {.count = 100, .seed = 5, .max_attempts = 20000, .allow_fewer = true});
   EXPECT_GT(few.size(), 0u);
   EXPECT_LT(few.size(), 100u);
 }
@@ -167,7 +170,8 @@ TEST(LyapunovCheck, FiniteDifferencesAreUsedWhenTheGradientIsEmpty) {
   // h = 1e-6 (1 + |x|) is ~1e-10 relative).
   const Decay m;
   const auto s = line(-10, 10);
-  const auto r = check_flow(erase(m), square(nullptr), s, {.tolerance = 1e-8, .rate = times_square(2), .relative = true});
+  const auto r =
+      check_flow(erase(m), square(nullptr), s, {.tolerance = 1e-8, .rate = times_square(2), .relative = true});
   EXPECT_TRUE(r.holds) << describe(r);
   EXPECT_GE(r.least, -1e-8);
   EXPECT_NE(r.what.find("finite differences"), std::string::npos) << r.what;
@@ -188,7 +192,8 @@ TEST(LyapunovCheck, GradientCheckComparesWithFiniteDifferences) {
   const auto s = line(-10, 10);
   const auto ok = check_gradient(square(), s, {}, 1e-8);
   EXPECT_TRUE(ok.holds) << describe(ok);
-  const auto bad = check_gradient(square([](std::span<const double> x, std::span<double> g) { g[0] = x[0]; }), s, {}, 1e-8);
+  const auto bad =
+      check_gradient(square([](std::span<const double> x, std::span<double> g) { g[0] = x[0]; }), s, {}, 1e-8);
   EXPECT_FALSE(bad.holds);
   EXPECT_GT(bad.worst, 0.9);
   // A V without a gradient has nothing to check.
@@ -227,10 +232,11 @@ TEST(LyapunovCheck, ClarkeDerivativeIsTheMaxOverActivePieces) {
   // V = |x| = max(x, −x): pieces' gradients ±1, both active at 0.
   const Certificate abs_x{.name = "|x|",
                           .V = [](std::span<const double> x) { return std::abs(x[0]); },
-                          .generalized_gradient = [](std::span<const double> x, std::vector<double>& out) {
-                            if (x[0] >= 0) out.push_back(1.0);
-                            if (x[0] <= 0) out.push_back(-1.0);
-                          }};
+                          .generalized_gradient =
+                              [](std::span<const double> x, std::vector<double>& out) {
+                                if (x[0] >= 0) out.push_back(1.0);
+                                if (x[0] <= 0) out.push_back(-1.0);
+                              }};
   // x' = −x: V° = −|x| everywhere (0 at x = 0): holds with W = |x| − tiny.
   const auto decay = check_flow(erase(Decay{}), abs_x, line(-1, 1),
                                 {.rate = [](std::span<const double> x) { return (1 - 1e-12) * std::abs(x[0]); }});
@@ -328,10 +334,11 @@ TEST(LyapunovBouncingBall, EnergyIsConstantInFlowAndScaledByLambdaSquaredAtImpac
   const double gam = ball.gravity, lam = ball.restitution;
   const Certificate energy{.name = "E = v^2/2 + g h",
                            .V = [gam](std::span<const double> x) { return 0.5 * x[1] * x[1] + gam * x[0]; },
-                           .gradient = [gam](std::span<const double> x, std::span<double> g) {
-                             g[0] = gam;
-                             g[1] = x[1];
-                           }};
+                           .gradient =
+                               [gam](std::span<const double> x, std::span<double> g) {
+                                 g[0] = gam;
+                                 g[1] = x[1];
+                               }};
   const auto C = sample_in_set(ball.flow_set(), {{-1, -10}, {10, 10}}, {.count = 100000, .seed = 11});
   const auto flow = check_flow(erase(ball), energy, C, {.tolerance = 1e-12});
   EXPECT_TRUE(flow.holds) << describe(flow);

@@ -143,8 +143,9 @@ TEST(LyapunovPaper, GradientsMatchFiniteDifferences) {
   expect_holds(check_gradient(certificate_from(ShiftedLyapunov35{kTable1}, "(35)"), c33, {0, 1, 2}, 1e-5));
   const HdeltaResetStribeck h44;
   const Box b6 = box(6, {0, 1, 2}, 5);
-  const auto c44 = sample(h44.flow_set(), b6, 95,
-                          all_of({choose(4, {-1, 1}), choose(3, {-1, 1}), fold(2, {4}), fold(0, {3, 4}), fold(1, {3, 4})}));
+  const auto c44 =
+      sample(h44.flow_set(), b6, 95,
+             all_of({choose(4, {-1, 1}), choose(3, {-1, 1}), fold(2, {4}), fold(0, {3, 4}), fold(1, {3, 4})}));
   const auto s44 = sample(h44.flow_set() && equal_to(4, 0), narrow(b6, 1, -1, 1), 96,
                           all_of({fix(4, 0), fix(2, 0), choose(3, {-1, 1}), fold(0, {1})}));
   for (const auto* c : {&c44, &s44}) {
@@ -158,16 +159,21 @@ TEST(LyapunovPaper, GradientsMatchFiniteDifferences) {
 TEST(LyapunovPaper, Vbar27OnHdeltaCoulomb) {
   const HdeltaCoulomb m;
   const auto e = erase(m);
-  enum { s = HdeltaCoulomb::sigma, ph = HdeltaCoulomb::phi, v = HdeltaCoulomb::v, q = HdeltaCoulomb::q,
-         tau = HdeltaCoulomb::tau };
+  enum {
+    s = HdeltaCoulomb::sigma,
+    ph = HdeltaCoulomb::phi,
+    v = HdeltaCoulomb::v,
+    q = HdeltaCoulomb::q,
+    tau = HdeltaCoulomb::tau
+  };
   const Certificate V = certificate_from(HdeltaLyapunov27{m.p}, "Vbar (27)");
   const Box b = box(5, {s, ph, v}, tau);
   std::cout << "  (27) on hdelta-coulomb:\n";
   // (28a): ⟨∇V̄, f̄⟩ = −c v̄² on C_slip and on C_stick (where both sides are 0).
   const auto slip = sample(m.flow_set() && one_of(q, {-1, 1}), b, 21, all_of({choose(q, {-1, 1}), fold(v, {q})}));
   expect_identity(check_flow(e, V, slip, identity(v)));
-  const auto stick = sample(m.flow_set() && equal_to(q, 0), narrow(b, ph, -m.p.Fs, m.p.Fs), 22,
-                            all_of({fix(q, 0), fix(v, 0)}));
+  const auto stick =
+      sample(m.flow_set() && equal_to(q, 0), narrow(b, ph, -m.p.Fs, m.p.Fs), 22, all_of({fix(q, 0), fix(v, 0)}));
   expect_identity(check_flow(e, V, stick, identity(v)));
   // (28b) on D₁, D₋₁, D₀ separately (g₁, g₋₁: V̄ unchanged; g₀: dz(φ)² ≤ (φ − q F_s)²).
   const JumpCheckOptions jump{.tolerance = kRounding, .relative = true};
@@ -194,7 +200,8 @@ TEST(LyapunovPaper, Vbar27OnStatesVisitedByHdeltaCoulomb) {
   const HdeltaCoulomb m;
   const auto e = erase(m);
   std::vector<HybridArc> arcs;
-  for (const Vec<5>& x0 : {Vec<5>{2, 0, 0, 0, 0.02}, Vec<5>{0.5, 0.2, 0.8, 1, 0.02}, Vec<5>{-0.5, -1.2, -0.3, -1, 0.02}}) {
+  for (const Vec<5>& x0 :
+       {Vec<5>{2, 0, 0, 0, 0.02}, Vec<5>{0.5, 0.2, 0.8, 1, 0.02}, Vec<5>{-0.5, -1.2, -0.3, -1, 0.02}}) {
     auto sim = simulate(m, x0, Horizon{.t = 20, .j = 1000}, kEventDriven);
     ASSERT_EQ(sim.cause, TerminationCause::t_reached) << sim.message;
     arcs.push_back(std::move(sim.arc));
@@ -220,8 +227,8 @@ TEST(LyapunovPaper, Vhat35OnHdeltaResetCoulombShifted) {
   const Box b = box(6, {s, ph, v}, tau);
   std::cout << "  (35) on hdelta-reset-coulomb-shifted:\n";
   // (35a) on Ĉ_slip: f̂ = A x̂ on (σ̂, φ̂, v̂), so ⟨∇V̂, f̂⟩ = −c v̂² exactly.
-  const auto slip = sample(m.flow_set() && one_of(q, {-1, 1}), b, 31,
-                           all_of({choose(q, {-1, 1}), choose(a, {-1, 1}), fold(v, {q})}));
+  const auto slip =
+      sample(m.flow_set() && one_of(q, {-1, 1}), b, 31, all_of({choose(q, {-1, 1}), choose(a, {-1, 1}), fold(v, {q})}));
   expect_identity(check_flow(e, V, slip, identity(v)));
   // (35a) on Ĉ_stick does NOT hold as printed: there f̂ = (0, σ̂, 0, 0, ·, 0),
   // so ⟨∇V̂, f̂⟩ = 2 σ̂ φ̂, which Ĉ_stick = {q̂ = 0, v̂ = 0, â φ̂ ≤ 0} leaves
@@ -250,8 +257,8 @@ TEST(LyapunovPaper, Vhat35OnHdeltaResetCoulombShifted) {
   // φ̂⁺ = −φ̂, and P has no φ̂ cross terms): V̂ unchanged, worst = 0 exactly.
   const JumpCheckOptions jump{.tolerance = 0.0, .relative = true};
   const auto d1 = sample(m.jump_set() && equal_to(q, 0), narrow(b, tau, m.p.delta, 2 * m.p.delta), 34, stick_proj);
-  const auto d0 = sample(m.jump_set() && one_of(q, {-1, 1}), b, 35,
-                         all_of({choose(q, {-1, 1}), fix(v, 0), choose(a, {-1, 1})}));
+  const auto d0 =
+      sample(m.jump_set() && one_of(q, {-1, 1}), b, 35, all_of({choose(q, {-1, 1}), fix(v, 0), choose(a, {-1, 1})}));
   for (const auto* d : {&d1, &d0}) {
     const auto r = check_jump(e, V, *d, jump);
     expect_holds(r);
@@ -281,8 +288,13 @@ TEST(LyapunovPaper, Vbar37FailsOnlyInTheStickBandOfHdeltaStribeckLimit) {
   HdeltaCoulomb m;
   m.slip_friction_is_Finf = true;
   const auto e = erase(m);
-  enum { s = HdeltaCoulomb::sigma, ph = HdeltaCoulomb::phi, v = HdeltaCoulomb::v, q = HdeltaCoulomb::q,
-         tau = HdeltaCoulomb::tau };
+  enum {
+    s = HdeltaCoulomb::sigma,
+    ph = HdeltaCoulomb::phi,
+    v = HdeltaCoulomb::v,
+    q = HdeltaCoulomb::q,
+    tau = HdeltaCoulomb::tau
+  };
   const double Finf = m.p.Finf, Fs = m.p.Fs;
   const Certificate V = certificate_from(HdeltaLyapunov27{m.p, true}, "Vbar_inf (37)");
   const Box b = box(5, {s, ph, v}, tau);
@@ -292,7 +304,8 @@ TEST(LyapunovPaper, Vbar37FailsOnlyInTheStickBandOfHdeltaStribeckLimit) {
   expect_identity(check_flow(e, V, slip, identity(v)));
   // Stick with |φ| ≤ F_∞: dz_{F_∞}(φ) = 0, ⟨∇V̄∞, f̄⟩ = 0 = −c v̄².
   const Projector stick = all_of({fix(q, 0), fix(v, 0)});
-  const StateSet inner = StateSet::atom("Finf - |phi| >= 0", [Finf](const double* x) { return Finf - std::abs(x[ph]); });
+  const StateSet inner =
+      StateSet::atom("Finf - |phi| >= 0", [Finf](const double* x) { return Finf - std::abs(x[ph]); });
   const StateSet band = StateSet::atom("|phi| - Finf >= 0", [Finf](const double* x) { return std::abs(x[ph]) - Finf; });
   const Box stick_box = narrow(b, ph, -Fs, Fs);  // C_stick has |φ| ≤ F_s
   expect_identity(check_flow(e, V, sample(m.flow_set() && equal_to(q, 0) && inner, stick_box, 42, stick), identity(v)));
@@ -318,11 +331,10 @@ TEST(LyapunovPaper, Vbar37FailsOnlyInTheStickBandOfHdeltaStribeckLimit) {
   // The jumps of (23) do not increase V̄∞ (g₁, g₋₁ leave it unchanged; g₀
   // needs only q φ ≤ F_s).
   const JumpCheckOptions jump{.tolerance = kRounding, .relative = true};
-  expect_holds(check_jump(e, V, sample(m.jump_set() && equal_to(q, 0), narrow(b, tau, m.p.delta, 2 * m.p.delta), 44, stick),
-                          jump));
-  expect_holds(check_jump(e, V, sample(m.jump_set() && one_of(q, {-1, 1}), b, 45,
-                                       all_of({choose(q, {-1, 1}), fix(v, 0)})),
-                          jump));
+  expect_holds(check_jump(
+      e, V, sample(m.jump_set() && equal_to(q, 0), narrow(b, tau, m.p.delta, 2 * m.p.delta), 44, stick), jump));
+  expect_holds(check_jump(
+      e, V, sample(m.jump_set() && one_of(q, {-1, 1}), b, 45, all_of({choose(q, {-1, 1}), fix(v, 0)})), jump));
 }
 
 // ---------------------------------------------------------------------------
@@ -357,8 +369,8 @@ TEST(LyapunovPaper, Vbare47OnHdeltaResetStribeck) {
   // Samplers: Ξ̄'s sign constraints (q v ≥ 0, b q σ ≥ 0, b q φ ≥ 0) by folds,
   // σφ ≥ (k_p/k_i)σ² by rejection; stick boxes |φ| ≤ F_s, and there
   // |σ| ≤ |φ| k_i/k_p ≤ 4/3 with the sign of φ (still the whole set).
-  const Projector slip_proj = all_of({choose(q, {-1, 1}), choose(bb, {-1, 1}), fold(v, {q}), fold(s, {bb, q}),
-                                      fold(ph, {bb, q})});
+  const Projector slip_proj =
+      all_of({choose(q, {-1, 1}), choose(bb, {-1, 1}), fold(v, {q}), fold(s, {bb, q}), fold(ph, {bb, q})});
   const auto slip = sample(m.flow_set() && one_of(q, {-1, 1}), b, 51, slip_proj);
   const auto slip_report = check_flow(e, V, slip, ineq);
   expect_holds(slip_report);
@@ -375,14 +387,16 @@ TEST(LyapunovPaper, Vbare47OnHdeltaResetStribeck) {
   // (iii) on each D_p.
   const JumpCheckOptions jump{.tolerance = kRounding, .relative = true};
   const Box late = narrow(b, tau, m.p.delta, 2 * m.p.delta);
-  const auto d_sigma = sample(m.d_sigma(), b, 54, all_of({fix(s, 0), fix(bb, 1), choose(q, {-1, 1}), fold(v, {q}),
-                                                          fold(ph, {q})}));
+  const auto d_sigma =
+      sample(m.d_sigma(), b, 54, all_of({fix(s, 0), fix(bb, 1), choose(q, {-1, 1}), fold(v, {q}), fold(ph, {q})}));
   const auto d_v = sample(m.d_v(), b, 55, all_of({fix(v, 0), fix(bb, -1), fix(q, 0), fold(ph, {s})}));
-  const auto d_0 = sample(m.d_0(), b, 56, all_of({fix(v, 0), choose(q, {-1, 1}), choose(bb, {-1, 1}), fold(s, {bb, q}),
-                                                  fold(ph, {bb, q})}));
-  const auto d_1 = sample(m.d_1(), narrow(late, ph, m.p.Fs, 5), 57, all_of({fix(v, 0), fix(bb, 1), fix(q, 0), fold(s, {ph})}));
-  const auto d_m1 = sample(m.d_m1(), narrow(late, ph, -5, -m.p.Fs), 58,
-                           all_of({fix(v, 0), fix(bb, 1), fix(q, 0), fold(s, {ph})}));
+  const auto d_0 =
+      sample(m.d_0(), b, 56,
+             all_of({fix(v, 0), choose(q, {-1, 1}), choose(bb, {-1, 1}), fold(s, {bb, q}), fold(ph, {bb, q})}));
+  const auto d_1 =
+      sample(m.d_1(), narrow(late, ph, m.p.Fs, 5), 57, all_of({fix(v, 0), fix(bb, 1), fix(q, 0), fold(s, {ph})}));
+  const auto d_m1 =
+      sample(m.d_m1(), narrow(late, ph, -5, -m.p.Fs), 58, all_of({fix(v, 0), fix(bb, 1), fix(q, 0), fold(s, {ph})}));
   // g_p of (44e) on its own D_p, as (iii) states it. (The model's jump()
   // rebuilds five StateSets per call, ~130 µs: 5e5 calls would take over a
   // minute; the model's G is cross-checked against g_p on 1000 samples per
@@ -394,14 +408,36 @@ TEST(LyapunovPaper, Vbare47OnHdeltaResetStribeck) {
       out.insert(out.end(), y.data(), y.data() + 6);
     };
   };
-  const JumpFunction g_sigma = branch([](Vec<6> y) { y[ph] = -y[ph]; y[bb] = -y[bb]; return y; });
-  const JumpFunction g_v = branch([k](Vec<6> y) { y[ph] = k * y[s]; y[bb] = -y[bb]; return y; });
-  const JumpFunction g_0 = branch([](Vec<6> y) { y[q] = 0; return y; });
-  const JumpFunction g_1 = branch([](Vec<6> y) { y[q] = 1; y[tau] = 0; return y; });
-  const JumpFunction g_m1 = branch([](Vec<6> y) { y[q] = -1; y[tau] = 0; return y; });
+  const JumpFunction g_sigma = branch([](Vec<6> y) {
+    y[ph] = -y[ph];
+    y[bb] = -y[bb];
+    return y;
+  });
+  const JumpFunction g_v = branch([k](Vec<6> y) {
+    y[ph] = k * y[s];
+    y[bb] = -y[bb];
+    return y;
+  });
+  const JumpFunction g_0 = branch([](Vec<6> y) {
+    y[q] = 0;
+    return y;
+  });
+  const JumpFunction g_1 = branch([](Vec<6> y) {
+    y[q] = 1;
+    y[tau] = 0;
+    return y;
+  });
+  const JumpFunction g_m1 = branch([](Vec<6> y) {
+    y[q] = -1;
+    y[tau] = 0;
+    return y;
+  });
   const std::vector<std::tuple<const char*, StateSet, const JumpFunction*, const StateSamples*>> branches{
-      {"D_sigma", m.d_sigma(), &g_sigma, &d_sigma}, {"D_v", m.d_v(), &g_v, &d_v}, {"D_0", m.d_0(), &g_0, &d_0},
-      {"D_1", m.d_1(), &g_1, &d_1},                 {"D_-1", m.d_m1(), &g_m1, &d_m1}};
+      {"D_sigma", m.d_sigma(), &g_sigma, &d_sigma},
+      {"D_v", m.d_v(), &g_v, &d_v},
+      {"D_0", m.d_0(), &g_0, &d_0},
+      {"D_1", m.d_1(), &g_1, &d_1},
+      {"D_-1", m.d_m1(), &g_m1, &d_m1}};
   for (const auto& [name, D, G, d] : branches) {
     std::cout << "    " << name << ":";
     expect_holds(check_jump(6, D, *G, V, *d, jump));
@@ -436,8 +472,8 @@ TEST(LyapunovPaper, Vbare47OnHdeltaResetStribeck) {
 // ---------------------------------------------------------------------------
 // 6. (25) along solutions: Proposition 1 (2) and Proposition 3.
 
-const std::vector<Vec<3>> kInitial{{2.0, 0.0, 0.0}, {-1.5, 0.3, 0.0}, {0.5, 0.2, 0.8}, {1.0, 2.5, 0.0},
-                                   {-0.5, -1.2, -0.3}, {4.0, -3.0, 1.0}};
+const std::vector<Vec<3>> kInitial{{2.0, 0.0, 0.0}, {-1.5, 0.3, 0.0},   {0.5, 0.2, 0.8},
+                                   {1.0, 2.5, 0.0}, {-0.5, -1.2, -0.3}, {4.0, -3.0, 1.0}};
 
 StateFunction v25_on(const FrictionPidParameters& p) {
   return [w = PidLyapunov25{p}](std::span<const double> x) { return w.value(Vec<3>{x[0], x[1], x[2]}); };
@@ -460,7 +496,8 @@ Along along_moreau(const Loop& loop, const MoreauOptions& o, double T, std::size
     x0.template head<3>() = x3;
     const auto res = simulate_moreau(loop, x0, Horizon{.t = T}, o);
     const StateFunction V = v25_on(loop.p);
-    const auto r = check_along_arc(res.simulation.arc, V, {.scale = V(res.simulation.arc.x(0)), .first_step = first_step});
+    const auto r =
+        check_along_arc(res.simulation.arc, V, {.scale = V(res.simulation.arc.x(0)), .first_step = first_step});
     if (r.flow.worst > out.flow) {
       std::ostringstream os;
       os << "x0 = (" << x3.transpose() << "), t = " << r.flow_at.t;
@@ -498,9 +535,9 @@ TEST(LyapunovAlongSolutions, V25AlongPidCoulombMoreau) {
     const auto prox = along_moreau(loop, {.h = h, .variant = MoreauVariant::prox}, 20, 1);
     const auto half = along_moreau(loop, {.h = h, .variant = MoreauVariant::theta, .theta = 0.5}, 20, 0);
     const auto be = along_moreau(loop, {.h = h, .variant = MoreauVariant::theta, .theta = 1.0}, 20, 0);
-    std::cout << "    h = " << h << ": prox " << all.flow << " (" << all.where << "), after the first step " << prox.flow
-              << " = " << prox.flow / (h * h) << " h^2 (" << prox.where << "); theta 0.5 " << half.flow << " = "
-              << half.flow / (h * h) << " h^2; theta 1 " << be.flow << "\n";
+    std::cout << "    h = " << h << ": prox " << all.flow << " (" << all.where << "), after the first step "
+              << prox.flow << " = " << prox.flow / (h * h) << " h^2 (" << prox.where << "); theta 0.5 " << half.flow
+              << " = " << half.flow / (h * h) << " h^2; theta 1 " << be.flow << "\n";
     const double V0 = 1.6 * 1.0 + 1.5 * 1.5;  // V(1, 2.5, 0)
     EXPECT_NEAR(all.flow, 2 * 1.5 * 1.0 * h / V0, 0.01 * 2 * 1.5 * h / V0) << all.where;
     EXPECT_LE(prox.flow, 4 * h * h);
@@ -532,7 +569,8 @@ TEST(LyapunovAlongSolutions, V25AlongEventDrivenHdeltaCoulomb) {
     const Vec<5> x0{x3[0], x3[1], x3[2], q0, 2 * m.p.delta};
     const auto sim = simulate(m, x0, Horizon{.t = 20, .j = 10000}, kEventDriven);
     ASSERT_EQ(sim.cause, TerminationCause::t_reached) << sim.message;
-    const auto r = check_along_arc(sim.arc, V, {.flow_tolerance = 1e-8, .jump_tolerance = 1e-12, .scale = V(sim.arc.x(0))});
+    const auto r =
+        check_along_arc(sim.arc, V, {.flow_tolerance = 1e-8, .jump_tolerance = 1e-12, .scale = V(sim.arc.x(0))});
     EXPECT_TRUE(r.flow.holds) << describe(r.flow) << " at t = " << r.flow_at.t;
     EXPECT_TRUE(r.jump.holds) << describe(r.jump) << " at t = " << r.jump_at.t;
     flow_worst = std::max(flow_worst, r.flow.worst);
@@ -599,7 +637,8 @@ TEST(LyapunovNegative, V25RisesAlongPidStribeck) {
   loop.stribeck = true;
   const double h = 1e-3;
   for (const Vec<3>& x0 : {Vec<3>{2.0, 0.0, 0.0}, Vec<3>{0.5, 0.2, 0.8}}) {
-    const auto res = simulate_moreau(loop, x0, Horizon{.t = 20}, {.h = h, .variant = MoreauVariant::theta, .theta = 1.0});
+    const auto res =
+        simulate_moreau(loop, x0, Horizon{.t = 20}, {.h = h, .variant = MoreauVariant::theta, .theta = 1.0});
     const StateFunction V = v25_on(loop.p);
     const double V0 = V(res.simulation.arc.x(0));
     const auto r = check_along_arc(res.simulation.arc, V, {.flow_tolerance = 1e-12, .scale = V0});
@@ -610,8 +649,8 @@ TEST(LyapunovNegative, V25RisesAlongPidStribeck) {
       running_min = std::min(running_min, x);
       rise = std::max(rise, x - running_min);
     }
-    std::cout << "  (25) along pid-stribeck from (" << x0.transpose() << "): " << describe(r.flow) << " at t = "
-              << r.flow_at.t << "; largest rise over an interval " << rise / V0 << " of V(x0)\n";
+    std::cout << "  (25) along pid-stribeck from (" << x0.transpose() << "): " << describe(r.flow)
+              << " at t = " << r.flow_at.t << "; largest rise over an interval " << rise / V0 << " of V(x0)\n";
     EXPECT_FALSE(r.flow.holds);
     EXPECT_GT(r.flow.worst, 1e-5);
     EXPECT_NE(r.flow.counterexample[2], 0.0);  // in slip

@@ -53,7 +53,8 @@ TEST(Representation, Lemma3PidCoulombIsRepresentedByHdeltaCoulomb) {
   const PidLoop inclusion;
   // Five initial conditions: the paper's kind (stick first), one with
   // v0 ≠ 0, one with |φ0| > F_s (slip at once), and two more.
-  const std::vector<Vec<3>> ics{{2.0, 0.0, 0.0}, {-1.5, 0.3, 0.0}, {0.5, 0.2, 0.8}, {1.0, 2.5, 0.0}, {-0.5, -1.2, -0.3}};
+  const std::vector<Vec<3>> ics{
+      {2.0, 0.0, 0.0}, {-1.5, 0.3, 0.0}, {0.5, 0.2, 0.8}, {1.0, 2.5, 0.0}, {-0.5, -1.2, -0.3}};
   for (const Vec<3>& x0 : ics) {
     std::vector<AutomatonCandidate> candidates;
     for (double q0 : {-1.0, 0.0, 1.0}) {
@@ -75,14 +76,16 @@ TEST(Representation, Lemma3PidCoulombIsRepresentedByHdeltaCoulomb) {
       on_nodes.output_times = incl.simulation.arc.times();
       const Vec<5> matched = Eigen::Map<const Vec<5>>(rep.matched.data());
       const auto exact = simulate(automaton, matched, Horizon{.t = T}, on_nodes);
-      const HybridArc projected = verification::project_arc(exact.arc, first_three, incl.simulation.arc.component_names());
+      const HybridArc projected =
+          verification::project_arc(exact.arc, first_three, incl.simulation.arc.component_names());
       d.push_back(verification::sup_distance_at_samples(incl.simulation.arc, projected));
     }
     const double order = std::log10(d[0] / d[2]) / 2.0;
-    std::printf("Lemma 3 x0 = (%g, %g, %g): sup distance at the nodes %.3e, %.3e, %.3e (h = 1e-2, 1e-3, 1e-4), order %.2f\n", x0[0],
-                x0[1], x0[2], d[0], d[1], d[2], order);
-    EXPECT_LT(d[2], 1e-6);      // the bound at h = 1e-4
-    EXPECT_GE(order, 1.8);      // θ = ½ is second order (MoreauConvergence)
+    std::printf(
+        "Lemma 3 x0 = (%g, %g, %g): sup distance at the nodes %.3e, %.3e, %.3e (h = 1e-2, 1e-3, 1e-4), order %.2f\n",
+        x0[0], x0[1], x0[2], d[0], d[1], d[2], order);
+    EXPECT_LT(d[2], 1e-6);  // the bound at h = 1e-4
+    EXPECT_GE(order, 1.8);  // θ = ½ is second order (MoreauConvergence)
   }
 }
 
@@ -102,8 +105,8 @@ TEST(Representation, ResetLaw30IsRepresentedBy32InBothReadings) {
       }
       std::vector<double> eps;
       for (double h : {1e-2, 1e-3, 1e-4}) {
-        const auto incl = simulate_moreau(ResetPidLoop{}, Vec<4>{sigma0, s, 0.0, 2.0 * automaton.dwell()},
-                                          Horizon{.t = T}, {.h = h});
+        const auto incl =
+            simulate_moreau(ResetPidLoop{}, Vec<4>{sigma0, s, 0.0, 2.0 * automaton.dwell()}, Horizon{.t = T}, {.h = h});
         const std::array<int, 3> physical{0, 1, 2};
         const HybridArc x3 = select_components(incl.simulation.arc, physical);
         const auto rep = verification::compare_representation(x3, candidates, first_three, T);
@@ -136,7 +139,8 @@ TEST(Representation, CoordinateChange33aMaps32Onto33JumpForJump) {
   for (std::size_t k = 0; k < a.events.size(); ++k) {
     const auto& xa = a.events[k].x_after;
     const auto& xb = b.events[k].x_after;
-    worst = std::max({worst, std::abs(xa[0] - xb[0]), std::abs((xa[1] - xa[5] * bar.p.Fs) - xb[1]), std::abs(xa[2] - xb[2])});
+    worst = std::max(
+        {worst, std::abs(xa[0] - xb[0]), std::abs((xa[1] - xa[5] * bar.p.Fs) - xb[1]), std::abs(xa[2] - xb[2])});
     EXPECT_EQ(xa[3], xb[3]);
     EXPECT_EQ(xa[5], xb[5]);
   }

@@ -93,8 +93,7 @@ double point_distance(double t, const double* x, double s, const double* y, int 
 // y(λ) = y0 + λ(y1 − y0). In the time offset u = s − t, the state offset is
 // Δx(u) = w + u v with w = y(t) − x (y extrapolated to time t) and v the
 // step's velocity; see the file comment, item 1.
-double distance_to_step(double t, const double* x, double s0, const double* y0, double s1,
-                        const double* y1, int dim) {
+double distance_to_step(double t, const double* x, double s0, const double* y0, double s1, const double* y1, int dim) {
   double best = std::min(point_distance(t, x, s0, y0, dim), point_distance(t, x, s1, y1, dim));
   const double ds = s1 - s0;
   if (!(ds > 0.0)) return best;  // a repeated sample: the ends are all there is
@@ -122,8 +121,8 @@ double distance_to_step(double t, const double* x, double s0, const double* y0, 
     const double dt = (s0 - t) + lambda * ds;
     best = std::min(best, std::max(std::abs(dt), std::sqrt(sum)));
   };
-  consider(0.0);                    // minimizer of |Δt|
-  if (vv > 0.0) consider(-wv / vv); // minimizer of ‖Δx‖
+  consider(0.0);                     // minimizer of |Δt|
+  if (vv > 0.0) consider(-wv / vv);  // minimizer of ‖Δx‖
   // |u| = ‖w + u v‖  ⇔  (1 − ‖v‖²) u² − 2 (w·v) u − ‖w‖² = 0. The leading
   // coefficient vanishes for slope-1 steps (x = t + c: common in tests), so
   // use the cancellation-free pair q / a and −‖w‖² / q of the roots.
@@ -206,10 +205,10 @@ class Target {
   // [first, last): the segments whose time range meets [t_lo, t_hi].
   std::pair<std::size_t, std::size_t> overlapping(double t_lo, double t_hi) const {
     const auto begin = segments_.begin();
-    const auto first = std::partition_point(begin, segments_.end(),
-                                            [&](const Segment& s) { return arc_.t(s.i1) < t_lo; });
-    const auto last = std::partition_point(first, segments_.end(),
-                                           [&](const Segment& s) { return arc_.t(s.i0) <= t_hi; });
+    const auto first =
+        std::partition_point(begin, segments_.end(), [&](const Segment& s) { return arc_.t(s.i1) < t_lo; });
+    const auto last =
+        std::partition_point(first, segments_.end(), [&](const Segment& s) { return arc_.t(s.i0) <= t_hi; });
     return {static_cast<std::size_t>(first - begin), static_cast<std::size_t>(last - begin)};
   }
 
@@ -250,8 +249,8 @@ double rounding_level(const Step& step, int dim) {
 
 // Distances from the step's point at μ to the candidate targets [first, last),
 // then their min, appended to ws.rows; returns the row's offset.
-std::size_t append_row(const Target& target, std::size_t first, std::size_t last, const Step& step, double mu,
-                       int dim, Workspace& ws) {
+std::size_t append_row(const Target& target, std::size_t first, std::size_t last, const Step& step, double mu, int dim,
+                       Workspace& ws) {
   const double t = mu == 1.0 ? step.t1 : step.t0 + mu * (step.t1 - step.t0);
   const double* x = step.x0;
   if (mu == 1.0) {
@@ -274,8 +273,8 @@ std::size_t append_row(const Target& target, std::size_t first, std::size_t last
 // Raises best to the sup over the step of the distance to target, given the
 // nearest targets n0, n1 of its ends (already counted in best). Item 3 of the
 // file comment.
-void refine_step(const Step& step, const Nearest& n0, const Nearest& n1, const Target& target, int dim,
-                 Workspace& ws, double& best) {
+void refine_step(const Step& step, const Nearest& n0, const Nearest& n1, const Target& target, int dim, Workspace& ws,
+                 double& best) {
   const double noise = rounding_level(step, dim);
   const auto settled = [&](double upper) { return upper <= best + std::max(kRelativeTolerance * best, noise); };
   // The two end-nearest targets alone bound the whole step (convexity).
@@ -437,8 +436,8 @@ ClosenessReport tau_epsilon_closeness(const HybridArc& a, const HybridArc& b, do
   require_same_dim(a, b);
   const long j0 = a.j(0);
   if (b.j(0) != j0) {
-    return infinite("initial jump indices differ: a starts at j = " + std::to_string(j0) + ", b at j = " +
-                    std::to_string(b.j(0)) + " (closeness matches points of equal j)");
+    return infinite("initial jump indices differ: a starts at j = " + std::to_string(j0) +
+                    ", b at j = " + std::to_string(b.j(0)) + " (closeness matches points of equal j)");
   }
   const std::vector<Piece> pieces_a = pieces_by_j(a);
   const std::vector<Piece> pieces_b = pieces_by_j(b);
@@ -450,8 +449,8 @@ ClosenessReport tau_epsilon_closeness(const HybridArc& a, const HybridArc& b, do
   // other arc's domain; without that j no ε will do.
   const auto differ = [&](const char* p, long window_p, const char* q, long last_q) {
     return infinite(std::string("jump counts differ: arc ") + p + " has " + std::to_string(window_p - j0) +
-                    " jumps with t + j <= tau = " + number(tau) + ", arc " + q + " has " +
-                    std::to_string(last_q - j0) + " in its whole domain");
+                    " jumps with t + j <= tau = " + number(tau) + ", arc " + q + " has " + std::to_string(last_q - j0) +
+                    " in its whole domain");
   };
   if (window_a > last_b) return differ("a", window_a, "b", last_b);
   if (window_b > last_a) return differ("b", window_b, "a", last_a);
@@ -466,8 +465,8 @@ ClosenessReport tau_epsilon_closeness(const HybridArc& a, const HybridArc& b, do
                          long j, double& eps_j) {
     piece_segments(from_piece, ws.source_segments);
     piece_segments(to_piece, ws.target_segments);
-    raise_to_directed_sup(from, ws.source_segments, tau - static_cast<double>(j), Target(to, ws.target_segments),
-                          ws, eps_j);
+    raise_to_directed_sup(from, ws.source_segments, tau - static_cast<double>(j), Target(to, ws.target_segments), ws,
+                          eps_j);
   };
   for (long j = j0; j <= window_end; ++j) {
     const std::size_t i = static_cast<std::size_t>(j - j0);

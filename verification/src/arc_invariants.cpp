@@ -13,8 +13,7 @@ std::string ArcInvariantReport::summary() const {
   return os.str();
 }
 
-ArcInvariantReport check_arc_invariants(const HybridArc& arc, const ErasedModel& m,
-                                        const ArcInvariantOptions& o) {
+ArcInvariantReport check_arc_invariants(const HybridArc& arc, const ErasedModel& m, const ArcInvariantOptions& o) {
   ArcInvariantReport r;
   auto fail = [&r](std::size_t k, const std::string& what) {
     std::ostringstream os;

@@ -43,9 +43,7 @@ FrictionPhase slip_kind(int q) { return q > 0 ? FrictionPhase::slip_positive : F
 
 // Is a state at v = 0 in S_q of (22)? q φ > F_s, or q φ = F_s with q σ > 0
 // (on the edge of the stick band, σ drives φ out of it: φ' = σ).
-bool in_S(int q, const Eigen::Vector3d& x, double Fs) {
-  return q * x(1) > Fs || (q * x(1) == Fs && q * x(0) > 0.0);
-}
+bool in_S(int q, const Eigen::Vector3d& x, double Fs) { return q * x(1) > Fs || (q * x(1) == Fs && q * x(0) > 0.0); }
 
 // Bisection down to adjacent doubles on [lo, hi] with pred(lo) false and
 // pred(hi) true; returns the smallest hi found. Bisection (not Brent) because
@@ -67,8 +65,7 @@ void CoulombPidGains::validate() const {
   // Written as !(a > b) so that NaN fails too.
   if (!(kp > 0.0) || !std::isfinite(kp)) fail_gain("kp > 0", show("kp", kp));
   if (!(ki > 0.0) || !std::isfinite(ki)) fail_gain("ki > 0", show("ki", ki));
-  if (!(kp * kd > ki) || !std::isfinite(kd))
-    fail_gain("kp kd > ki", show("kp kd", kp * kd) + ", " + show("ki", ki));
+  if (!(kp * kd > ki) || !std::isfinite(kd)) fail_gain("kp kd > ki", show("kp kd", kp * kd) + ", " + show("ki", ki));
   if (!(Fs > 0.0) || !std::isfinite(Fs)) fail_gain("Fs > 0", show("Fs", Fs));
 }
 
@@ -94,8 +91,7 @@ double coulomb_lyapunov_V(const CoulombPidGains& g, const Eigen::Vector3d& x) {
   return quad + r * r;
 }
 
-CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eigen::Vector3d& x0,
-                                         double t_end)
+CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eigen::Vector3d& x0, double t_end)
     : gains_(gains), t_end_(t_end) {
   gains_.validate();
   if (!x0.allFinite()) throw InvalidArgument("CoulombPidReference: x0 must be finite");
@@ -114,10 +110,14 @@ CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eig
   // (22) — slip at once from S_{±1}, otherwise stick (this includes the edge
   // |φ0| = F_s with σ0 pushing inward or σ0 = 0).
   FrictionPhase kind;
-  if (x0(2) != 0.0) kind = slip_kind(x0(2) > 0.0 ? 1 : -1);
-  else if (in_S(1, x0, Fs)) kind = FrictionPhase::slip_positive;
-  else if (in_S(-1, x0, Fs)) kind = FrictionPhase::slip_negative;
-  else kind = FrictionPhase::stick;
+  if (x0(2) != 0.0)
+    kind = slip_kind(x0(2) > 0.0 ? 1 : -1);
+  else if (in_S(1, x0, Fs))
+    kind = FrictionPhase::slip_positive;
+  else if (in_S(-1, x0, Fs))
+    kind = FrictionPhase::slip_negative;
+  else
+    kind = FrictionPhase::stick;
 
   double t = 0.0;
   Eigen::Vector3d x = x0;
@@ -132,9 +132,7 @@ CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eig
       // φ(τ) = φ0 + σ τ reaches the edge of the band that σ pushes towards.
       // σ = 0: an equilibrium in A of (18), stick forever.
       const double s = x(0);
-      duration = s > 0.0   ? (Fs - x(1)) / s
-                 : s < 0.0 ? (-Fs - x(1)) / s
-                           : std::numeric_limits<double>::infinity();
+      duration = s > 0.0 ? (Fs - x(1)) / s : s < 0.0 ? (-Fs - x(1)) / s : std::numeric_limits<double>::infinity();
       // Never negative by the phase rules (a stick starts inside the band or
       // on an edge σ does not push across); clamp as a guard against rounding.
       duration = std::max(duration, 0.0);
@@ -167,9 +165,12 @@ CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eig
       // exact solution reverses (or a stick starting just outside the band).
       if (std::abs(std::abs(x_next(1)) - Fs) <= 8.0 * std::numeric_limits<double>::epsilon() * Fs)
         x_next(1) = std::copysign(Fs, x_next(1));
-      if (in_S(-q, x_next, Fs)) kind = slip_kind(-q);
-      else if (q * x_next(1) >= Fs && q * x_next(0) > 0.0) kind = slip_kind(q);
-      else kind = FrictionPhase::stick;
+      if (in_S(-q, x_next, Fs))
+        kind = slip_kind(-q);
+      else if (q * x_next(1) >= Fs && q * x_next(0) > 0.0)
+        kind = slip_kind(q);
+      else
+        kind = FrictionPhase::stick;
     }
     t = p.t_end;
     x = x_next;
@@ -237,8 +238,8 @@ double CoulombPidReference::slip_duration(const Eigen::Vector3d& x0, int q, doub
 
 std::size_t CoulombPidReference::phase_index_at(double t) const {
   if (!(t >= 0.0 && t <= t_end_)) {
-    throw InvalidArgument("CoulombPidReference: t outside [0, t_end] (" + show("t", t) + ", " +
-                          show("t_end", t_end_) + ")");
+    throw InvalidArgument("CoulombPidReference: t outside [0, t_end] (" + show("t", t) + ", " + show("t_end", t_end_) +
+                          ")");
   }
   // Last phase with t_begin ≤ t (t_begin is non-decreasing, phases_[0] at 0).
   const auto it = std::upper_bound(phases_.begin(), phases_.end(), t,
@@ -255,8 +256,8 @@ Eigen::Vector3d CoulombPidReference::state_in_phase(std::size_t k, double t) con
   if (k >= phases_.size()) throw InvalidArgument("CoulombPidReference: phase index out of range");
   const ReferencePhase& p = phases_[k];
   if (!(t >= p.t_begin && t <= p.t_end)) {
-    throw InvalidArgument("CoulombPidReference: t outside phase " + std::to_string(k) + " (" + show("t", t) +
-                          ", " + show("t_begin", p.t_begin) + ", " + show("t_end", p.t_end) + ")");
+    throw InvalidArgument("CoulombPidReference: t outside phase " + std::to_string(k) + " (" + show("t", t) + ", " +
+                          show("t_begin", p.t_begin) + ", " + show("t_end", p.t_end) + ")");
   }
   return evaluate(p, t - p.t_begin);
 }

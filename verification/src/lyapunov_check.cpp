@@ -41,8 +41,8 @@ std::string number(double v) {
 void require_samples(const StateSamples& s, int dim, const char* check) {
   if (s.size() == 0) throw InvalidArgument(std::string(check) + ": no samples (a check on nothing is no evidence)");
   if (s.dim != dim) {
-    throw InvalidArgument(std::string(check) + ": samples have dimension " + std::to_string(s.dim) +
-                          ", the model " + std::to_string(dim));
+    throw InvalidArgument(std::string(check) + ": samples have dimension " + std::to_string(s.dim) + ", the model " +
+                          std::to_string(dim));
   }
 }
 
@@ -68,9 +68,8 @@ class GradientSource {
     if (c_.generalized_gradient) {
       c_.generalized_gradient(x, v_);
       if (v_.empty() || v_.size() % static_cast<std::size_t>(dim_) != 0) {
-        throw InvalidArgument("certificate '" + c_.name + "': generalized_gradient gave " +
-                              std::to_string(v_.size()) + " values (need a positive multiple of " +
-                              std::to_string(dim_) + ")");
+        throw InvalidArgument("certificate '" + c_.name + "': generalized_gradient gave " + std::to_string(v_.size()) +
+                              " values (need a positive multiple of " + std::to_string(dim_) + ")");
       }
       return v_;
     }
@@ -157,8 +156,8 @@ CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSa
     tally.add(best, x);
   }
   std::ostringstream what;
-  what << "flow condition sup <dV, f> + W <= " << number(o.tolerance) << (o.relative ? " (relative)" : "")
-       << " of '" << cert.name << "' on " << kind << " samples [" << samples.source << "]; " << grad.kind();
+  what << "flow condition sup <dV, f> + W <= " << number(o.tolerance) << (o.relative ? " (relative)" : "") << " of '"
+       << cert.name << "' on " << kind << " samples [" << samples.source << "]; " << grad.kind();
   if (m.B) what << "; " << on_surface << " samples on the switching surface (support function over Sign)";
   return tally.finish(o.tolerance, what.str());
 }
@@ -198,8 +197,8 @@ CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSa
     tally.add(best, x);
   }
   std::ostringstream what;
-  what << "jump condition sup V(g) - V(x) <= " << number(o.tolerance) << (o.relative ? " (relative)" : "")
-       << " of '" << cert.name << "' on D samples [" << samples.source << "]; " << successors << " successors";
+  what << "jump condition sup V(g) - V(x) <= " << number(o.tolerance) << (o.relative ? " (relative)" : "") << " of '"
+       << cert.name << "' on D samples [" << samples.source << "]; " << successors << " successors";
   if (without > 0) what << "; " << without << " samples without a successor (skipped)";
   return tally.finish(o.tolerance, what.str());
 }

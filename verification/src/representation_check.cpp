@@ -47,7 +47,8 @@ double sup_distance_at_samples(const HybridArc& a, const HybridArc& b) {
   return worst;
 }
 
-RepresentationReport compare_representation(const HybridArc& inclusion, const std::vector<AutomatonCandidate>& candidates,
+RepresentationReport compare_representation(const HybridArc& inclusion,
+                                            const std::vector<AutomatonCandidate>& candidates,
                                             const Projection& projection, double T, double tau) {
   RepresentationReport rep;
   rep.candidates = static_cast<long>(candidates.size());
@@ -72,8 +73,8 @@ RepresentationReport compare_representation(const HybridArc& inclusion, const st
     }
   }
   if (rep.complete == 0) {
-    rep.message = "no candidate gave a complete automaton solution (" + std::to_string(rep.ended_early) +
-                  " ended early)";
+    rep.message =
+        "no candidate gave a complete automaton solution (" + std::to_string(rep.ended_early) + " ended early)";
     return rep;
   }
   rep.closeness = tau_epsilon_closeness(rep.matched_arc, inclusion, tau);

@@ -85,8 +85,7 @@ StateSamples sample_in_set(const StateSet& set, const Box& box, const SamplerOpt
   return s;
 }
 
-StateSamples samples_from_arcs(std::span<const HybridArc> arcs, const StateSet& filter, double tolerance,
-                               long stride) {
+StateSamples samples_from_arcs(std::span<const HybridArc> arcs, const StateSet& filter, double tolerance, long stride) {
   if (stride < 1) throw InvalidArgument("samples_from_arcs: stride = " + std::to_string(stride) + " must be >= 1");
   StateSamples s;
   for (const HybridArc& a : arcs) {

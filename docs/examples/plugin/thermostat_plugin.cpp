@@ -49,12 +49,13 @@ struct BandDistance {
 };
 
 HYBRID_PLUGIN(registrar) {
-  registrar.add_model<Thermostat>("thermostat", "heater with hysteresis: z' = -z + z_out + heat q, q toggles at z_min/z_max",
-                                  {{"z_out", &Thermostat::z_out, "outside temperature"},
-                                   {"heat", &Thermostat::heat, "heater power (temperature rise when on)"},
-                                   {"z_min", &Thermostat::z_min, "switch the heater on below this"},
-                                   {"z_max", &Thermostat::z_max, "switch the heater off above this"}},
-                                  {20.0, 1.0})
+  registrar
+      .add_model<Thermostat>("thermostat", "heater with hysteresis: z' = -z + z_out + heat q, q toggles at z_min/z_max",
+                             {{"z_out", &Thermostat::z_out, "outside temperature"},
+                              {"heat", &Thermostat::heat, "heater power (temperature rise when on)"},
+                              {"z_min", &Thermostat::z_min, "switch the heater on below this"},
+                              {"z_max", &Thermostat::z_max, "switch the heater off above this"}},
+                             {20.0, 1.0})
       .with_description(
           "flow: z' = -z + z_out + heat q, q' = 0 on C = {q = 0, z >= z_min} u {q = 1, z <= z_max}\n"
           "jump: q+ = 1 - q on D = {q = 0, z <= z_min} u {q = 1, z >= z_max}\n");
@@ -63,5 +64,7 @@ HYBRID_PLUGIN(registrar) {
   registrar.add_certificate<Thermostat>(
       "band-distance", {"thermostat"},
       {.lo = {0.0, 0.0}, .hi = {40.0, 1.0}, .discrete = {{.component = Thermostat::q, .values = {0.0, 1.0}}}},
-      [](const Thermostat& m) { return BandDistance{m.z_min, m.z_max}; });
+      [](const Thermostat& m) {
+        return BandDistance{m.z_min, m.z_max};
+      });
 }

@@ -13,8 +13,8 @@ namespace hybrid {
 struct ErasedModel {
   int dim = 0;
   std::vector<std::string> component_names;
-  StateSet flow_set;   // C
-  StateSet jump_set;   // D
+  StateSet flow_set;  // C
+  StateSet jump_set;  // D
   const void* context = nullptr;
   // f(x) into dxdt[0..dim).
   void (*flow)(const void* context, const double* x, double* dxdt) = nullptr;

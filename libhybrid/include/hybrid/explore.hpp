@@ -36,15 +36,13 @@ struct ExploreResult {
 };
 
 ExploreResult explore_erased(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
-                             const SimulationOptions& options, FlowIntegrator& integrator,
-                             const ExploreLimits& limits);
+                             const SimulationOptions& options, FlowIntegrator& integrator, const ExploreLimits& limits);
 
 template <HybridModel M>
 ExploreResult explore_with(const M& model, const Vec<M::dim>& x0, const Horizon& horizon,
                            const SimulationOptions& options, FlowIntegrator& integrator,
                            const ExploreLimits& limits = {}) {
-  return explore_erased(erase(model), std::span<const double>(x0.data(), M::dim), horizon, options, integrator,
-                        limits);
+  return explore_erased(erase(model), std::span<const double>(x0.data(), M::dim), horizon, options, integrator, limits);
 }
 
 }  // namespace hybrid

@@ -57,8 +57,8 @@ class FlowIntegrator {
  public:
   virtual ~FlowIntegrator() = default;
   // Begin a flow segment at (t0, x0) that must not pass t_stop.
-  virtual void start(const FlowProblem& problem, const SimulationOptions& options, double t0,
-                     const double* x0, double t_stop) = 0;
+  virtual void start(const FlowProblem& problem, const SimulationOptions& options, double t0, const double* x0,
+                     double t_stop) = 0;
   // Advance to the next accepted step end or t_stop.
   virtual StepReport advance() = 0;
   // Dense output x(t) for t in the last accepted step.

@@ -110,7 +110,7 @@ class Interconnection {
 
   std::vector<Subsystem> subs_;
   std::vector<int> offsets_;
-  std::vector<std::vector<Wire>> wires_;  // per subsystem, per input
+  std::vector<std::vector<Wire>> wires_;                // per subsystem, per input
   mutable std::vector<std::vector<double>> y_, u_, z_;  // scratch, sized once in model()
 };
 

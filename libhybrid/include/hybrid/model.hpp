@@ -41,7 +41,8 @@ namespace hybrid {
 
 template <class M>
 concept HybridModel = requires(const M& m, const Vec<M::dim>& x) {
-  requires M::dim > 0;
+  requires M::dim >
+  0;
   { m.flow(x) } -> std::convertible_to<Vec<M::dim>>;
   m.jump(x);
   { m.flow_set() } -> std::convertible_to<StateSet>;
@@ -62,11 +63,10 @@ concept SingleValuedJump = requires(const M& m, const Vec<M::dim>& x) {
 
 // A jump map returning a range of successors (set-valued G).
 template <class M>
-concept SetValuedJump = !SingleValuedJump<M> &&
-    requires(const M& m, const Vec<M::dim>& x) {
-      requires std::ranges::input_range<decltype(m.jump(x))>;
-      requires std::convertible_to<std::ranges::range_value_t<decltype(m.jump(x))>, Vec<M::dim>>;
-    };
+concept SetValuedJump = !SingleValuedJump<M> && requires(const M& m, const Vec<M::dim>& x) {
+  requires std::ranges::input_range<decltype(m.jump(x))>;
+  requires std::convertible_to<std::ranges::range_value_t<decltype(m.jump(x))>, Vec<M::dim>>;
+};
 
 template <HybridModel M>
 std::vector<std::string> component_names() {
@@ -83,8 +83,8 @@ std::vector<std::string> component_names() {
 // Called once per jump, never in the flow's hot loop. (Relay models use it
 // too, so it asks only for a jump map.)
 template <class M>
-  requires SingleValuedJump<M> || SetValuedJump<M>
-std::vector<Vec<M::dim>> jump_successors(const M& model, const Vec<M::dim>& x) {
+requires SingleValuedJump<M> || SetValuedJump<M> std::vector<Vec<M::dim>> jump_successors(const M& model,
+                                                                                          const Vec<M::dim>& x) {
   if constexpr (SingleValuedJump<M>) {
     return {Vec<M::dim>(model.jump(x))};
   } else {

@@ -41,9 +41,9 @@ namespace hybrid {
 struct PidLoopCoordinates {
   double m = 1.0;
   double kp = 0.0, ki = 0.0, kd = 0.0;  // normalized
-  double Fs = 0.0;                       // normalized static friction
-  std::function<double(double v)> psi;   // normalized velocity-weakening ψ (empty: 0)
-  int sigma = 0, phi = 1, v = 2;         // component indices in x
+  double Fs = 0.0;                      // normalized static friction
+  std::function<double(double v)> psi;  // normalized velocity-weakening ψ (empty: 0)
+  int sigma = 0, phi = 1, v = 2;        // component indices in x
   // A dwell timer τ = x[timer] whose smooth flow is τ' = 1 − dz₁(τ/δ) with
   // δ = timer_delta (the reset laws' regularization; models::timer_rate):
   // the PID steps advance it inline, by the same formula, instead of
@@ -54,7 +54,8 @@ struct PidLoopCoordinates {
 
 template <class M>
 concept RelayModel = requires(const M& m, const Vec<M::dim>& x) {
-  requires M::dim > 0;
+  requires M::dim >
+  0;
   { m.smooth_flow(x) } -> std::convertible_to<Vec<M::dim>>;
   { m.relay_input() } -> std::convertible_to<Vec<M::dim>>;
   { m.relay_output() } -> std::convertible_to<Vec<M::dim>>;

@@ -19,8 +19,11 @@ class RunnableInterconnection final : public RunnableModel {
   // subsystems' states only (the jump counters start at 0).
   RunnableInterconnection(std::string name, std::string summary, std::vector<ParameterInfo> parameters,
                           std::vector<double> default_x0, Builder builder)
-      : name_(std::move(name)), summary_(std::move(summary)), params_(std::move(parameters)),
-        x0_(std::move(default_x0)), builder_(std::move(builder)) {
+      : name_(std::move(name)),
+        summary_(std::move(summary)),
+        params_(std::move(parameters)),
+        x0_(std::move(default_x0)),
+        builder_(std::move(builder)) {
     rebuild();
   }
   RunnableInterconnection(const RunnableInterconnection&) = delete;  // erased_ points into net_
@@ -34,7 +37,8 @@ class RunnableInterconnection final : public RunnableModel {
   void set_parameter(const std::string& pname, double value) override {
     for (auto& p : params_) {
       if (p.name != pname) continue;
-      if (!std::isfinite(value)) throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
+      if (!std::isfinite(value))
+        throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
       const double old = p.value;
       p.value = value;
       try {

@@ -6,10 +6,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 #include <map>
 #include <memory>
 #include <span>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -102,7 +102,9 @@ struct ParamSpec {
 };
 
 template <class M>
-concept SelfValidating = requires(const M& m) { m.validate(); };
+concept SelfValidating = requires(const M& m) {
+  m.validate();
+};
 
 // The parameter table of a model struct: values read through the specs, and
 // a validated assignment (the model's validate() sees the candidate; a
@@ -152,8 +154,11 @@ class RunnableModelT final : public RunnableModel {
  public:
   RunnableModelT(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
                  std::vector<double> default_x0, M model = {})
-      : name_(std::move(name)), summary_(std::move(summary)), params_(std::move(params)),
-        x0_(std::move(default_x0)), model_(model) {
+      : name_(std::move(name)),
+        summary_(std::move(summary)),
+        params_(std::move(params)),
+        x0_(std::move(default_x0)),
+        model_(model) {
     require_sets_fit(model_, M::dim, name_);
   }
 

@@ -14,8 +14,12 @@ class RunnableRelayModelT final : public RunnableModel {
   using Distance = std::function<double(const M&, std::span<const double>)>;
   RunnableRelayModelT(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
                       std::vector<double> default_x0, M model = {}, Distance distance = {})
-      : name_(std::move(name)), summary_(std::move(summary)), params_(std::move(params)),
-        x0_(std::move(default_x0)), model_(model), distance_(std::move(distance)) {
+      : name_(std::move(name)),
+        summary_(std::move(summary)),
+        params_(std::move(params)),
+        x0_(std::move(default_x0)),
+        model_(model),
+        distance_(std::move(distance)) {
     require_sets_fit(model_, M::dim, name_);
   }
 

@@ -33,9 +33,8 @@
 namespace hybrid {
 
 // The simulation loop on a type-erased model (compiled once).
-SimulationResult simulate_erased(const ErasedModel& model, std::span<const double> x0,
-                                 const Horizon& horizon, const SimulationOptions& options,
-                                 FlowIntegrator& integrator);
+SimulationResult simulate_erased(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
+                                 const SimulationOptions& options, FlowIntegrator& integrator);
 
 namespace detail {
 // Successor choices for explore(): the n-th jump whose G(x) has several
@@ -79,7 +78,9 @@ ErasedModel erase(const M& model) {
       static_cast<const M*>(ctx)->check_initial_state(Vec<n>(Eigen::Map<const Vec<n>>(x)));
     };
   }
-  if constexpr (requires(const M& m, const Vec<n>& x) { { m.prefers_jump(x) } -> std::convertible_to<bool>; }) {
+  if constexpr (requires(const M& m, const Vec<n>& x) {
+                  { m.prefers_jump(x) } -> std::convertible_to<bool>;
+                }) {
     e.prefers_jump = [](const void* ctx, const double* x) {
       return static_cast<bool>(static_cast<const M*>(ctx)->prefers_jump(Vec<n>(Eigen::Map<const Vec<n>>(x))));
     };
@@ -90,8 +91,7 @@ ErasedModel erase(const M& model) {
 template <HybridModel M>
 SimulationResult simulate_with(const M& model, const Vec<M::dim>& x0, const Horizon& horizon,
                                const SimulationOptions& options, FlowIntegrator& integrator) {
-  return simulate_erased(erase(model), std::span<const double>(x0.data(), M::dim), horizon,
-                         options, integrator);
+  return simulate_erased(erase(model), std::span<const double>(x0.data(), M::dim), horizon, options, integrator);
 }
 
 }  // namespace hybrid

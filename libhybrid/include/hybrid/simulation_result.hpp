@@ -25,12 +25,12 @@ std::string_view to_string(TerminationCause cause);
 TerminationCause termination_cause_from_string(std::string_view name);
 
 struct SolverStats {
-  long steps = 0;               // accepted internal steps
+  long steps = 0;  // accepted internal steps
   long rhs_evaluations = 0;
   long error_test_failures = 0;
   long nonlinear_iterations = 0;
-  long segments = 0;            // flow segments (integrator restarts + 1)
-  long located_events = 0;      // membership changes located by the engine
+  long segments = 0;        // flow segments (integrator restarts + 1)
+  long located_events = 0;  // membership changes located by the engine
   // The integrator's own root finder: evaluations and roots. 0 while the
   // engine locates every event itself (flow_integrator.hpp); kept because
   // the summary JSON prints them and the raw-CVODE benchmark compares them.
@@ -41,11 +41,11 @@ struct SolverStats {
 // One jump, as the simulator decided it.
 struct EventRecord {
   double t = 0.0;
-  long j = 0;              // j before the jump
-  int guard = -1;          // index in the model's guard list; -1: x was in D at a segment start
-  int successor = 0;       // which element of G(x) was taken
-  int successor_count = 1; // how many G(x) had
-  double bracket_lo = 0.0; // time bracket of the located crossing (equal if none)
+  long j = 0;               // j before the jump
+  int guard = -1;           // index in the model's guard list; -1: x was in D at a segment start
+  int successor = 0;        // which element of G(x) was taken
+  int successor_count = 1;  // how many G(x) had
+  double bracket_lo = 0.0;  // time bracket of the located crossing (equal if none)
   double bracket_hi = 0.0;
   std::vector<double> x_before;
   std::vector<double> x_after;

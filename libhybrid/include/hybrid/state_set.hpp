@@ -55,8 +55,7 @@ class StateSet {
 
   // An atom from a callable taking `const Vec<N>&` (the dimension is deduced).
   template <class F>
-    requires(!std::is_invocable_v<F, const double*>)
-  static StateSet atom(std::string name, F g);
+  requires(!std::is_invocable_v<F, const double*>) static StateSet atom(std::string name, F g);
 
   friend StateSet operator&&(const StateSet& a, const StateSet& b);
   friend StateSet operator||(const StateSet& a, const StateSet& b);
@@ -198,7 +197,7 @@ class StateSet {
 
   static StateSet combine(Kind kind, const StateSet& a, const StateSet& b);
   int compile(int node, int if_true, int if_false);  // emits node's code, returns its entry
-  void compile();                                      // rebuilds program_ from nodes_
+  void compile();                                    // rebuilds program_ from nodes_
   bool eval_truths(int node, const char* truth) const;
   std::string describe(int node, const std::vector<std::string>* components) const;
   int append(const StateSet& other);  // returns the root of `other` in *this
@@ -227,11 +226,9 @@ struct call_argument<R (C::*)(A)> {
 }  // namespace detail
 
 template <class F>
-  requires(!std::is_invocable_v<F, const double*>)
-StateSet StateSet::atom(std::string name, F g) {
+requires(!std::is_invocable_v<F, const double*>) StateSet StateSet::atom(std::string name, F g) {
   using Arg = typename detail::call_argument<decltype(&F::operator())>::type;
-  static_assert(Arg::RowsAtCompileTime > 0 && Arg::ColsAtCompileTime == 1,
-                "an atom takes the state as const Vec<N>&");
+  static_assert(Arg::RowsAtCompileTime > 0 && Arg::ColsAtCompileTime == 1, "an atom takes the state as const Vec<N>&");
   StateSet s = atom(std::move(name), AtomFunction([g = std::move(g)](const double* x) {
                       return static_cast<double>(g(Arg(Eigen::Map<const Arg>(x))));
                     }));

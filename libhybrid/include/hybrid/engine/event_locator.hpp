@@ -47,8 +47,8 @@ Bracket locate_change(Guard&& g, double lo, double hi, bool before) {
     const double width = hi - lo;
     double t = 0.5 * (lo + hi);
     const bool stalled = width > 0.5 * width2;
-    const bool secant_ok = !stalled && std::isfinite(glo) && std::isfinite(ghi) && glo != 0.0 && ghi != 0.0 &&
-                           (glo < 0.0) != (ghi < 0.0);
+    const bool secant_ok =
+        !stalled && std::isfinite(glo) && std::isfinite(ghi) && glo != 0.0 && ghi != 0.0 && (glo < 0.0) != (ghi < 0.0);
     if (secant_ok) {
       t = hi - ghi * (hi - lo) / (ghi - glo);
       const double margin = 0.5 * res;

@@ -35,14 +35,24 @@ struct FrictionPidParameters {
   void validate() const {
     auto fail = [](const std::string& what) { throw InvalidArgument(what); };
     auto num = [](double v) { return std::to_string(v); };
-    for (auto [name, v] : {std::pair{"kp", kp}, {"ki", ki}, {"kd", kd}, {"Fs", Fs}, {"L2", L2}, {"eps_v", eps_v},
-                           {"Finf", Finf}, {"kappa", kappa}, {"alpha", alpha}, {"delta", delta}, {"m", m}}) {
+    for (auto [name, v] : {std::pair{"kp", kp},
+                           {"ki", ki},
+                           {"kd", kd},
+                           {"Fs", Fs},
+                           {"L2", L2},
+                           {"eps_v", eps_v},
+                           {"Finf", Finf},
+                           {"kappa", kappa},
+                           {"alpha", alpha},
+                           {"delta", delta},
+                           {"m", m}}) {
       if (!std::isfinite(v)) fail(std::string(name) + " = " + num(v) + " is not finite");
     }
     if (!(kp > 0.0)) fail("gains violate the Hurwitz condition: kp > 0 fails (kp = " + num(kp) + ")");
     if (!(ki > 0.0)) fail("gains violate the Hurwitz condition: ki > 0 fails (ki = " + num(ki) + ")");
     if (!(kp * kd > ki)) {
-      fail("gains violate the Hurwitz condition: kp kd > ki fails (kp kd = " + num(kp * kd) + ", ki = " + num(ki) + ")");
+      fail("gains violate the Hurwitz condition: kp kd > ki fails (kp kd = " + num(kp * kd) + ", ki = " + num(ki) +
+           ")");
     }
     if (!(Fs > 0.0)) fail("Fs = " + num(Fs) + " is invalid: must be > 0");
     if (!(m > 0.0)) fail("m = " + num(m) + " is invalid: must be > 0");

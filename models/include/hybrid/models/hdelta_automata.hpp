@@ -29,11 +29,11 @@
 // states its rule as prefers_jump(x), used with Priority::model (its
 // default priority); explore() with branch_on_priority finds every solution
 // regardless.
-#include "hybrid/simulation_options.hpp"
 #include <algorithm>
 #include <array>
 #include <string_view>
 #include <vector>
+#include "hybrid/simulation_options.hpp"
 
 #include "hybrid/errors.hpp"
 #include "hybrid/models/friction_pid.hpp"
@@ -61,13 +61,13 @@ StateSet one_of(Component<N> i, std::initializer_list<double> values) {
 // for the run-time dimension check.
 template <int N>
 StateSet product_at_least(Component<N> i, Component<N> k, double c, const char* name) {
-  return StateSet::atom(name, [i = i.index, k = k.index, c](const double* x) { return x[i] * x[k] - c; },
-                        std::max(i.index, k.index) + 1);
+  return StateSet::atom(
+      name, [i = i.index, k = k.index, c](const double* x) { return x[i] * x[k] - c; }, std::max(i.index, k.index) + 1);
 }
 template <int N>
 StateSet product_at_most(Component<N> i, Component<N> k, double c, const char* name) {
-  return StateSet::atom(name, [i = i.index, k = k.index, c](const double* x) { return c - x[i] * x[k]; },
-                        std::max(i.index, k.index) + 1);
+  return StateSet::atom(
+      name, [i = i.index, k = k.index, c](const double* x) { return c - x[i] * x[k]; }, std::max(i.index, k.index) + 1);
 }
 // τ ∈ [lo, hi] with a relative slack of 1e-9 (docs/numerics.md: compare timers with
 // a relative tolerance: ten steps of 0.001 sum to 0.009999999999999998).
@@ -144,28 +144,31 @@ struct HdeltaCoulomb {
   }
   StateSet xi(bool initial = false) const {  // (23a)
     using namespace automaton_sets;
-    return one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0));
+    return one_of<dim>(q, {-1.0, 0.0, 1.0}) &&
+           (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0));
   }
   StateSet flow_set() const {
     using namespace automaton_sets;
-    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");        // (23f)
-    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_most<dim>(phi, p.Fs) && at_least<dim>(phi, -p.Fs);  // (23g)
+    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");  // (23f)
+    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_most<dim>(phi, p.Fs) &&
+                           at_least<dim>(phi, -p.Fs);  // (23g)
     return xi() && (slip || stick);
   }
   StateSet jump_set() const {
     using namespace automaton_sets;
     const StateSet window = timer_from<dim>(tau, dwell());
-    const StateSet d1 = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_least<dim>(phi, p.Fs) && window;    // (23h)
-    const StateSet dm1 = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_most<dim>(phi, -p.Fs) && window;   // (23i)
+    const StateSet d1 = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_least<dim>(phi, p.Fs) && window;   // (23h)
+    const StateSet dm1 = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && at_most<dim>(phi, -p.Fs) && window;  // (23i)
     const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) &&
-                        product_at_most<dim>(q, phi, p.Fs, "q phi <= Fs");                              // (23j)
+                        product_at_most<dim>(q, phi, p.Fs, "q phi <= Fs");  // (23j)
     return xi() && (d1 || dm1 || d0);
   }
   static constexpr Priority default_priority = Priority::model;
   // Flow on C ∩ D: every jump of (23) is due only when the flow cannot go on.
   bool prefers_jump(const Vec<5>&) const { return false; }
   void check_initial_state(const Vec<5>& x) const {
-    automaton_sets::require_in(xi(true), x.data(), dim, slip_friction_is_Finf ? "hdelta-stribeck-limit" : "hdelta-coulomb");
+    automaton_sets::require_in(xi(true), x.data(), dim,
+                               slip_friction_is_Finf ? "hdelta-stribeck-limit" : "hdelta-coulomb");
   }
   void validate() const { p.validate(); }
 };
@@ -182,8 +185,8 @@ struct HdeltaResetCoulomb {
   double dwell() const { return p.delta; }
 
   Vec<6> flow(const Vec<6>& x) const {  // (32b)
-    return {-p.ki * x[v], x[sigma] - p.kp * x[v], -p.kd * x[v] + std::abs(x[q]) * (x[phi] - x[a] * p.Fs), 0.0,
-            timer_rate(x[tau], dwell()), 0.0};
+    return {-p.ki * x[v], x[sigma] - p.kp * x[v],      -p.kd * x[v] + std::abs(x[q]) * (x[phi] - x[a] * p.Fs),
+            0.0,          timer_rate(x[tau], dwell()), 0.0};
   }
   // (32c); at q = 0 the literal reading has both g₁ and g₋₁.
   std::vector<Vec<6>> jump(const Vec<6>& x) const {
@@ -196,21 +199,26 @@ struct HdeltaResetCoulomb {
   }
   StateSet xi(bool initial = false) const {  // (32a)
     using namespace automaton_sets;
-    return one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) && one_of<dim>(a, {-1.0, 1.0}) &&
-           product_at_least<dim>(a, phi, 0.0, "a phi >= 0") && product_at_least<dim>(a, v, 0.0, "a v >= 0");
+    return one_of<dim>(q, {-1.0, 0.0, 1.0}) &&
+           (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) &&
+           one_of<dim>(a, {-1.0, 1.0}) && product_at_least<dim>(a, phi, 0.0, "a phi >= 0") &&
+           product_at_least<dim>(a, v, 0.0, "a v >= 0");
   }
   StateSet flow_set() const {
     using namespace automaton_sets;
-    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");                 // (32d)
-    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phi, p.Fs, "a phi <= Fs");  // (32e)
+    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");  // (32d)
+    const StateSet stick =
+        equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phi, p.Fs, "a phi <= Fs");  // (32e)
     return xi() && (slip || stick);
   }
   StateSet jump_set() const {
     using namespace automaton_sets;
-    const StateSet to_slip = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && product_at_least<dim>(a, phi, p.Fs, "a phi >= Fs") &&
-                             timer_from<dim>(tau, dwell());                                   // (32f), (32g)
+    const StateSet to_slip = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) &&
+                             product_at_least<dim>(a, phi, p.Fs, "a phi >= Fs") &&
+                             timer_from<dim>(tau, dwell());  // (32f), (32g)
     const StateSet d_slip = literal() ? to_slip : (to_slip && (equal_to<dim>(a, 1.0) || equal_to<dim>(a, -1.0)));
-    const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phi, p.Fs, "a phi <= Fs");  // (32h)
+    const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) &&
+                        product_at_most<dim>(a, phi, p.Fs, "a phi <= Fs");  // (32h)
     return xi() && (d_slip || d0);
   }
   static constexpr Priority default_priority = Priority::model;
@@ -236,8 +244,8 @@ struct HdeltaResetCoulombShifted {
   double dwell() const { return p.delta; }
 
   Vec<6> flow(const Vec<6>& x) const {  // (33c)
-    return {-p.ki * x[v], x[sigma] - p.kp * x[v], -p.kd * x[v] + std::abs(x[q]) * x[phihat], 0.0,
-            timer_rate(x[tau], dwell()), 0.0};
+    return {-p.ki * x[v], x[sigma] - p.kp * x[v],      -p.kd * x[v] + std::abs(x[q]) * x[phihat],
+            0.0,          timer_rate(x[tau], dwell()), 0.0};
   }
   std::vector<Vec<6>> jump(const Vec<6>& x) const {
     if (x[q] == 0.0) return automaton_sets::stick_to_slip<6>(x, q, tau, a, literal());
@@ -249,21 +257,24 @@ struct HdeltaResetCoulombShifted {
   }
   StateSet xi(bool initial = false) const {
     using namespace automaton_sets;
-    return one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) && one_of<dim>(a, {-1.0, 1.0}) &&
-           product_at_least<dim>(a, v, 0.0, "a v >= 0");
+    return one_of<dim>(q, {-1.0, 0.0, 1.0}) &&
+           (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) &&
+           one_of<dim>(a, {-1.0, 1.0}) && product_at_least<dim>(a, v, 0.0, "a v >= 0");
   }
   StateSet flow_set() const {
     using namespace automaton_sets;
-    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");                   // (33d)
-    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phihat, 0.0, "a phihat <= 0");  // (33e)
+    const StateSet slip = one_of<dim>(q, {-1.0, 1.0}) && product_at_least<dim>(q, v, 0.0, "q v >= 0");  // (33d)
+    const StateSet stick = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) &&
+                           product_at_most<dim>(a, phihat, 0.0, "a phihat <= 0");  // (33e)
     return xi() && (slip || stick);
   }
   StateSet jump_set() const {
     using namespace automaton_sets;
     const StateSet to_slip = equal_to<dim>(q, 0.0) && equal_to<dim>(v, 0.0) &&
                              product_at_least<dim>(a, phihat, 0.0, "a phihat >= 0") &&
-                             timer_from<dim>(tau, dwell());                                      // (33f)
-    const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) && product_at_most<dim>(a, phihat, 0.0, "a phihat <= 0");  // (33g)
+                             timer_from<dim>(tau, dwell());  // (33f)
+    const StateSet d0 = one_of<dim>(q, {-1.0, 1.0}) && equal_to<dim>(v, 0.0) &&
+                        product_at_most<dim>(a, phihat, 0.0, "a phihat <= 0");  // (33g)
     return xi() && (to_slip || d0);
   }
   static constexpr Priority default_priority = Priority::model;
@@ -285,8 +296,11 @@ struct HdeltaResetStribeck {
   double kpki() const { return p.kp / p.ki; }
 
   Vec<6> flow(const Vec<6>& x) const {  // (44d); docs/paper_notes.md: −q(F_s − |ψ(v)|) = −F_s sign v + ψ(v) in slip
-    return {-p.ki * x[v], x[sigma] - p.kp * x[v],
-            -p.kd * x[v] + std::abs(x[q]) * x[phi] - x[q] * (p.Fs - std::abs(p.stribeck(x[v]))), 0.0, 0.0,
+    return {-p.ki * x[v],
+            x[sigma] - p.kp * x[v],
+            -p.kd * x[v] + std::abs(x[q]) * x[phi] - x[q] * (p.Fs - std::abs(p.stribeck(x[v]))),
+            0.0,
+            0.0,
             timer_rate(x[tau], dwell())};
   }
   // (44e): the union of g_p over the D_p that contain ξ̄.
@@ -303,12 +317,16 @@ struct HdeltaResetStribeck {
   StateSet xi(bool initial = false) const {  // (44a)
     using namespace automaton_sets;
     const double k = kpki();
-    return one_of<dim>(b, {-1.0, 1.0}) && one_of<dim>(q, {-1.0, 0.0, 1.0}) && (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) &&
+    return one_of<dim>(b, {-1.0, 1.0}) && one_of<dim>(q, {-1.0, 0.0, 1.0}) &&
+           (initial ? timer_window<dim>(tau, 0.0, 2.0 * dwell()) : timer_from<dim>(tau, 0.0)) &&
            product_at_least<dim>(q, v, 0.0, "q v >= 0") &&
-           StateSet::atom("b q sigma >= 0", [](const double* y) { return y[b] * y[q] * y[sigma]; }, dim) &&
-           StateSet::atom("sigma phi - (kp/ki) sigma^2 >= 0",
-                          [k](const double* y) { return y[sigma] * y[phi] - k * y[sigma] * y[sigma]; }, dim) &&
-           StateSet::atom("b q phi >= 0", [](const double* y) { return y[b] * y[q] * y[phi]; }, dim);
+           StateSet::atom(
+               "b q sigma >= 0", [](const double* y) { return y[b] * y[q] * y[sigma]; }, dim) &&
+           StateSet::atom(
+               "sigma phi - (kp/ki) sigma^2 >= 0",
+               [k](const double* y) { return y[sigma] * y[phi] - k * y[sigma] * y[sigma]; }, dim) &&
+           StateSet::atom(
+               "b q phi >= 0", [](const double* y) { return y[b] * y[q] * y[phi]; }, dim);
   }
   StateSet d_sigma() const {
     return xi() && equal_to<dim>(sigma, 0.0) && equal_to<dim>(b, 1.0) && automaton_sets::one_of<dim>(q, {-1.0, 1.0});
@@ -316,16 +334,17 @@ struct HdeltaResetStribeck {
   StateSet d_v() const { return xi() && equal_to<dim>(v, 0.0) && equal_to<dim>(b, -1.0) && equal_to<dim>(q, 0.0); }
   StateSet d_0() const { return xi() && equal_to<dim>(v, 0.0) && automaton_sets::one_of<dim>(q, {-1.0, 1.0}); }
   StateSet d_1() const {
-    return xi() && equal_to<dim>(v, 0.0) && at_least<dim>(phi, p.Fs) && equal_to<dim>(b, 1.0) && equal_to<dim>(q, 0.0) &&
-           automaton_sets::timer_from<dim>(tau, dwell());
+    return xi() && equal_to<dim>(v, 0.0) && at_least<dim>(phi, p.Fs) && equal_to<dim>(b, 1.0) &&
+           equal_to<dim>(q, 0.0) && automaton_sets::timer_from<dim>(tau, dwell());
   }
   StateSet d_m1() const {
-    return xi() && equal_to<dim>(v, 0.0) && at_most<dim>(phi, -p.Fs) && equal_to<dim>(b, 1.0) && equal_to<dim>(q, 0.0) &&
-           automaton_sets::timer_from<dim>(tau, dwell());
+    return xi() && equal_to<dim>(v, 0.0) && at_most<dim>(phi, -p.Fs) && equal_to<dim>(b, 1.0) &&
+           equal_to<dim>(q, 0.0) && automaton_sets::timer_from<dim>(tau, dwell());
   }
   StateSet flow_set() const {  // (44f)
     const StateSet slip = automaton_sets::one_of<dim>(q, {-1.0, 1.0});
-    const StateSet stick = equal_to<dim>(v, 0.0) && at_most<dim>(phi, p.Fs) && at_least<dim>(phi, -p.Fs) && equal_to<dim>(q, 0.0);
+    const StateSet stick =
+        equal_to<dim>(v, 0.0) && at_most<dim>(phi, p.Fs) && at_least<dim>(phi, -p.Fs) && equal_to<dim>(q, 0.0);
     return xi() && (slip || stick);
   }
   StateSet jump_set() const { return d_sigma() || d_v() || d_0() || d_1() || d_m1(); }  // (44g)

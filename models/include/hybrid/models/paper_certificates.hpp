@@ -135,9 +135,7 @@ struct ShiftedLyapunov35 {
   enum { sigma, phihat, v, q, tau, a };
   FrictionPidParameters p;
 
-  double value(const Vec<6>& x) const {
-    return quadratic_sigma_v(p, x[sigma], x[v]) + x[phihat] * x[phihat];
-  }
+  double value(const Vec<6>& x) const { return quadratic_sigma_v(p, x[sigma], x[v]) + x[phihat] * x[phihat]; }
   Vec<6> gradient(const Vec<6>& x) const {
     Vec<6> g = Vec<6>::Zero();
     g[sigma] = quadratic_sigma_v_ds(p, x[sigma], x[v]);

@@ -82,8 +82,8 @@ struct TwoStepResetPid : FrictionLoopBase<4> {
   }
   double kpki() const { return p.kp / p.ki; }
   Vec<4> jump(const Vec<4>& x) const {
-    if (x[3] > 0.0) return {x[0], -x[1], x[2], -x[3]};    // g_σ on D_σ (b = 1)
-    return {x[0], kpki() * x[0], x[2], -x[3]};            // g_v on D_v (b = −1)
+    if (x[3] > 0.0) return {x[0], -x[1], x[2], -x[3]};  // g_σ on D_σ (b = 1)
+    return {x[0], kpki() * x[0], x[2], -x[3]};          // g_v on D_v (b = −1)
   }
   // Ξ of (39a).
   StateSet flow_set() const {

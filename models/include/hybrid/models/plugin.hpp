@@ -30,9 +30,9 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <tuple>
 #include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "hybrid/runnable_interconnection.hpp"
@@ -132,7 +132,9 @@ CertificateFunctions certificate_functions(const C& certificate) {
   f.value = [certificate](std::span<const double> x) {
     return static_cast<double>(certificate.value(X(Eigen::Map<const X>(x.data()))));
   };
-  if constexpr (requires(const C& c, const X& x) { { c.gradient(x) } -> std::convertible_to<X>; }) {
+  if constexpr (requires(const C& c, const X& x) {
+                  { c.gradient(x) } -> std::convertible_to<X>;
+                }) {
     f.gradient = [certificate](std::span<const double> x, std::span<double> g) {
       Eigen::Map<X>(g.data()) = certificate.gradient(X(Eigen::Map<const X>(x.data())));
     };
@@ -171,16 +173,18 @@ class Registrar {
   // M: a HybridModel struct; params: its parameters as {name, &M::member,
   // meaning}; x0: the default initial state.
   template <HybridModel M>
-  ModelEntry& add_model(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
-                        std::vector<double> x0, M model = {}) {
-    return add_factory(name, summary, [=] { return std::make_unique<RunnableModelT<M>>(name, summary, params, x0, model); });
+  ModelEntry& add_model(std::string name, std::string summary, std::vector<ParamSpec<M>> params, std::vector<double> x0,
+                        M model = {}) {
+    return add_factory(name, summary,
+                       [=] { return std::make_unique<RunnableModelT<M>>(name, summary, params, x0, model); });
   }
   // A relay inclusion (time-stepped by Moreau), with |x|_A when it has a
   // stated attractor.
   template <RelayModel M>
-    requires(!HybridModel<M>)
-  ModelEntry& add_model(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
-                        std::vector<double> x0, M model = {}, typename RunnableRelayModelT<M>::Distance distance = {}) {
+  requires(!HybridModel<M>) ModelEntry& add_model(std::string name, std::string summary,
+                                                  std::vector<ParamSpec<M>> params, std::vector<double> x0,
+                                                  M model = {},
+                                                  typename RunnableRelayModelT<M>::Distance distance = {}) {
     return add_factory(name, summary, [=] {
       return std::make_unique<RunnableRelayModelT<M>>(name, summary, params, x0, model, distance);
     });
@@ -196,9 +200,8 @@ class Registrar {
   // returns the certificate struct C for the model as configured. Several
   // model types may share it (`of_model` then takes `const auto&`).
   template <RegistrableModel... Ms, class OfModel>
-    requires(sizeof...(Ms) > 0)
-  CertificateEntry& add_certificate(std::string name, std::vector<std::string> for_models, CertificateDomain domain,
-                                    OfModel of_model) {
+  requires(sizeof...(Ms) > 0) CertificateEntry& add_certificate(std::string name, std::vector<std::string> for_models,
+                                                                CertificateDomain domain, OfModel of_model) {
     using C = decltype(of_model(std::declval<const std::tuple_element_t<0, std::tuple<Ms...>>&>()));
     static_assert(((C::dim == Ms::dim) && ...), "the certificate and the model must have the same state dimension");
     return add_bound<C, Ms...>(std::move(name), std::move(for_models), std::move(domain), std::move(of_model));
@@ -206,20 +209,20 @@ class Registrar {
   // The same for a V of the first C::dim components of longer states (V (25)
   // of (sigma, phi, v) on the loops that add a timer).
   template <RegistrableModel... Ms, class OfModel>
-    requires(sizeof...(Ms) > 0)
-  CertificateEntry& add_certificate_on_leading_components(std::string name, std::vector<std::string> for_models,
-                                                          CertificateDomain domain, OfModel of_model) {
+  requires(sizeof...(Ms) > 0) CertificateEntry& add_certificate_on_leading_components(
+      std::string name, std::vector<std::string> for_models, CertificateDomain domain, OfModel of_model) {
     using C = decltype(of_model(std::declval<const std::tuple_element_t<0, std::tuple<Ms...>>&>()));
     static_assert(((C::dim <= Ms::dim) && ...), "the certificate reads more components than the model has");
-    CertificateEntry& e = add_bound<C, Ms...>(std::move(name), std::move(for_models), std::move(domain), std::move(of_model));
+    CertificateEntry& e =
+        add_bound<C, Ms...>(std::move(name), std::move(for_models), std::move(domain), std::move(of_model));
     e.leading_components = true;
     return e;
   }
   // A certificate with no parameters of the model in it.
   template <class C>
-    requires(!RegistrableModel<C>)
-  CertificateEntry& add_certificate(std::string name, std::vector<std::string> for_models, CertificateDomain domain,
-                                    C certificate = {}) {
+  requires(!RegistrableModel<C>) CertificateEntry& add_certificate(std::string name,
+                                                                   std::vector<std::string> for_models,
+                                                                   CertificateDomain domain, C certificate = {}) {
     auto bind = [certificate](const RunnableModel&) { return certificate_functions(certificate); };
     certificates.push_back({std::move(name), std::move(for_models), C::dim, bind, std::move(domain)});
     return certificates.back();
@@ -255,9 +258,9 @@ class Registrar {
 }  // namespace hybrid::plugin
 
 // The two C entry points the loader looks up with dlsym.
-#define HYBRID_PLUGIN(registrar)                                                              \
-  static void hybrid_plugin_body(::hybrid::plugin::Registrar&);                               \
-  extern "C" int hybrid_plugin_abi_version() { return ::hybrid::plugin::kPluginAbiVersion; } \
+#define HYBRID_PLUGIN(registrar)                                                                    \
+  static void hybrid_plugin_body(::hybrid::plugin::Registrar&);                                     \
+  extern "C" int hybrid_plugin_abi_version() { return ::hybrid::plugin::kPluginAbiVersion; }        \
   extern "C" void hybrid_plugin_register(::hybrid::plugin::Registrar& r) { hybrid_plugin_body(r); } \
   static void hybrid_plugin_body(::hybrid::plugin::Registrar& registrar)
 

@@ -40,8 +40,7 @@ ArcInvariantReport check_arc_invariants(const HybridArc& arc, const ErasedModel&
                                         const ArcInvariantOptions& options);
 
 template <HybridModel M>
-ArcInvariantReport check_arc_invariants(const HybridArc& arc, const M& model,
-                                        const ArcInvariantOptions& options = {}) {
+ArcInvariantReport check_arc_invariants(const HybridArc& arc, const M& model, const ArcInvariantOptions& options = {}) {
   return check_arc_invariants(arc, erase(model), options);
 }
 

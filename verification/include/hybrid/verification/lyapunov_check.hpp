@@ -184,7 +184,9 @@ Certificate certificate_from(const C& c, std::string name) {
   Certificate cert;
   cert.name = std::move(name);
   cert.V = [c](std::span<const double> x) { return static_cast<double>(c.value(X(Eigen::Map<const X>(x.data())))); };
-  if constexpr (requires(const C& k, const X& x) { { k.gradient(x) } -> std::convertible_to<X>; }) {
+  if constexpr (requires(const C& k, const X& x) {
+                  { k.gradient(x) } -> std::convertible_to<X>;
+                }) {
     cert.gradient = [c](std::span<const double> x, std::span<double> g) {
       Eigen::Map<X>(g.data()) = c.gradient(X(Eigen::Map<const X>(x.data())));
     };

@@ -30,32 +30,33 @@ namespace hybrid::verification {
 using Projection = std::function<void(std::span<const double> automaton, std::span<double> inclusion)>;
 
 struct AutomatonCandidate {
-  std::vector<double> initial_state;       // full automaton x₀
-  std::vector<SimulationResult> solutions; // its maximal solutions (explore), possibly empty (refused x₀)
+  std::vector<double> initial_state;        // full automaton x₀
+  std::vector<SimulationResult> solutions;  // its maximal solutions (explore), possibly empty (refused x₀)
 };
 
 struct RepresentationReport {
   double sup_distance = std::numeric_limits<double>::infinity();
-  ClosenessReport closeness;              // of the best match
-  std::vector<double> matched;            // the best candidate's automaton x₀
-  long candidates = 0;                    // candidate initial states
-  long solutions = 0;                     // automaton solutions examined
-  long complete = 0;                      // ... that reach T
-  long ended_early = 0;                   // ... that end before T (left C ∪ D, ...)
-  HybridArc matched_arc;                  // the best match, projected, identity jumps dropped
+  ClosenessReport closeness;    // of the best match
+  std::vector<double> matched;  // the best candidate's automaton x₀
+  long candidates = 0;          // candidate initial states
+  long solutions = 0;           // automaton solutions examined
+  long complete = 0;            // ... that reach T
+  long ended_early = 0;         // ... that end before T (left C ∪ D, ...)
+  HybridArc matched_arc;        // the best match, projected, identity jumps dropped
   std::string message;
 };
 
 // The projected arc with identity jumps dropped (|Δx| ≤ 1e-12 (1 + |x|)).
-HybridArc project_arc(const HybridArc& automaton, const Projection& projection,
-                      const std::vector<std::string>& names, bool drop_identity_jumps = true);
+HybridArc project_arc(const HybridArc& automaton, const Projection& projection, const std::vector<std::string>& names,
+                      bool drop_identity_jumps = true);
 
 // max over the samples of `a` of |a(t) − b(t, J_b(t))|₂, b interpolated.
 double sup_distance_at_samples(const HybridArc& a, const HybridArc& b);
 
 // A solution counts as complete when it is defined up to T (t_reached, or
 // j_reached at T).
-RepresentationReport compare_representation(const HybridArc& inclusion, const std::vector<AutomatonCandidate>& candidates,
+RepresentationReport compare_representation(const HybridArc& inclusion,
+                                            const std::vector<AutomatonCandidate>& candidates,
                                             const Projection& projection, double T,
                                             double tau = std::numeric_limits<double>::infinity());
 

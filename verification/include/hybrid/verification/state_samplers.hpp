@@ -44,7 +44,7 @@ class Random {
 struct StateSamples {
   int dim = 0;
   std::vector<double> x{};
-  long attempts = 0;   // candidates drawn (sample_in_set) or arc samples read (samples_from_arcs)
+  long attempts = 0;     // candidates drawn (sample_in_set) or arc samples read (samples_from_arcs)
   std::string source{};  // where they come from, for reports
 
   std::size_t size() const { return dim > 0 ? x.size() / static_cast<std::size_t>(dim) : 0; }
