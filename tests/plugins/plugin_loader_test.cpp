@@ -49,6 +49,14 @@ struct Refused {
   std::string message;
 };
 
+// GoogleTest prints a parameter it cannot name as its bytes (heap addresses
+// included) and CTest keeps that in the test's name: print the words instead.
+void PrintTo(const Refused& r, std::ostream* os) {
+  *os << "hybridsim";
+  // A library by its file name: the build folder is no part of the test.
+  for (const auto& word : r.args) *os << " " << word.substr(word.rfind('/') + 1);
+}
+
 class PluginRefused : public ::testing::TestWithParam<Refused> {};
 
 TEST_P(PluginRefused, ExitsTwoWithOneLineNamingTheProblem) {

@@ -91,6 +91,49 @@ double coulomb_lyapunov_V(const CoulombPidGains& g, const Eigen::Vector3d& x) {
   return quad + r * r;
 }
 
+namespace {
+
+// First phase. v0 ≠ 0: slip with q = sign v0. v0 = 0: the rule of (20),
+// (22) — slip at once from S_{±1}, otherwise stick (this includes the edge
+// |φ0| = F_s with σ0 pushing inward or σ0 = 0).
+FrictionPhase first_phase(const Eigen::Vector3d& x0, double Fs) {
+  if (x0(2) != 0.0) return slip_kind(x0(2) > 0.0 ? 1 : -1);
+  if (in_S(1, x0, Fs)) return FrictionPhase::slip_positive;
+  if (in_S(-1, x0, Fs)) return FrictionPhase::slip_negative;
+  return FrictionPhase::stick;
+}
+
+// φ(τ) = φ0 + σ τ reaches the edge of the band that σ pushes towards.
+// σ = 0: an equilibrium in A of (18), stick forever.
+double stick_duration(const Eigen::Vector3d& x, double Fs) {
+  const double s = x(0);
+  const double duration = s > 0.0   ? (Fs - x(1)) / s
+                          : s < 0.0 ? (-Fs - x(1)) / s
+                                    : std::numeric_limits<double>::infinity();
+  // Never negative by the phase rules (a stick starts inside the band or
+  // on an edge σ does not push across); clamp as a guard against rounding.
+  return std::max(duration, 0.0);
+}
+
+// Slip q ends at a zero of v, where q v' = q φ − F_s ≤ 0, so q φ ≤ F_s
+// up to rounding. Next: reversal if in S_{−q}; slip q again only after a
+// tangential touch (q φ = F_s, q σ > 0, then q v'' = q σ > 0); otherwise
+// stick. A rounded q φ slightly above F_s with q σ ≤ 0 must stick, not
+// "slip q" (v would go the wrong way at once). Sets v = 0 in `x_end`.
+FrictionPhase phase_after_slip(int q, Eigen::Vector3d& x_end, double Fs) {
+  x_end(2) = 0.0;
+  // A computed φ within a few ulps of ±F_s is on the edge: snap it, so
+  // that rounding cannot produce a stick of length ~1e-16 / |σ| where the
+  // exact solution reverses (or a stick starting just outside the band).
+  if (std::abs(std::abs(x_end(1)) - Fs) <= 8.0 * std::numeric_limits<double>::epsilon() * Fs)
+    x_end(1) = std::copysign(Fs, x_end(1));
+  if (in_S(-q, x_end, Fs)) return slip_kind(-q);
+  if (q * x_end(1) >= Fs && q * x_end(0) > 0.0) return slip_kind(q);
+  return FrictionPhase::stick;
+}
+
+}  // namespace
+
 CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eigen::Vector3d& x0, double t_end)
     : gains_(gains), t_end_(t_end) {
   gains_.validate();
@@ -106,18 +149,7 @@ CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eig
   scan_step_ = std::min(1e-3, 0.05 / rho);
 
   const double Fs = gains_.Fs;
-  // First phase. v0 ≠ 0: slip with q = sign v0. v0 = 0: the rule of (20),
-  // (22) — slip at once from S_{±1}, otherwise stick (this includes the edge
-  // |φ0| = F_s with σ0 pushing inward or σ0 = 0).
-  FrictionPhase kind;
-  if (x0(2) != 0.0)
-    kind = slip_kind(x0(2) > 0.0 ? 1 : -1);
-  else if (in_S(1, x0, Fs))
-    kind = FrictionPhase::slip_positive;
-  else if (in_S(-1, x0, Fs))
-    kind = FrictionPhase::slip_negative;
-  else
-    kind = FrictionPhase::stick;
+  FrictionPhase kind = first_phase(x0, Fs);
 
   double t = 0.0;
   Eigen::Vector3d x = x0;
@@ -129,13 +161,7 @@ CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eig
     const int q = slip_direction(kind);
     double duration;
     if (kind == FrictionPhase::stick) {
-      // φ(τ) = φ0 + σ τ reaches the edge of the band that σ pushes towards.
-      // σ = 0: an equilibrium in A of (18), stick forever.
-      const double s = x(0);
-      duration = s > 0.0 ? (Fs - x(1)) / s : s < 0.0 ? (-Fs - x(1)) / s : std::numeric_limits<double>::infinity();
-      // Never negative by the phase rules (a stick starts inside the band or
-      // on an edge σ does not push across); clamp as a guard against rounding.
-      duration = std::max(duration, 0.0);
+      duration = stick_duration(x, Fs);
     } else {
       duration = slip_duration(x, q, horizon);
     }
@@ -154,23 +180,7 @@ CoulombPidReference::CoulombPidReference(const CoulombPidGains& gains, const Eig
       x_next(1) = qn * Fs;
       kind = slip_kind(qn);
     } else {
-      // Slip q ends at a zero of v, where q v' = q φ − F_s ≤ 0, so q φ ≤ F_s
-      // up to rounding. Next: reversal if in S_{−q}; slip q again only after a
-      // tangential touch (q φ = F_s, q σ > 0, then q v'' = q σ > 0); otherwise
-      // stick. A rounded q φ slightly above F_s with q σ ≤ 0 must stick, not
-      // "slip q" (v would go the wrong way at once).
-      x_next(2) = 0.0;
-      // A computed φ within a few ulps of ±F_s is on the edge: snap it, so
-      // that rounding cannot produce a stick of length ~1e-16 / |σ| where the
-      // exact solution reverses (or a stick starting just outside the band).
-      if (std::abs(std::abs(x_next(1)) - Fs) <= 8.0 * std::numeric_limits<double>::epsilon() * Fs)
-        x_next(1) = std::copysign(Fs, x_next(1));
-      if (in_S(-q, x_next, Fs))
-        kind = slip_kind(-q);
-      else if (q * x_next(1) >= Fs && q * x_next(0) > 0.0)
-        kind = slip_kind(q);
-      else
-        kind = FrictionPhase::stick;
+      kind = phase_after_slip(q, x_next, Fs);
     }
     t = p.t_end;
     x = x_next;
