@@ -157,6 +157,15 @@ void impacts_counter(benchmark::State& state) {
       static_cast<double>(kJumps + 1) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The work of one run, the same counters on both sides.
+void work_counters(benchmark::State& state, long steps, long rhs, long guards, long samples) {
+  impacts_counter(state);
+  state.counters["cvode_steps"] = static_cast<double>(steps);
+  state.counters["rhs_evals"] = static_cast<double>(rhs);
+  state.counters["g_evals"] = static_cast<double>(guards);  // calls of the guard function (CVODE's count)
+  state.counters["samples"] = static_cast<double>(samples);
+}
+
 void CvodeVsRawLibrary(benchmark::State& state, bool every_step) {
   long steps = 0, rhs = 0, guards = 0, samples = 0;
   for (auto _ : state) {
@@ -167,11 +176,7 @@ void CvodeVsRawLibrary(benchmark::State& state, bool every_step) {
     samples = static_cast<long>(r.arc.size());
     benchmark::DoNotOptimize(r);
   }
-  impacts_counter(state);
-  state.counters["cvode_steps"] = static_cast<double>(steps);
-  state.counters["rhs_evals"] = static_cast<double>(rhs);
-  state.counters["g_evals"] = static_cast<double>(guards);  // calls of the guard function (CVODE's count)
-  state.counters["samples"] = static_cast<double>(samples);
+  work_counters(state, steps, rhs, guards, samples);
 }
 
 void CvodeVsRawRaw(benchmark::State& state, bool every_step) {
@@ -190,11 +195,7 @@ void CvodeVsRawRaw(benchmark::State& state, bool every_step) {
     samples = static_cast<long>(r.samples.size() / 3);
     benchmark::DoNotOptimize(r);
   }
-  impacts_counter(state);
-  state.counters["cvode_steps"] = static_cast<double>(steps);
-  state.counters["rhs_evals"] = static_cast<double>(rhs);
-  state.counters["g_evals"] = static_cast<double>(guards);  // calls of the guard function (CVODE's count)
-  state.counters["samples"] = static_cast<double>(samples);
+  work_counters(state, steps, rhs, guards, samples);
   state.counters["impact_time_diff"] = worst;
 }
 

@@ -60,7 +60,7 @@ void discrepancies_section(PaperRun& run, const LyapunovResults& lyapunov,
         "sigma-resets "
         "during slip (phi+ = -phi leaves (phi - q Fs)^2 = (2 Fs)^2); the paper mentions only increases 'just preceding "
         "a "
-        "stick-to-slip transition' (docs/paper_notes.md, Observations).\n";
+        "stick-to-slip transition' (docs/paper_notes.md).\n";
   if (disagreements == 0) md << "- no certificate check disagrees with the paper's statements.\n";
   md << "\n";
 }

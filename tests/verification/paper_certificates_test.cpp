@@ -156,16 +156,21 @@ TEST(LyapunovPaper, GradientsMatchFiniteDifferences) {
 // ---------------------------------------------------------------------------
 // 2. (27) on hdelta-coulomb (23): Proposition 2 (ii), (iii).
 
+// The components of (23) by their short names, for the tests of (27) and (37).
+namespace hdelta_coulomb_components {
+enum {
+  s = HdeltaCoulomb::sigma,
+  ph = HdeltaCoulomb::phi,
+  v = HdeltaCoulomb::v,
+  q = HdeltaCoulomb::q,
+  tau = HdeltaCoulomb::tau
+};
+}  // namespace hdelta_coulomb_components
+
 TEST(LyapunovPaper, Vbar27OnHdeltaCoulomb) {
   const HdeltaCoulomb m;
   const auto e = erase(m);
-  enum {
-    s = HdeltaCoulomb::sigma,
-    ph = HdeltaCoulomb::phi,
-    v = HdeltaCoulomb::v,
-    q = HdeltaCoulomb::q,
-    tau = HdeltaCoulomb::tau
-  };
+  using namespace hdelta_coulomb_components;
   const Certificate V = certificate_from(HdeltaLyapunov27{m.p}, "Vbar (27)");
   const Box b = box(5, {s, ph, v}, tau);
   std::cout << "  (27) on hdelta-coulomb:\n";
@@ -288,13 +293,7 @@ TEST(LyapunovPaper, Vbar37FailsOnlyInTheStickBandOfHdeltaStribeckLimit) {
   HdeltaCoulomb m;
   m.slip_friction_is_Finf = true;
   const auto e = erase(m);
-  enum {
-    s = HdeltaCoulomb::sigma,
-    ph = HdeltaCoulomb::phi,
-    v = HdeltaCoulomb::v,
-    q = HdeltaCoulomb::q,
-    tau = HdeltaCoulomb::tau
-  };
+  using namespace hdelta_coulomb_components;
   const double Finf = m.p.Finf, Fs = m.p.Fs;
   const Certificate V = certificate_from(HdeltaLyapunov27{m.p, true}, "Vbar_inf (37)");
   const Box b = box(5, {s, ph, v}, tau);

@@ -149,11 +149,14 @@ void require_sets_fit(const M& model, int dim, const std::string& model_name) {
   model.jump_set().require_components(dim, "model " + model_name + ": jump set D");
 }
 
-template <HybridModel M>
-class RunnableModelT final : public RunnableModel {
+// What every catalogue wrapper of a model struct M shares: its name and
+// summary, its parameter table over M's members, its default initial state
+// and the configured M. The derived wrappers add how M is simulated.
+template <class M>
+class CatalogueModel : public RunnableModel {
  public:
-  RunnableModelT(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
-                 std::vector<double> default_x0, M model = {})
+  CatalogueModel(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
+                 std::vector<double> default_x0, M model)
       : name_(std::move(name)),
         summary_(std::move(summary)),
         params_(std::move(params)),
@@ -165,25 +168,11 @@ class RunnableModelT final : public RunnableModel {
   const std::string& name() const override { return name_; }
   const std::string& summary() const override { return summary_; }
   int dim() const override { return M::dim; }
-  std::vector<std::string> component_names() const override { return hybrid::component_names<M>(); }
   std::vector<ParameterInfo> parameters() const override { return parameter_infos(params_, model_); }
   void set_parameter(const std::string& pname, double value) override {
     set_model_parameter(params_, model_, name_, pname, value);
   }
   std::vector<double> default_initial_state() const override { return x0_; }
-  SimulationResult simulate(std::span<const double> x0, const Horizon& horizon, const SimulationOptions& options,
-                            FlowIntegrator& integrator) const override {
-    if (static_cast<int>(x0.size()) != M::dim) {
-      throw InvalidArgument("model " + name_ + " has " + std::to_string(M::dim) + " state components, x0 has " +
-                            std::to_string(x0.size()));
-    }
-    return simulate_erased(erase(model_), x0, horizon, options, integrator);
-  }
-  ErasedModel erased() const override { return erase(model_); }
-  std::optional<Priority> default_priority() const override {
-    if constexpr (requires { M::default_priority; }) return M::default_priority;
-    return std::nullopt;
-  }
   const M& model() const { return model_; }
 
  private:
@@ -191,6 +180,29 @@ class RunnableModelT final : public RunnableModel {
   std::vector<ParamSpec<M>> params_;
   std::vector<double> x0_;
   M model_;
+};
+
+template <HybridModel M>
+class RunnableModelT final : public CatalogueModel<M> {
+ public:
+  RunnableModelT(std::string name, std::string summary, std::vector<ParamSpec<M>> params,
+                 std::vector<double> default_x0, M model = {})
+      : CatalogueModel<M>(std::move(name), std::move(summary), std::move(params), std::move(default_x0), model) {}
+
+  std::vector<std::string> component_names() const override { return hybrid::component_names<M>(); }
+  SimulationResult simulate(std::span<const double> x0, const Horizon& horizon, const SimulationOptions& options,
+                            FlowIntegrator& integrator) const override {
+    if (static_cast<int>(x0.size()) != M::dim) {
+      throw InvalidArgument("model " + this->name() + " has " + std::to_string(M::dim) + " state components, x0 has " +
+                            std::to_string(x0.size()));
+    }
+    return simulate_erased(erase(this->model()), x0, horizon, options, integrator);
+  }
+  ErasedModel erased() const override { return erase(this->model()); }
+  std::optional<Priority> default_priority() const override {
+    if constexpr (requires { M::default_priority; }) return M::default_priority;
+    return std::nullopt;
+  }
 };
 
 }  // namespace hybrid

@@ -45,7 +45,8 @@ namespace hybrid::plugin {
 // Bumped whenever RunnableModel, ErasedModel or the types below change layout
 // (2: ModelEntry's description and aliases; CertificateEntry's label,
 // leading_components and sampling; CertificateFunctions' generalized gradient).
-inline constexpr int kPluginAbiVersion = 2;
+// 3: RunnableModelT and RunnableRelayModelT share the base CatalogueModel.
+inline constexpr int kPluginAbiVersion = 3;
 
 struct ModelEntry {
   std::string name;
