@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "hybrid/enum_names.hpp"
 #include "hybridsim/run_options.hpp"
 
 namespace hybridsim {
@@ -28,6 +29,15 @@ struct Choice {
   std::string text;
   T value;
 };
+
+// The choices of an enumeration whose names the library declares
+// (hybrid/enum_names.hpp), in the library's order.
+template <class E>
+std::vector<Choice<E>> choices_of(std::span<const hybrid::EnumName<E>> names) {
+  std::vector<Choice<E>> out;
+  for (const auto& n : names) out.push_back({std::string(n.name), n.value});
+  return out;
+}
 
 // What a choice option chooses among: T itself, or E for an option held as
 // std::optional<E> (unset: a rule of its own, e.g. the model's priority).

@@ -255,9 +255,7 @@ void visit_moreau_options(V& v) {
                .help = "Moreau: algorithm1, prox or theta",
                .solver = "moreau",
                .echo = "variant"},
-    in_moreau(
-        &M::variant,
-        {{"algorithm1", MoreauVariant::algorithm1}, {"prox", MoreauVariant::prox}, {"theta", MoreauVariant::theta}}));
+    in_moreau(&M::variant, choices_of(hybrid::moreau_variant_names())));
   v(OptionInfo{.flag = "--theta",
                .table = "solver",
                .key = "theta",

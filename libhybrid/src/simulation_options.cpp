@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "hybrid/enum_names.hpp"
 #include "hybrid/errors.hpp"
 #include "hybrid/horizon.hpp"
 #include "hybrid/simulation_result.hpp"
@@ -62,33 +63,21 @@ void Horizon::validate() const {
   }
 }
 
-std::string_view to_string(TerminationCause cause) {
-  switch (cause) {
-    case TerminationCause::t_reached:
-      return "t_reached";
-    case TerminationCause::j_reached:
-      return "j_reached";
-    case TerminationCause::left_C_and_D:
-      return "left_C_and_D";
-    case TerminationCause::state_not_finite:
-      return "state_not_finite";
-    case TerminationCause::solver_failure:
-      return "solver_failure";
-    case TerminationCause::zeno_suspected:
-      return "zeno_suspected";
-    case TerminationCause::cancelled:
-      return "cancelled";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr EnumName<TerminationCause> kTerminationCauses[] = {
+    {TerminationCause::t_reached, "t_reached"},           {TerminationCause::j_reached, "j_reached"},
+    {TerminationCause::left_C_and_D, "left_C_and_D"},     {TerminationCause::state_not_finite, "state_not_finite"},
+    {TerminationCause::solver_failure, "solver_failure"}, {TerminationCause::zeno_suspected, "zeno_suspected"},
+    {TerminationCause::cancelled, "cancelled"},
+};
+
+}  // namespace
+
+std::string_view to_string(TerminationCause cause) { return name_of<TerminationCause>(kTerminationCauses, cause); }
 
 TerminationCause termination_cause_from_string(std::string_view name) {
-  for (auto c : {TerminationCause::t_reached, TerminationCause::j_reached, TerminationCause::left_C_and_D,
-                 TerminationCause::state_not_finite, TerminationCause::solver_failure, TerminationCause::zeno_suspected,
-                 TerminationCause::cancelled}) {
-    if (to_string(c) == name) return c;
-  }
-  throw InvalidArgument("unknown termination cause '" + std::string(name) + "'");
+  return value_of<TerminationCause>(kTerminationCauses, name, "termination cause");
 }
 
 }  // namespace hybrid

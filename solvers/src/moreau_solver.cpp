@@ -3,28 +3,28 @@
 #include <cmath>
 #include <sstream>
 
+#include "hybrid/enum_names.hpp"
 #include "hybrid/errors.hpp"
 #include "moreau_loop.hpp"
 
 namespace hybrid {
 
-std::string_view to_string(MoreauVariant v) {
-  switch (v) {
-    case MoreauVariant::algorithm1:
-      return "algorithm1";
-    case MoreauVariant::prox:
-      return "prox";
-    case MoreauVariant::theta:
-      return "theta";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr EnumName<MoreauVariant> kMoreauVariants[] = {
+    {MoreauVariant::algorithm1, "algorithm1"},
+    {MoreauVariant::prox, "prox"},
+    {MoreauVariant::theta, "theta"},
+};
+
+}  // namespace
+
+std::span<const EnumName<MoreauVariant>> moreau_variant_names() { return kMoreauVariants; }
+
+std::string_view to_string(MoreauVariant v) { return name_of<MoreauVariant>(kMoreauVariants, v); }
 
 MoreauVariant moreau_variant_from_string(std::string_view name) {
-  for (auto v : {MoreauVariant::algorithm1, MoreauVariant::prox, MoreauVariant::theta}) {
-    if (to_string(v) == name) return v;
-  }
-  throw InvalidArgument("unknown Moreau variant '" + std::string(name) + "' (known: algorithm1, prox, theta)");
+  return value_of<MoreauVariant>(kMoreauVariants, name, "Moreau variant");
 }
 
 void MoreauOptions::validate() const {

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "hybrid/enum_names.hpp"
 #include "hybrid/horizon.hpp"
 #include "hybrid/relay_model.hpp"
 #include "hybrid/simulation_options.hpp"
@@ -40,6 +41,8 @@ namespace hybrid {
 
 enum class MoreauVariant { algorithm1, prox, theta };
 
+// The variants' names, in this order (command-line choices read them too).
+std::span<const EnumName<MoreauVariant>> moreau_variant_names();
 std::string_view to_string(MoreauVariant v);
 // Inverse of to_string; throws InvalidArgument naming the known variants.
 MoreauVariant moreau_variant_from_string(std::string_view name);
