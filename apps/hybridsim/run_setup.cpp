@@ -51,11 +51,7 @@ hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid
 }
 
 std::string flow_integrator_name(const hybrid::SolverBackend& backend, const hybrid::SimulationOptions& options) {
-  const std::unique_ptr<hybrid::FlowIntegrator> integrator = backend.make_integrator();
-  const hybrid::FlowProblem still{.dim = 1, .rhs = [](const void*, const double*, double* dxdt) { dxdt[0] = 0.0; }};
-  const double x0 = 0.0;
-  integrator->start(still, options, 0.0, &x0, 1.0);
-  return integrator->name();
+  return backend.integrator_name(options);
 }
 
 namespace {

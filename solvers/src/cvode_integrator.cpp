@@ -235,6 +235,10 @@ SolverStats CvodeIntegrator::segment_stats() const {
   return s.current();
 }
 
-std::string CvodeIntegrator::name() const { return impl_->method == FlowMethod::adams ? "cvode-adams" : "cvode-bdf"; }
+std::string CvodeIntegrator::name_for(const SimulationOptions& options) {
+  return options.method == FlowMethod::adams ? "cvode-adams" : "cvode-bdf";
+}
+
+std::string CvodeIntegrator::name() const { return name_for(SimulationOptions{.method = impl_->method}); }
 
 }  // namespace hybrid

@@ -268,6 +268,8 @@ SolverStats OdeintIntegrator::segment_stats() const {
   return st;
 }
 
-std::string OdeintIntegrator::name() const { return "odeint-dopri5"; }
+std::string OdeintIntegrator::name_for(const SimulationOptions&) { return "odeint-dopri5"; }
+
+std::string OdeintIntegrator::name() const { return name_for({}); }
 
 }  // namespace hybrid

@@ -14,9 +14,10 @@ std::unique_ptr<FlowIntegrator> make() {
 }
 
 constexpr SolverBackend kBackends[] = {
-    {"cvode", "BDF or Adams; events located on its dense output", SolverKind::flow_integrator, &make<CvodeIntegrator>},
-    {"odeint", "Dormand-Prince", SolverKind::flow_integrator, &make<OdeintIntegrator>},
-    {"moreau", "relay inclusions", SolverKind::time_stepping, nullptr},
+    {"cvode", "BDF or Adams; events located on its dense output", SolverKind::flow_integrator, &make<CvodeIntegrator>,
+     &CvodeIntegrator::name_for},
+    {"odeint", "Dormand-Prince", SolverKind::flow_integrator, &make<OdeintIntegrator>, &OdeintIntegrator::name_for},
+    {"moreau", "relay inclusions", SolverKind::time_stepping, nullptr, nullptr},
 };
 
 }  // namespace

@@ -34,6 +34,8 @@ class CvodeIntegrator final : public FlowIntegrator {
   void interpolate(double t, double* x) override;
   SolverStats segment_stats() const override;
   std::string name() const override;
+  // The name a run with `options` reports (name() after start()).
+  static std::string name_for(const SimulationOptions& options);
 
  private:
   struct Impl;

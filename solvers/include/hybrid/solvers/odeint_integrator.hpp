@@ -37,6 +37,8 @@ class OdeintIntegrator final : public FlowIntegrator {
   void interpolate(double t, double* x) override;
   SolverStats segment_stats() const override;
   std::string name() const override;
+  // The name a run with `options` reports (the same for every option).
+  static std::string name_for(const SimulationOptions& options);
 
  private:
   struct Impl;  // keeps the odeint headers out of every includer

@@ -29,6 +29,9 @@ struct SolverBackend {
   // flow_integrator only: a fresh integrator (an integrator holds the
   // state of one run; one per run, one per thread). Null for time stepping.
   std::unique_ptr<FlowIntegrator> (*make_integrator)();
+  // flow_integrator only: the integrator's name in a run with `options`
+  // ("cvode-adams"), which a summary reports before or without a start.
+  std::string (*integrator_name)(const SimulationOptions& options);
 };
 
 // In the order programs list them (the first is the default).
