@@ -83,7 +83,7 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
   const hybrid::ErasedModel erased = model.erased();
   // The model's own refusal comes first: an error, not a warning.
   if (erased.check_initial) erased.check_initial(erased.context, x0.data());
-  warn_outside_C_and_D(erased.flow_set, erased.jump_set, hybrid::SimulationOptions{}.set_tolerance,
+  warn_outside_C_and_D(erased.flow_set, erased.jump_set, hybrid::SimulationOptions{}.set_tolerance.value_or(1e-9),
                        model.component_names(), x0, label, err);
 }
 

@@ -11,7 +11,7 @@ namespace hybrid::engine {
 
 Engine::SegmentEnd Engine::flow_segment() {
   t_segment_start_ = t_;
-  guards_.start_segment(x_.data(), o_.set_tolerance);
+  guards_.start_segment(x_.data(), o_.set_tolerance.value_or(1e-9));
   // The guards are not handed to the integrator's own root finder. The
   // engine compares every atom's truth at each step end (and at the interior
   // samples) and brackets a change on the dense output itself, which is all
@@ -106,7 +106,7 @@ void Engine::collect_changes(double s_prev, double s) {
     }
   }
   if (changed == 1 && guards_.relevant_change(last_changed) &&
-      guards_.change_cannot_matter(last_changed, o_.set_tolerance)) {
+      guards_.change_cannot_matter(last_changed, o_.set_tolerance.value_or(1e-9))) {
     visit_flows_ = false;  // as the skipped test would: x just past the change is not in D
     return;
   }
@@ -128,7 +128,7 @@ void Engine::collect_changes(double s_prev, double s) {
 // is possible at all; false when the flow goes on (e.g. the velocity changes
 // sign in mid-air).
 bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why) {
-  const double tol = o_.set_tolerance;
+  const double tol = o_.set_tolerance.value_or(1e-9);
   ++r_.stats.located_events;
   // At an interior checkpoint xs is xs_, which locate() has overwritten with
   // its last dense-output point (kept as it is: the numbers depend on it).
@@ -191,7 +191,7 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
   if (o_.store_steps || on_output) r_.arc.push_back(t_, j_, x_.data());
   // A visit of C ∩ D ends when the flow leaves D (checked at step ends: a
   // leave-and-return inside one step is one visit).
-  if (visit_flows_ && !m_.jump_set.contains(x_.data(), o_.set_tolerance)) visit_flows_ = false;
+  if (visit_flows_ && !m_.jump_set.contains(x_.data(), o_.set_tolerance.value_or(1e-9))) visit_flows_ = false;
   if (!report_progress()) {
     if (!o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
     why = SegmentEnd::cancelled;

@@ -36,7 +36,7 @@ SimulationResult Engine::run(std::span<const double> x0) {
   x_.assign(x0.begin(), x0.end());
   r_.arc.push_back(t_, j_, x_.data());
 
-  const double tol = o_.set_tolerance;
+  const double tol = o_.set_tolerance.value_or(1e-9);
   bool flow_blocked = false;  // the last segment stopped: flow from here is not possible or not wanted
   long zeno_run = 0;
   double last_jump_t = -std::numeric_limits<double>::infinity();

@@ -27,8 +27,11 @@ void SimulationOptions::validate() const {
   if (!(max_step > 0.0)) bad("max_step", max_step, "must be > 0 (infinity for no limit)");
   if (max_internal_steps <= 0) bad("max_internal_steps", max_internal_steps, "must be > 0");
   if (interior_samples < 0) bad("interior_samples", interior_samples, "must be >= 0");
-  if (!(set_tolerance >= 0.0) || !std::isfinite(set_tolerance)) {
-    bad("set_tolerance", set_tolerance, "must be a finite number >= 0");
+  if (set_tolerance && (!(*set_tolerance >= 0.0) || !std::isfinite(*set_tolerance))) {
+    bad("set_tolerance", *set_tolerance, "must be a finite number >= 0");
+  }
+  if (!(output_step >= 0.0) || !std::isfinite(output_step)) {
+    bad("output_step", output_step, "must be a finite number >= 0 (0: no output grid)");
   }
   if (zeno_jumps <= 0) bad("zeno_jumps", zeno_jumps, "must be > 0");
   if (!(zeno_flow_time >= 0.0)) bad("zeno_flow_time", zeno_flow_time, "must be >= 0");

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace hybrid {
@@ -37,6 +38,12 @@ struct SimulationProgress {
 
 enum class FlowMethod { bdf, adams };
 
+// What happens after the last jump JSPAN allows (j = J). `flow`: the
+// solution flows on until a jump would be due again, and ends there with
+// j_reached (the solution is as long as the horizon allows). `stop`: it ends
+// at once, at the state right after jump J (the HyEQ Toolbox's rule).
+enum class AfterLastJump { flow, stop };
+
 struct SimulationOptions {
   Priority priority = Priority::jump;
   // CVODE: BDF with a dense direct linear solver (stiff-safe default), or
@@ -55,8 +62,11 @@ struct SimulationOptions {
   // inside one step. 0: only step ends are checked, and such a pair of
   // crossings is missed.
   int interior_samples = 0;
-  // Membership tolerance: an atom g ≥ 0 holds when g(x) ≥ -set_tolerance.
-  double set_tolerance = 1e-9;
+  // Membership tolerance. Unset (the default): each atom g ≥ 0 gets its own
+  // tolerance, scaled to the atom's terms and to its rate of change
+  // (docs/numerics.md, "Membership tolerances"). A value ≥ 0: that absolute
+  // tolerance for every atom (g(x) ≥ -set_tolerance), as in earlier versions.
+  std::optional<double> set_tolerance{};
   // Zeno suspicion: this many consecutive jumps whose flow time in between
   // adds up to at most zeno_flow_time end the solution with zeno_suspected.
   long zeno_jumps = 1000;
@@ -72,6 +82,11 @@ struct SimulationOptions {
   // store_steps = false): a solution on a caller's grid, e.g. to compare it
   // node by node with a time-stepping solution.
   std::vector<double> output_times{};
+  // An output grid: samples at t0 + k·output_step inside every flow interval,
+  // from the integrator's dense output, besides the steps and events
+  // (0: no grid). Plots of curved flows are smooth without a smaller step.
+  double output_step = 0.0;
+  AfterLastJump after_last_jump = AfterLastJump::flow;
   double jump_probability = 0.5;  // Priority::random
   JumpSelection jump_selection = JumpSelection::first;
   // Seed of the random priority and random jump selection: same seed, same arc.
