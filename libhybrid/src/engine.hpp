@@ -50,6 +50,7 @@ class Engine {
   // hybrid_loop.cpp
   bool jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump_t);
   void end_without_flow(bool in_c, bool flow_blocked);
+  bool ended_in_accumulation();
   bool ended_by(SegmentEnd seg);
   void add_segment_stats();
   void end(TerminationCause c, std::string msg) {
@@ -66,11 +67,18 @@ class Engine {
   // standard distributions differ between library implementations).
   double uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
 
+  // The tolerances of the current point x_ (guard_bank.hpp): ẋ = f(x_)
+  // when needed, the pre-jump rates right after a jump.
+  void measure_current_point();
+
   // flow_segment.cpp
   SegmentEnd flow_segment();
   bool step_failed(const StepReport& rep, double prev_t, SegmentEnd& why);
   bool scan_step(const StepReport& rep, double prev_t, SegmentEnd& why);
-  void collect_changes(double s_prev, double s);
+  bool checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why);
+  void collect_changes(double s_prev, double s, const int* roots);
+  bool change_cannot_matter(int i, double s);
+  void find_grazing(double s_prev, double s);
   bool stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why);
   bool finish_step(const StepReport& rep, SegmentEnd& why);
   Bracket locate(int i, double lo, double hi, bool before);
@@ -96,8 +104,19 @@ class Engine {
   bool visit_flows_ = false;               // Priority::random: this visit of C ∩ D chose to flow
   const double* current_point_ = nullptr;  // the state the C ∩ D rule is asked about
   GuardBank guards_;
-  std::vector<Change> changes_;  // of one checkpoint interval (reused: no allocation per step)
-  std::vector<double> xs_, xhi_;
+  std::vector<Change> changes_;        // of one checkpoint interval (reused: no allocation per step)
+  std::vector<double> xs_, xhi_, xc_;  // interior checkpoint, located point, locator scratch
+  // ẋ at the checkpoint and at other points; the atoms' rates ġ at the
+  // last and the current checkpoint and at a point of the grazing search.
+  std::vector<double> xdot_, xdot_pt_;
+  std::vector<double> rates_prev_, rates_, rates_pt_, relax_;
+  bool have_start_rates_ = false;
+  double step_width_ = 0.0;  // of the step that holds the current checkpoint
+  // The current point's event-time resolution (0: no event made it) and,
+  // right after a jump, the state before it and its atoms' rates.
+  double point_res_ = 0.0;
+  bool after_jump_ = false;
+  std::vector<double> pre_jump_x_, pre_jump_rates_;
   std::vector<double> successors_;
   std::size_t next_output_ = 0;
 

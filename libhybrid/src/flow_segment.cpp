@@ -1,8 +1,23 @@
 // One flow segment: from (t_, x_) step by step until TSPAN ends, a located
 // change of an atom's truth makes a jump due or leaves C, the integrator
-// fails, or the progress callback cancels. Each accepted step is checked at
-// k interior points of its dense output and at its end (the checkpoints);
-// between two checkpoints the engine assumes at most one change per atom.
+// fails, or the progress callback cancels.
+//
+// Checkpoints: every accepted step's end, the roots a back end that
+// locates events reports inside it (CVODE's rootfinding on the atoms, with
+// directions: C's atoms falling, D's rising), and k interior points of the
+// dense output (interior_samples). At each checkpoint the engine compares
+// every atom's truth with the last checkpoint's:
+//  - a change the back end reported there is already located (its bracket
+//    is the back end's time resolution);
+//  - a change it did not report (a function exactly zero at the start,
+//    which CVODE marks inactive; every change with Odeint) is bracketed on
+//    the dense output (engine/event_locator.hpp);
+//  - an atom whose truth did not change may still have entered and left
+//    its set in between (a grazing contact, an apex just inside D, two
+//    crossings): when its rate at the two checkpoints says it turned back
+//    towards the boundary and away (an interior extremum), the extremum is
+//    located on the dense output and, if it lies across the boundary, the
+//    first crossing before it is a change like the others.
 #include <sstream>
 
 #include "engine.hpp"
@@ -11,24 +26,33 @@ namespace hybrid::engine {
 
 Engine::SegmentEnd Engine::flow_segment() {
   t_segment_start_ = t_;
-  guards_.start_segment(x_.data(), o_.set_tolerance.value_or(1e-9));
-  // The guards are not handed to the integrator's own root finder. The
-  // engine compares every atom's truth at each step end (and at the interior
-  // samples) and brackets a change on the dense output itself, which is all
-  // CVODE's rootfinding does too (it compares g at step ends: a double
-  // crossing inside one step escapes both); with it, every crossing was
-  // located twice, and the apex atom v ≤ 0 of a bouncing ball (irrelevant
-  // there: the ball is in C and not in D) once more by CVODE.
+  guards_.start_segment(x_.data());  // with the tolerances measured at x_ (hybrid_loop.cpp)
   FlowProblem p;
   p.dim = n_;
   p.rhs_context = m_.context;
   p.rhs = m_.flow;
+  if (integ_.locates_events()) {
+    p.event_count = guards_.size();
+    p.event_context = &guards_;
+    p.events = &GuardBank::event_values;
+    p.event_directions = guards_.event_directions();
+  }
   integ_.start(p, o_, t_, x_.data(), h_.t);
+  have_start_rates_ = false;
 
   double prev_t = t_;
   for (;;) {
     const StepReport rep = integ_.advance();
     SegmentEnd why = SegmentEnd::stopped;
+    if (rep.kind == StepReport::Kind::root) {
+      // A root at or before the last checkpoint carries nothing new: the
+      // truths there are known (a change is then seen at the step's end).
+      if (rep.t <= prev_t) continue;
+      step_width_ = rep.t - rep.step_begin;
+      if (checkpoint(prev_t, rep.t, rep.x, rep.roots, why)) return why;
+      prev_t = rep.t;
+      continue;
+    }
     if (step_failed(rep, prev_t, why) || scan_step(rep, prev_t, why) || finish_step(rep, why)) return why;
     prev_t = rep.t;
   }
@@ -76,28 +100,52 @@ bool Engine::step_failed(const StepReport& rep, double prev_t, SegmentEnd& why) 
 // The checkpoints of the step (prev_t, rep.t]: k interior points on the dense
 // output, then rep.t itself. True when a located change ends the segment.
 bool Engine::scan_step(const StepReport& rep, double prev_t, SegmentEnd& why) {
+  step_width_ = rep.t - rep.step_begin;
   const int k = o_.interior_samples;
   double s_prev = prev_t;
   for (int c = 1; c <= k + 1; ++c) {
     const double s = c <= k ? prev_t + (rep.t - prev_t) * c / (k + 1) : rep.t;
     const double* xs = rep.x;
     if (c <= k) {
-      integ_.interpolate(s, xs_.data());
+      integ_.interpolate(s, xs_.data());  // not xc_: locate() overwrites that
       xs = xs_.data();
     }
-    changes_.clear();
-    if (guards_.observe(xs) > 0) collect_changes(s_prev, s);
-    for (const Change& ch : changes_) {
-      if (stop_at(ch, xs, s, why)) return true;
-    }
-    guards_.accept();
+    if (checkpoint(s_prev, s, xs, nullptr, why)) return true;
     s_prev = s;
   }
   return false;
 }
 
-// The relevant changes of the interval (s_prev, s], located, earliest first.
-void Engine::collect_changes(double s_prev, double s) {
+// One checkpoint s at state xs after s_prev; `roots` (null: none) are the
+// back end's root flags at s. True when a change ends the segment.
+bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why) {
+  if (!have_start_rates_) {  // the segment's start: its first step's dense output covers it
+    integ_.interpolate_derivative(s_prev, xdot_.data());
+    guards_.rates(x_.data(), xdot_.data(), rates_prev_);
+    have_start_rates_ = true;
+  }
+  integ_.interpolate_derivative(s, xdot_.data());
+  guards_.rates(xs, xdot_.data(), rates_);
+  changes_.clear();
+  if (guards_.observe(xs) > 0) collect_changes(s_prev, s, roots);
+  find_grazing(s_prev, s);
+  if (changes_.size() > 1) {
+    // At equal times an atom of D first, so the event log names the guard
+    // that made the jump due.
+    std::sort(changes_.begin(), changes_.end(), [this](const Change& a, const Change& b) {
+      return a.hi != b.hi ? a.hi < b.hi : !guards_.is_flow_atom(a.guard) > !guards_.is_flow_atom(b.guard);
+    });
+  }
+  for (const Change& ch : changes_) {
+    if (stop_at(ch, xs, s, why)) return true;
+  }
+  guards_.accept();
+  rates_prev_.swap(rates_);
+  return false;
+}
+
+// The relevant changes of the interval (s_prev, s], located.
+void Engine::collect_changes(double s_prev, double s, const int* roots) {
   int changed = 0, last_changed = -1;
   for (int i = 0; i < guards_.size(); ++i) {
     if (guards_.changed(i)) {
@@ -105,22 +153,73 @@ void Engine::collect_changes(double s_prev, double s) {
       last_changed = i;
     }
   }
-  if (changed == 1 && guards_.relevant_change(last_changed) &&
-      guards_.change_cannot_matter(last_changed, o_.set_tolerance.value_or(1e-9))) {
+  if (changed == 1 && guards_.relevant_change(last_changed) && change_cannot_matter(last_changed, s)) {
     visit_flows_ = false;  // as the skipped test would: x just past the change is not in D
     return;
   }
+  const double res = time_resolution(s, step_width_);
   for (int i = 0; i < guards_.size(); ++i) {
-    if (guards_.changed(i) && guards_.relevant_change(i)) {
+    if (!guards_.changed(i) || !guards_.relevant_change(i)) continue;
+    if (roots && roots[i] != 0) {
+      // Located by the back end: s is the after-crossing end of its bracket.
+      const double lo = std::max(s_prev, s - res);
+      changes_.push_back({i, lo, s, lo > s_prev});
+    } else {
       const Bracket b = locate(i, s_prev, s, guards_.truth(i));
       changes_.push_back({i, b.lo, b.hi, b.lo_moved});
+      ++r_.stats.bracketed_events;
     }
   }
-  // At equal times an atom of D first, so the event log names the guard that
-  // made the jump due.
-  std::sort(changes_.begin(), changes_.end(), [this](const Change& a, const Change& b) {
-    return a.hi != b.hi ? a.hi < b.hi : !guards_.is_flow_atom(a.guard) > !guards_.is_flow_atom(b.guard);
-  });
+}
+
+// The D atoms relaxed by their tolerances at the two checkpoints, for the
+// guard bank's "cannot matter" test (it predicts stop_at's membership test
+// just past the change, which uses the tolerance there).
+bool Engine::change_cannot_matter(int i, double s) {
+  const double res = time_resolution(s, step_width_);
+  for (int k = guards_.flow_atoms(); k < guards_.size(); ++k) {
+    if (o_.set_tolerance) {
+      relax_[k] = *o_.set_tolerance;
+      continue;
+    }
+    const double drift = std::abs(guards_.value(k) - guards_.previous_value(k));
+    const double rate = std::max(std::abs(rates_prev_[k]), std::abs(rates_[k]));
+    relax_[k] = kRoundingRelative * (std::abs(guards_.value(k)) + drift) + kRateSafety * res * rate;
+  }
+  return guards_.change_cannot_matter(i, relax_);
+}
+
+// Atoms whose truth did not change between the checkpoints but whose rate
+// turned from towards the boundary to away from it (C's atom falling then
+// rising, D's rising then falling): the extremum in between is located on
+// the rate (a root of ġ on the dense output) and, when it lies across the
+// boundary, the first crossing before it is bracketed.
+void Engine::find_grazing(double s_prev, double s) {
+  for (int i = 0; i < guards_.size(); ++i) {
+    if (guards_.changed(i)) continue;
+    const bool flow_atom = guards_.is_flow_atom(i);
+    const bool watched = flow_atom ? guards_.truth(i) : !guards_.truth(i);
+    if (!watched) continue;
+    const double towards = flow_atom ? -rates_prev_[i] : rates_prev_[i];
+    const double away = flow_atom ? rates_[i] : -rates_[i];
+    if (!(towards > 0.0 && away > 0.0)) continue;
+    const double sign = flow_atom ? -1.0 : 1.0;
+    auto rate_at = [&](double t) {
+      integ_.interpolate(t, xc_.data());
+      integ_.interpolate_derivative(t, xdot_pt_.data());
+      guards_.rates(xc_.data(), xdot_pt_.data(), rates_pt_);
+      return sign * rates_pt_[i];
+    };
+    const double t_ext = locate_change(rate_at, s_prev, s, true).hi;
+    integ_.interpolate(t_ext, xc_.data());
+    const double r_ext = guards_.atom_value(i, xc_.data()) - guards_.threshold(i);  // g − threshold: ≥ 0 is true
+    // Across the boundary: C's atom false there, D's true.
+    if ((r_ext >= 0.0) == flow_atom) continue;
+    const Bracket b = locate(i, s_prev, t_ext, guards_.truth(i));
+    changes_.push_back({i, b.lo, b.hi, b.lo_moved});
+    ++r_.stats.bracketed_events;
+    ++r_.stats.grazing_events;
+  }
 }
 
 // Membership just past a located change (xs: the state at the checkpoint s).
@@ -128,16 +227,23 @@ void Engine::collect_changes(double s_prev, double s) {
 // is possible at all; false when the flow goes on (e.g. the velocity changes
 // sign in mid-air).
 bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why) {
-  const double tol = o_.set_tolerance.value_or(1e-9);
   ++r_.stats.located_events;
-  // At an interior checkpoint xs is xs_, which locate() has overwritten with
-  // its last dense-output point (kept as it is: the numbers depend on it).
   const double* xh = xs;
   if (ch.hi != s) {
     integ_.interpolate(ch.hi, xhi_.data());
     xh = xhi_.data();
   }
-  const bool in_d = m_.jump_set.contains(xh, tol);
+  // D with every atom's tolerance at xh (its rate from the dense output);
+  // C by the segment's truths (its thresholds), as the change was found.
+  const double res = time_resolution(ch.hi, step_width_);
+  guards_.measure(
+      xh, res,
+      [&] {
+        integ_.interpolate_derivative(ch.hi, xdot_pt_.data());
+        return xdot_pt_.data();
+      },
+      [] { return static_cast<const std::vector<double>*>(nullptr); });
+  const bool in_d = guards_.point_in_jump_set();
   const bool in_c = guards_.flow_set_holds(xh);
   if (!in_d) visit_flows_ = false;
   current_point_ = xh;
@@ -146,6 +252,7 @@ bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& w
   stop_guard_ = ch.guard;
   stop_lo_ = ch.lo;
   stop_hi_ = ch.hi;
+  point_res_ = res;
   if (!in_c && ((ch.lo == t_segment_start_ && !ch.lo_moved) || same_state(xh, x_.data()))) {
     // The flow leaves C before the state has moved by more than rounding
     // (points where x still rounds to x0 keep g = 0 exactly): no flow is
@@ -191,7 +298,12 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
   if (o_.store_steps || on_output) r_.arc.push_back(t_, j_, x_.data());
   // A visit of C ∩ D ends when the flow leaves D (checked at step ends: a
   // leave-and-return inside one step is one visit).
-  if (visit_flows_ && !m_.jump_set.contains(x_.data(), o_.set_tolerance.value_or(1e-9))) visit_flows_ = false;
+  if (visit_flows_) {
+    guards_.measure(
+        x_.data(), time_resolution(t_, step_width_), [&] { return xdot_.data(); },
+        [] { return static_cast<const std::vector<double>*>(nullptr); });
+    if (!guards_.point_in_jump_set()) visit_flows_ = false;
+  }
   if (!report_progress()) {
     if (!o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
     why = SegmentEnd::cancelled;
@@ -204,8 +316,8 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
 // the atom's threshold (so 0 is the boundary).
 Bracket Engine::locate(int i, double lo, double hi, bool before) {
   auto value_at = [&](double t) {
-    integ_.interpolate(t, xs_.data());
-    return guards_.atom_value(i, xs_.data()) - guards_.threshold(i);
+    integ_.interpolate(t, xc_.data());
+    return guards_.atom_value(i, xc_.data()) - guards_.threshold(i);
   };
   return locate_change(value_at, lo, hi, before);
 }

@@ -1,6 +1,7 @@
 #include "hybrid/engine/guard_bank.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hybrid::engine {
 
@@ -20,8 +21,19 @@ std::string readable_atom_name(std::string name, const std::vector<std::string>&
 
 }  // namespace
 
-GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set)
-    : flow_set_(flow_set), jump_set_(jump_set), nc_(flow_set.atom_count()), ng_(nc_ + jump_set.atom_count()) {
+GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set, int dim,
+                     std::optional<double> absolute_tolerance)
+    : flow_set_(flow_set),
+      jump_set_(jump_set),
+      nc_(flow_set.atom_count()),
+      ng_(nc_ + jump_set.atom_count()),
+      dim_(dim),
+      absolute_(absolute_tolerance) {
+  directions_.resize(ng_);
+  for (int i = 0; i < ng_; ++i) directions_[i] = i < nc_ ? -1 : +1;
+  pt_g_.resize(ng_);
+  pt_tol_.resize(ng_);
+  probe_.resize(dim_);
   g_.resize(ng_);
   g_prev_.resize(ng_);
   truth_.resize(ng_);
@@ -41,6 +53,25 @@ GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set)
     if (same == forms_.end()) forms_.push_back(f);
   }
   form_values_.resize(forms_.size());
+  // Groups: one per component (or product) bound, whatever its side and
+  // sign (x_c ≥ b and x_c ≤ b have the same |g|), one per general atom.
+  group_.assign(ng_, -1);
+  std::vector<StateSet::BoundForm> group_forms;
+  for (int i = 0; i < ng_; ++i) {
+    if (source_[i] < 0) {
+      group_[i] = static_cast<int>(group_forms.size());
+      group_forms.push_back(StateSet::BoundForm{});  // a placeholder no bound equals
+      group_forms.back().component = -2 - i;
+      continue;
+    }
+    StateSet::BoundForm key = forms_[source_[i]];
+    key.upper = false;
+    key.negated = false;
+    const auto same = std::find(group_forms.begin(), group_forms.end(), key);
+    group_[i] = static_cast<int>(same - group_forms.begin());
+    if (same == group_forms.end()) group_forms.push_back(key);
+  }
+  carried_.assign(group_forms.size(), 0.0);
 }
 
 std::vector<std::string> GuardBank::names(const std::vector<std::string>& components) const {
@@ -53,16 +84,15 @@ std::vector<std::string> GuardBank::names(const std::vector<std::string>& compon
   return out;
 }
 
-void GuardBank::start_segment(const double* x, double tol) {
-  // The engine decides on g ≥ threshold, never on a product glo·ghi, so tiny
-  // guard values (docs/numerics.md: CVODE 6.4.1's test underflows for them)
-  // need no scaling.
+void GuardBank::start_segment(const double* x) {
   evaluate(x);
   band_.clear();
   for (int i = 0; i < ng_; ++i) {
-    // C atoms inside the tolerance band at the start count as true (the
+    // C atoms inside their tolerance band at the start count as true (the
     // state is on the boundary of C), and the atoms of C's thin sets
-    // (equalities such as v = 0, held only up to rounding) hold down to −tol.
+    // (equalities such as v = 0, held only up to rounding) hold down to
+    // −tol. The tolerances are the start point's (measure()).
+    const double tol = pt_tol_[i];
     const bool thin = i < nc_ && flow_set_.atom_is_thin(i);
     const bool in_band = i < nc_ && g_[i] < 0.0 && g_[i] >= -tol;
     threshold_[i] = (thin || in_band) ? -tol : 0.0;
@@ -89,10 +119,10 @@ int GuardBank::observe(const double* x) {
 // must not change either: a D atom in the band at one end only could be
 // relaxed-true at the located point. If C holds and relaxed D does not, the
 // located change would be dropped ("in C, not in D: flow on").
-bool GuardBank::change_cannot_matter(int i, double tol) {
+bool GuardBank::change_cannot_matter(int i, const std::vector<double>& relax) {
   for (int k = nc_; k < ng_; ++k) {
-    const bool relaxed = g_[k] >= -tol;
-    if (k != i && relaxed != (g_prev_[k] >= -tol)) return false;
+    const bool relaxed = g_[k] >= -relax[k];
+    if (k != i && relaxed != (g_prev_[k] >= -relax[k])) return false;
     scratch_truth_[k - nc_] = relaxed || k == i;  // a D atom that turned true is relaxed-true past the change
   }
   if (jump_set_.contains_truths(scratch_truth_.data())) return false;
@@ -100,6 +130,11 @@ bool GuardBank::change_cannot_matter(int i, double tol) {
 }
 
 void GuardBank::accept() {
+  // A carried tolerance ends where the state leaves its boundary.
+  for (int i = 0; i < ng_; ++i) {
+    double& carried = carried_[group_[i]];
+    if (carried > 0.0 && std::abs(g_[i]) > carried) carried = 0.0;
+  }
   // new_truth_ and g_ are rewritten in full at the next checkpoint: swapping
   // is the copy.
   truth_.swap(new_truth_);
@@ -111,6 +146,21 @@ void GuardBank::accept() {
     if (threshold_[i] < 0.0 && g_[i] >= 0.0) threshold_[i] = 0.0;
   }
   g_prev_.swap(g_);
+}
+
+bool GuardBank::point_in_flow_set() {
+  for (int i = 0; i < nc_; ++i) scratch_truth_[i] = point_holds(i);
+  return flow_set_.contains_truths(scratch_truth_.data());
+}
+
+bool GuardBank::point_in_jump_set() {
+  for (int i = nc_; i < ng_; ++i) scratch_truth_[i - nc_] = point_holds(i);
+  return jump_set_.contains_truths(scratch_truth_.data());
+}
+
+void GuardBank::event_values(const void* bank, const double* x, double* r) {
+  const auto& b = *static_cast<const GuardBank*>(bank);
+  for (int i = 0; i < b.ng_; ++i) r[i] = b.atom_value(i, x) - b.threshold_[i];
 }
 
 bool GuardBank::flow_set_holds(const double* x) {

@@ -10,6 +10,42 @@ namespace engine {
 
 namespace {
 
+// The limit of the jump times t_k, extrapolated from the last three jumps
+// with positive flow time between them: for gaps shrinking geometrically
+// (Δ_k = r Δ_{k−1}, r < 1, a Zeno solution such as the bouncing ball's)
+// t_∞ = t_k + Δ_k r / (1 − r) (Aitken's Δ²). When the last jumps are at one
+// instant, that instant; NaN when the gaps do not shrink.
+double zeno_time_estimate(const std::vector<EventRecord>& events) {
+  if (events.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double last = events.back().t;
+  if (events.size() >= 2 && events[events.size() - 2].t == last) return last;
+  double t[3];
+  int found = 0;
+  for (std::size_t k = events.size(); k-- > 0 && found < 3;) {
+    if (found == 0 || events[k].t < t[found - 1]) t[found++] = events[k].t;
+  }
+  if (found < 3) return std::numeric_limits<double>::quiet_NaN();
+  const double gap = t[0] - t[1], previous_gap = t[1] - t[2];
+  const double ratio = gap / previous_gap;
+  if (!(ratio > 0.0 && ratio < 1.0)) return std::numeric_limits<double>::quiet_NaN();
+  return t[0] + gap * ratio / (1.0 - ratio);
+}
+
+// The last kGaps gaps between jump times shrink, each by a ratio in (0, 1):
+// the jumps accumulate like a Zeno solution's.
+constexpr int kGaps = 6;
+bool jumps_accumulate(const std::vector<EventRecord>& events) {
+  if (events.size() < static_cast<std::size_t>(kGaps + 1)) return false;
+  double later_gap = std::numeric_limits<double>::infinity();
+  for (std::size_t k = events.size() - 1; k + kGaps >= events.size(); --k) {
+    const double gap = events[k].t - events[k - 1].t;
+    if (!(gap > 0.0 && gap < std::numeric_limits<double>::infinity())) return false;
+    if (later_gap != std::numeric_limits<double>::infinity() && !(later_gap < gap)) return false;
+    later_gap = gap;
+  }
+  return true;
+}
+
 std::string state_text(const std::vector<std::string>& names, std::span<const double> x) {
   std::ostringstream os;
   os.precision(17);
@@ -23,9 +59,31 @@ std::string state_text(const std::vector<std::string>& names, std::span<const do
 
 Engine::Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& o, FlowIntegrator& integ,
                detail::BranchPlan* plan)
-    : m_(m), h_(h), o_(o), integ_(integ), n_(m.dim), plan_(plan), rng_(o.seed), guards_(m.flow_set, m.jump_set) {
-  xs_.resize(n_);
-  xhi_.resize(n_);
+    : m_(m),
+      h_(h),
+      o_(o),
+      integ_(integ),
+      n_(m.dim),
+      plan_(plan),
+      rng_(o.seed),
+      guards_(m.flow_set, m.jump_set, m.dim, o.set_tolerance) {
+  for (auto* v : {&xs_, &xhi_, &xc_, &xdot_, &xdot_pt_, &pre_jump_x_}) v->resize(n_);
+  for (auto* v : {&rates_prev_, &rates_, &rates_pt_, &relax_, &pre_jump_rates_}) v->resize(guards_.size());
+}
+
+void Engine::measure_current_point() {
+  guards_.measure(
+      x_.data(), point_res_,
+      [&] {
+        m_.flow(m_.context, x_.data(), xdot_pt_.data());
+        return xdot_pt_.data();
+      },
+      [&]() -> const std::vector<double>* {
+        if (!after_jump_) return nullptr;
+        m_.flow(m_.context, pre_jump_x_.data(), xdot_.data());
+        guards_.rates(pre_jump_x_.data(), xdot_.data(), pre_jump_rates_);
+        return &pre_jump_rates_;
+      });
 }
 
 SimulationResult Engine::run(std::span<const double> x0) {
@@ -36,7 +94,8 @@ SimulationResult Engine::run(std::span<const double> x0) {
   x_.assign(x0.begin(), x0.end());
   r_.arc.push_back(t_, j_, x_.data());
 
-  const double tol = o_.set_tolerance.value_or(1e-9);
+  point_res_ = 0.0;  // x0 was given, not located: only rounding tolerances
+  after_jump_ = false;
   bool flow_blocked = false;  // the last segment stopped: flow from here is not possible or not wanted
   long zeno_run = 0;
   double last_jump_t = -std::numeric_limits<double>::infinity();
@@ -45,8 +104,9 @@ SimulationResult Engine::run(std::span<const double> x0) {
       end(TerminationCause::state_not_finite, "state not finite at t = " + std::to_string(t_));
       break;
     }
-    const bool in_c = m_.flow_set.contains(x_.data(), tol);
-    const bool in_d = m_.jump_set.contains(x_.data(), tol);
+    measure_current_point();
+    const bool in_c = guards_.point_in_flow_set();
+    const bool in_d = guards_.point_in_jump_set();
     if (!in_d) visit_flows_ = false;
     current_point_ = x_.data();
     if (in_d && (!in_c || flow_blocked || jump_preferred_on_c_and_d())) {
@@ -55,7 +115,7 @@ SimulationResult Engine::run(std::span<const double> x0) {
       continue;
     }
     if (!in_c || flow_blocked) {
-      end_without_flow(in_c, flow_blocked);
+      if (!ended_in_accumulation()) end_without_flow(in_c, flow_blocked);
       break;
     }
     if (t_ >= h_.t) {
@@ -66,6 +126,7 @@ SimulationResult Engine::run(std::span<const double> x0) {
     add_segment_stats();
     if (ended_by(seg)) break;
     flow_blocked = true;  // stopped or no_flow: decide at the top
+    after_jump_ = false;  // x_ is the located point (stop_at set point_res_)
   }
   return std::move(r_);
 }
@@ -107,6 +168,11 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
     end(TerminationCause::state_not_finite, "the jump map returned a non-finite state at t = " + std::to_string(t_));
     return false;
   }
+  // The next point's tolerances: the event's time resolution (0 for a jump
+  // from a segment's start, which no location made) and the state before.
+  if (!flow_blocked) point_res_ = 0.0;
+  pre_jump_x_ = x_;
+  after_jump_ = point_res_ > 0.0;
   x_ = ev.x_after;
   r_.events.push_back(std::move(ev));
   ++j_;
@@ -115,20 +181,53 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
   stop_guard_ = -1;
   if (!report_progress()) return false;
   if (zeno_run >= o_.zeno_jumps) {
+    r_.zeno_time_estimate = zeno_time_estimate(r_.events);
     std::ostringstream os;
+    os.precision(10);
     os << zeno_run << " consecutive jumps with at most " << o_.zeno_flow_time
-       << " flow time between them, at t = " << t_ << " (zeno_jumps)";
+       << " flow time between them, at t = " << t_
+       << " (zeno_jumps); the jump times converge to t = " << r_.zeno_time_estimate;
     end(TerminationCause::zeno_suspected, os.str());
     return false;
   }
   return true;
 }
 
-// Neither a jump nor a flow is possible from x_.
+// No flow is possible right after jumps whose times accumulate: a Zeno
+// solution whose flights have shrunk below what the integrator resolves (a
+// ball's apex below atol: its height is then rounding noise, which leaves
+// C). That is the Zeno limit reached numerically, not a state outside C and
+// D: zeno_suspected, with the extrapolated limit.
+bool Engine::ended_in_accumulation() {
+  if (r_.events.empty() || !jumps_accumulate(r_.events)) return false;
+  const std::size_t n = r_.events.size();
+  const double last_gap = r_.events[n - 1].t - r_.events[n - 2].t;
+  if (!(t_ - r_.events.back().t <= last_gap)) return false;
+  r_.zeno_time_estimate = zeno_time_estimate(r_.events);
+  std::ostringstream os;
+  os.precision(10);
+  os << "no flow is possible at t = " << t_ << " after " << n << " jumps whose times accumulate (the last " << kGaps
+     << " gaps shrink, the last " << last_gap << "): the flow between jumps is below the integrator's resolution; "
+     << "the jump times converge to t = " << r_.zeno_time_estimate;
+  end(TerminationCause::zeno_suspected, os.str());
+  return true;
+}
+
+// Neither a jump nor a flow is possible from x_. The message names only
+// what holds at the state it prints: the atoms of C that fail there, or
+// the atom of C whose crossing stopped the flow.
 void Engine::end_without_flow(bool in_c, bool flow_blocked) {
   std::string why = (in_c ? "no flow in C is possible and x is not in D at t = " : "x is in neither C nor D at t = ") +
                     std::to_string(t_) + ", x = " + state_text(m_.component_names, x_);
-  if (flow_blocked && stop_guard_ >= 0) why += " (the flow leaves C through " + r_.guard_names[stop_guard_] + ")";
+  if (!in_c) {
+    std::string failing;
+    for (int i = 0; i < guards_.flow_atoms(); ++i) {
+      if (!guards_.point_holds(i)) failing += (failing.empty() ? "" : ", ") + r_.guard_names[i];
+    }
+    if (!failing.empty()) why += " (false there: " + failing + ")";
+  } else if (flow_blocked && stop_guard_ >= 0 && guards_.is_flow_atom(stop_guard_)) {
+    why += " (the flow leaves C through " + r_.guard_names[stop_guard_] + ")";
+  }
   end(TerminationCause::left_C_and_D, why);
 }
 
@@ -159,6 +258,7 @@ void Engine::add_segment_stats() {
   r_.stats.steps += s.steps;
   r_.stats.rhs_evaluations += s.rhs_evaluations;
   r_.stats.guard_evaluations += s.guard_evaluations;
+  r_.stats.integrator_roots += s.integrator_roots;
   r_.stats.error_test_failures += s.error_test_failures;
   r_.stats.nonlinear_iterations += s.nonlinear_iterations;
   r_.stats.segments += 1;

@@ -6,6 +6,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -65,6 +66,14 @@ struct CvodeIntegrator::Impl {
   long max_steps = 0;
   std::string last_error;
   bool nonfinite_rhs = false;  // f(x) was not finite at some evaluation of this segment
+  // Root functions registered with CVodeRootInit (their count; −1: none yet).
+  // CVodeReInit keeps them and their directions, so they are registered again
+  // only when the problem's event functions change.
+  int roots_registered = -1;
+  const void* roots_for = nullptr;
+  std::vector<int> root_directions;
+  std::vector<int> roots_found;
+  long roots_in_segment = 0;
 
   ~Impl() { release(); }
 
@@ -83,6 +92,11 @@ struct CvodeIntegrator::Impl {
     st.error_test_failures = v;
     CVodeGetNumNonlinSolvIters(mem, &v);
     st.nonlinear_iterations = v;
+    if (roots_registered > 0) {
+      CVodeGetNumGEvals(mem, &v);
+      st.guard_evaluations = v;
+    }
+    st.integrator_roots = roots_in_segment;
     return st;
   }
 
@@ -99,6 +113,8 @@ struct CvodeIntegrator::Impl {
     A = nullptr;
     y = ytmp = nullptr;
     dim = -1;
+    roots_registered = -1;
+    roots_for = nullptr;
   }
 
   static int rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user) {
@@ -112,6 +128,37 @@ struct CvodeIntegrator::Impl {
     }
     return 0;
   }
+  // CVODE's root function: the problem's event functions at y.
+  static int root_values(sunrealtype, N_Vector x, sunrealtype* r, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    self->problem.events(self->problem.event_context, N_VGetArrayPointer(x), r);
+    return 0;
+  }
+
+  // CVodeRootInit once per set of event functions: CVodeReInit keeps the
+  // functions, their directions and CVODE's inactive-root bookkeeping (which
+  // it recomputes at the first step of every segment: a function exactly
+  // zero at the start is inactive until it moves away from zero, and its
+  // leaving zero is never reported; the engine's own check of truths at
+  // step ends sees that change).
+  void register_roots(const FlowProblem& p) {
+    const int count = p.events ? p.event_count : 0;
+    const bool same = count == roots_registered && p.event_context == roots_for &&
+                      std::equal(root_directions.begin(), root_directions.end(), p.event_directions);
+    if (same) return;
+    check(CVodeRootInit(mem, count, count > 0 ? &root_values : nullptr), "CVodeRootInit");
+    root_directions.assign(p.event_directions, p.event_directions + count);
+    if (count > 0) {
+      check(CVodeSetRootDirection(mem, root_directions.data()), "CVodeSetRootDirection");
+      // Zero at the start is expected (a state on a boundary after a jump):
+      // no warning for it.
+      check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+    }
+    roots_found.assign(count, 0);
+    roots_registered = count;
+    roots_for = p.event_context;
+  }
+
   static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
     auto* self = static_cast<Impl*>(user);
     std::ostringstream os;
@@ -174,6 +221,8 @@ void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions&
   // by default) never binds; the per-segment limit is counted in advance().
   s.check(CVodeSetMaxNumSteps(s.mem, 1000), "CVodeSetMaxNumSteps");
   s.max_steps = options.max_internal_steps;
+  s.register_roots(problem);
+  s.roots_in_segment = 0;
   s.nonfinite_rhs = false;
   s.t_stop = t_stop;
   s.t_start = t0;
@@ -207,6 +256,13 @@ StepReport CvodeIntegrator::advance() {
   r.step_begin = tn - hu;
   if (flag == CV_TSTOP_RETURN) {
     r.kind = StepReport::Kind::stop_reached;
+  } else if (flag == CV_ROOT_RETURN) {
+    // tret is the after-crossing end of CVODE's final bracket, inside the
+    // last step [tn − hu, tn]; y is the dense output there.
+    r.kind = StepReport::Kind::root;
+    CVodeGetRootInfo(s.mem, s.roots_found.data());
+    r.roots = s.roots_found.data();
+    ++s.roots_in_segment;
   } else if (flag == CV_SUCCESS) {
     r.kind = StepReport::Kind::step;
   } else {
@@ -228,6 +284,18 @@ void CvodeIntegrator::interpolate(double t, double* x) {
   const double* v = N_VGetArrayPointer(s.ytmp);
   std::copy(v, v + s.dim, x);
 }
+
+void CvodeIntegrator::interpolate_derivative(double t, double* dxdt) {
+  Impl& s = *impl_;
+  const int flag = CVodeGetDky(s.mem, t, 1, s.ytmp);
+  if (flag < 0) {
+    throw std::runtime_error(std::string("CVodeGetDky (derivative) outside the last step: ") + flag_name(flag));
+  }
+  const double* v = N_VGetArrayPointer(s.ytmp);
+  std::copy(v, v + s.dim, dxdt);
+}
+
+bool CvodeIntegrator::locates_events() const { return true; }
 
 SolverStats CvodeIntegrator::segment_stats() const {
   const Impl& s = *impl_;

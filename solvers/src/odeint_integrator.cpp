@@ -57,6 +57,7 @@ struct OdeintIntegrator::Impl {
   bool stepped = false;  // dense output exists only after the first step
   State x;               // start state, clip restart state, state at t_stop
   State tmp;             // interpolate()
+  State deriv_point;     // interpolate_derivative()
   State f0, x1, f1;      // initial step-size estimate
 
   // odeint's system concept: sys(x, dxdt, t). The flow is autonomous; t is a
@@ -88,6 +89,7 @@ struct OdeintIntegrator::Impl {
       f0.resize(n);
       x1.resize(n);
       f1.resize(n);
+      deriv_point.resize(n);
     }
     auto controlled = odeint::make_controlled(a, r, m, Dopri5());
     controlled.adjust_size(x);
@@ -260,6 +262,19 @@ void OdeintIntegrator::interpolate(double t, double* x) {
   s.dense.calc_state(t, s.tmp);
   std::copy(s.tmp.begin(), s.tmp.end(), x);
 }
+
+// Dopri5's dense output does not expose its derivative: f at the dense
+// output point stands for it (the two differ by the interpolation error,
+// O(h⁴), which the engine's grazing check, a sign test, does not see). One
+// right-hand side call, counted.
+void OdeintIntegrator::interpolate_derivative(double t, double* dxdt) {
+  Impl& s = *impl_;
+  interpolate(t, s.deriv_point.data());
+  ++s.rhs_calls;
+  s.problem.rhs(s.problem.rhs_context, s.deriv_point.data(), dxdt);
+}
+
+bool OdeintIntegrator::locates_events() const { return false; }
 
 SolverStats OdeintIntegrator::segment_stats() const {
   SolverStats st;

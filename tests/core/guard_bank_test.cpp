@@ -17,6 +17,20 @@ using engine::GuardBank;
 
 constexpr double kTol = 1e-9;
 
+// A bank with the absolute tolerance kTol (the override), as the tests
+// below were written for; the scaled tolerances have their own tests.
+GuardBank absolute_bank(const StateSet& c, const StateSet& d) { return GuardBank(c, d, 2, kTol); }
+
+// A segment starts at x, with x's tolerances measured first (the engine's
+// order: hybrid_loop.cpp measures, flow_segment.cpp starts).
+void start_at(GuardBank& bank, const double* x, double res = 0.0, const double* xdot = nullptr) {
+  bank.measure(
+      x, res, [xdot] { return xdot; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+  bank.start_segment(x);
+}
+
+const std::vector<double> kRelaxed(3, kTol);  // every atom of BallSets relaxed by kTol
+
 // The bouncing ball's sets: C = {h ≥ 0}, D = {h ≤ 0, v ≤ 0}.
 struct BallSets {
   StateSet c = at_least(0, 0.0);
@@ -25,7 +39,7 @@ struct BallSets {
 
 TEST(GuardBank, NumbersTheAtomsOfCFirstAndNamesThemWithTheComponents) {
   const BallSets s;
-  const GuardBank bank(s.c, s.d);
+  const GuardBank bank = absolute_bank(s.c, s.d);
   EXPECT_EQ(bank.size(), 3);
   EXPECT_EQ(bank.flow_atoms(), 1);
   EXPECT_TRUE(bank.is_flow_atom(0));
@@ -40,7 +54,7 @@ TEST(GuardBank, EvaluatesEachDistinctBoundOnceAndGivesTheSetsOwnValues) {
   const StateSet c = at_least(0, 1.0) && (at_most(1, 2.0) || product_at_least(0, 1, 0.5, "x0 x1 >= 0.5"));
   const StateSet d = at_least(0, 1.0) && at_most(1, 2.0) &&
                      StateSet::atom("disc", [](const double* x) { return 4.0 - x[0] * x[0] - x[1] * x[1]; });
-  GuardBank bank(c, d);
+  GuardBank bank = absolute_bank(c, d);
   ASSERT_EQ(bank.size(), 6);
   EXPECT_EQ(bank.distinct_bound_atoms(), 3);
   for (const std::array<double, 2> x : {std::array{0.3, 2.5}, std::array{1.0, 2.0}, std::array{-7.25, 1e-3}}) {
@@ -57,7 +71,7 @@ TEST(GuardBank, EvaluatesEachDistinctBoundOnceAndGivesTheSetsOwnValues) {
 TEST(GuardBank, NegatedBoundsReportTheNegatedValue) {
   const StateSet c = !at_least(0, 1.0);  // x[0] ≤ 1 as the negation of x[0] ≥ 1
   const StateSet d = nowhere();
-  GuardBank bank(c, d);
+  GuardBank bank = absolute_bank(c, d);
   const double x[1] = {0.25};
   bank.evaluate(x);
   EXPECT_EQ(bank.value(0), 0.75);
@@ -66,9 +80,9 @@ TEST(GuardBank, NegatedBoundsReportTheNegatedValue) {
 
 TEST(GuardBank, AnAtomOfCStartingInsideItsBandHoldsDownToMinusTolerance) {
   const BallSets s;
-  GuardBank bank(s.c, s.d);
+  GuardBank bank = absolute_bank(s.c, s.d);
   const double in_band[2] = {-0.5 * kTol, 1.0};
-  bank.start_segment(in_band, kTol);
+  start_at(bank, in_band);
   EXPECT_EQ(bank.threshold(0), -kTol);
   EXPECT_TRUE(bank.truth(0));
   EXPECT_TRUE(bank.flow_set_holds(in_band));
@@ -78,13 +92,13 @@ TEST(GuardBank, AnAtomOfCStartingInsideItsBandHoldsDownToMinusTolerance) {
   EXPECT_EQ(bank.threshold(2), 0.0);
 
   const double outside[2] = {-2.0 * kTol, 1.0};
-  bank.start_segment(outside, kTol);
+  start_at(bank, outside);
   EXPECT_EQ(bank.threshold(0), 0.0);
   EXPECT_FALSE(bank.truth(0));
   EXPECT_FALSE(bank.flow_set_holds(outside));
 
   const double inside[2] = {0.5, 1.0};
-  bank.start_segment(inside, kTol);
+  start_at(bank, inside);
   EXPECT_EQ(bank.threshold(0), 0.0);
   EXPECT_TRUE(bank.truth(0));
 }
@@ -92,9 +106,9 @@ TEST(GuardBank, AnAtomOfCStartingInsideItsBandHoldsDownToMinusTolerance) {
 TEST(GuardBank, ThinAtomsOfCHoldDownToMinusToleranceEverywhere) {
   const StateSet c = equal_to(1, 0.0);  // v = 0: v ≥ 0 and v ≤ 0, both thin
   const StateSet d = nowhere();
-  GuardBank bank(c, d);
+  GuardBank bank = absolute_bank(c, d);
   const double x[2] = {3.0, 0.25};
-  bank.start_segment(x, kTol);
+  start_at(bank, x);
   EXPECT_EQ(bank.threshold(0), -kTol);
   EXPECT_EQ(bank.threshold(1), -kTol);
   EXPECT_TRUE(bank.truth(0));   // v − 0 = 0.25
@@ -103,9 +117,9 @@ TEST(GuardBank, ThinAtomsOfCHoldDownToMinusToleranceEverywhere) {
 
 TEST(GuardBank, ABandStartAtomBecomesOrdinaryOnceItReachesZero) {
   const BallSets s;
-  GuardBank bank(s.c, s.d);
+  GuardBank bank = absolute_bank(s.c, s.d);
   const double start[2] = {-0.5 * kTol, 1.0};
-  bank.start_segment(start, kTol);
+  start_at(bank, start);
   const double still_in_band[2] = {-0.25 * kTol, 1.0};
   EXPECT_EQ(bank.observe(still_in_band), 0);  // D's h ≤ 0 holds at both (g > 0)
   bank.accept();
@@ -122,17 +136,17 @@ TEST(GuardBank, ABandStartAtomBecomesOrdinaryOnceItReachesZero) {
 
 TEST(GuardBank, OnlyCTurningFalseAndDTurningTrueAreRelevant) {
   const BallSets s;
-  GuardBank bank(s.c, s.d);
+  GuardBank bank = absolute_bank(s.c, s.d);
   // Flight down through the floor: h ≥ 0 turns false (relevant), h ≤ 0 turns
   // true (relevant); v ≤ 0 stays true.
   const double above[2] = {1.0, -1.0}, below[2] = {-1.0, -1.0};
-  bank.start_segment(above, kTol);
+  start_at(bank, above);
   EXPECT_EQ(bank.observe(below), 2);
   EXPECT_TRUE(bank.changed(0) && bank.relevant_change(0));
   EXPECT_TRUE(bank.changed(1) && bank.relevant_change(1));
   EXPECT_FALSE(bank.changed(2));
   // The way back up: h ≥ 0 turns true, h ≤ 0 turns false, both irrelevant.
-  bank.start_segment(below, kTol);
+  start_at(bank, below);
   EXPECT_EQ(bank.observe(above), 2);
   EXPECT_FALSE(bank.relevant_change(0));
   EXPECT_FALSE(bank.relevant_change(1));
@@ -141,35 +155,150 @@ TEST(GuardBank, OnlyCTurningFalseAndDTurningTrueAreRelevant) {
 TEST(GuardBank, TheApexOfAFlightCannotMatter) {
   // v ≤ 0 turns true at h = 1: in C, and D needs h ≤ 0 too.
   const BallSets s;
-  GuardBank bank(s.c, s.d);
+  GuardBank bank = absolute_bank(s.c, s.d);
   const double rising[2] = {1.0, 0.5}, falling[2] = {1.0, -0.5};
-  bank.start_segment(rising, kTol);
+  start_at(bank, rising);
   ASSERT_EQ(bank.observe(falling), 1);
   ASSERT_TRUE(bank.relevant_change(2));
-  EXPECT_TRUE(bank.change_cannot_matter(2, kTol));
+  EXPECT_TRUE(bank.change_cannot_matter(2, kRelaxed));
 }
 
 TEST(GuardBank, AChangeThatPutsXIntoDWithinToleranceCanMatter) {
   // h = 1e-12: h ≤ 0 is false (g = −1e-12) but holds relaxed (g ≥ −tol) at
   // both checkpoints, so v ≤ 0 turning true puts x in D within tolerance.
   const BallSets s;
-  GuardBank bank(s.c, s.d);
+  GuardBank bank = absolute_bank(s.c, s.d);
   const double rising[2] = {1e-12, 0.5}, falling[2] = {1e-12, -0.5};
-  bank.start_segment(rising, kTol);
+  start_at(bank, rising);
   ASSERT_EQ(bank.observe(falling), 1);
-  EXPECT_FALSE(bank.change_cannot_matter(2, kTol));
+  EXPECT_FALSE(bank.change_cannot_matter(2, kRelaxed));
 }
 
 TEST(GuardBank, ADAtomEnteringItsBandAtOneEndOnlyCanMatter) {
   // h goes from 1 to 1e-12: h ≤ 0 stays false, but turns true relaxed; the
   // located point of the v change could be relaxed-in D.
   const BallSets s;
-  GuardBank bank(s.c, s.d);
+  GuardBank bank = absolute_bank(s.c, s.d);
   const double high[2] = {1.0, 0.5}, low[2] = {1e-12, -0.5};
-  bank.start_segment(high, kTol);
+  start_at(bank, high);
   ASSERT_EQ(bank.observe(low), 1);
   ASSERT_TRUE(bank.changed(2));
-  EXPECT_FALSE(bank.change_cannot_matter(2, kTol));
+  EXPECT_FALSE(bank.change_cannot_matter(2, kRelaxed));
+}
+
+// --- the scaled tolerances (no override) -----------------------------------
+
+TEST(GuardBankScaled, ABoundsRoundingToleranceIsRelativeToItsTerms) {
+  // kRoundingRelative (|x_c| + |c|): x[0] ≥ 3 at x[0] = 2.5, and the product
+  // x0 x1 ≤ 2 at (2.5, −4): |−10| + 2.
+  const StateSet c = at_least(0, 3.0);
+  const StateSet d = product_at_most(0, 1, 2.0, "x0 x1 <= 2");
+  const GuardBank bank(c, d, 2, std::nullopt);
+  const double x[2] = {2.5, -4.0};
+  EXPECT_DOUBLE_EQ(bank.rounding_tolerance(0, x), engine::kRoundingRelative * 5.5);
+  EXPECT_DOUBLE_EQ(bank.rounding_tolerance(1, x), engine::kRoundingRelative * 12.0);
+  // Scaled by 1e-6 (bound too): the tolerance scales with it.
+  const StateSet c_small = at_least(0, 3e-6);
+  const GuardBank small(c_small, nowhere(), 2, std::nullopt);
+  const double xs[2] = {2.5e-6, 0.0};
+  EXPECT_DOUBLE_EQ(small.rounding_tolerance(0, xs), engine::kRoundingRelative * 5.5e-6);
+}
+
+TEST(GuardBankScaled, RatesAreTheAtomsDerivativesAlongTheFlow) {
+  // ġ of h ≥ 0 is ḣ, of h ≤ 0 is −ḣ, of v ≤ 0 is −v̇; a product's is the
+  // product rule; a general atom's (central differences) agrees with its
+  // derivative to the difference's truncation, ~1e-10 here.
+  const StateSet c = at_least(0, 0.0) && product_at_least(0, 1, 1.0, "h v >= 1");
+  const StateSet d = at_most(0, 0.0) && at_most(1, 0.0) &&
+                     StateSet::atom("circle", [](const double* x) { return 4.0 - x[0] * x[0] - x[1] * x[1]; });
+  const GuardBank bank(c, d, 2, std::nullopt);
+  const double x[2] = {1.5, -2.0}, xdot[2] = {-2.0, -9.81};
+  std::vector<double> r;
+  bank.rates(x, xdot, r);
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_EQ(r[0], -2.0);
+  EXPECT_EQ(r[1], -2.0 * -2.0 + 1.5 * -9.81);
+  EXPECT_EQ(r[2], 2.0);
+  EXPECT_EQ(r[3], 9.81);
+  EXPECT_NEAR(r[4], -2.0 * 1.5 * -2.0 - 2.0 * -2.0 * -9.81, 1e-8);
+}
+
+TEST(GuardBankScaled, AnApexJustAboveTheFloorIsNotOnTheFloor) {
+  // The Zeno ball's apex 7.6e-10 after its 15th impact, v = 0: h ≤ 0 fails
+  // with every tolerance it can get (its rate, −v, is 0), so x ∉ D; the old
+  // absolute 1e-9 put it in D.
+  const BallSets s;
+  GuardBank bank(s.c, s.d, 2, std::nullopt);
+  const double apex[2] = {7.6e-10, 0.0}, xdot[2] = {0.0, -9.81};
+  bank.measure(
+      apex, 1e-14, [&] { return xdot; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+  EXPECT_FALSE(bank.point_in_jump_set());
+  EXPECT_TRUE(bank.point_in_flow_set());
+  GuardBank old = absolute_bank(s.c, s.d);
+  old.measure(
+      apex, 1e-14, [&] { return xdot; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+  EXPECT_TRUE(old.point_in_jump_set());
+}
+
+TEST(GuardBankScaled, AStateLocatedPastACrossingIsWithinItsRateAllowance) {
+  // A ball that crossed the floor at speed 3 and was located 1e-14 s late is
+  // 3e-14 below it: with the event's time resolution 1e-14 the allowance
+  // kRateSafety · 1e-14 · 3 keeps it in C; without an event (res = 0) it
+  // is outside C, and far below (1e-12) it is outside either way.
+  // (A fresh bank each time: a tolerance an event gave stays with the atom
+  // while the state stays within it.)
+  const BallSets s;
+  const double xdot[2] = {-3.0, -9.81};
+  auto in_c = [&](double h, double res) {
+    GuardBank bank(s.c, s.d, 2, std::nullopt);
+    const double x[2] = {h, -3.0};
+    bank.measure(
+        x, res, [&] { return xdot; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+    return bank.point_in_flow_set();
+  };
+  EXPECT_TRUE(in_c(-3e-14, 1e-14));
+  EXPECT_FALSE(in_c(-3e-14, 0.0));
+  EXPECT_FALSE(in_c(-1e-12, 1e-14));
+}
+
+TEST(GuardBankScaled, EventFunctionsAreTheTruthsWithDirections) {
+  // r_i = g_i − threshold_i: r ≥ 0 is the truth; C's atoms are watched
+  // falling, D's rising.
+  const BallSets s;
+  GuardBank bank(s.c, s.d, 2, std::nullopt);
+  const double x[2] = {0.5, 1.0};
+  start_at(bank, x);
+  double r[3];
+  GuardBank::event_values(&bank, x, r);
+  EXPECT_EQ(r[0], 0.5);
+  EXPECT_EQ(r[1], -0.5);
+  EXPECT_EQ(r[2], -1.0);
+  EXPECT_EQ(bank.event_directions()[0], -1);
+  EXPECT_EQ(bank.event_directions()[1], +1);
+  EXPECT_EQ(bank.event_directions()[2], +1);
+}
+
+TEST(GuardBankScaled, AnEventsToleranceStaysWhileTheStateStaysOnTheBoundary) {
+  // v located 1e-17 below 0 at a slip-to-stick event (res 1e-14, v̇ = −5)
+  // holds v = 0; later, in the stick phase (v̇ = 0, no event), the same v
+  // still holds: the tolerance was carried. Once a checkpoint sees v far
+  // from 0, it is dropped.
+  const StateSet c = equal_to(1, 0.0);
+  GuardBank bank(c, nowhere(), 2, std::nullopt);
+  const double stuck[2] = {1.0, -1e-17}, at_event[2] = {0.0, -5.0}, resting[2] = {0.0, 0.0};
+  bank.measure(
+      stuck, 1e-14, [&] { return at_event; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+  EXPECT_TRUE(bank.point_in_flow_set());
+  bank.measure(
+      stuck, 0.0, [&] { return resting; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+  EXPECT_TRUE(bank.point_in_flow_set());
+  bank.start_segment(stuck);
+  const double moving[2] = {1.0, 0.5};
+  bank.observe(moving);
+  bank.accept();
+  bank.measure(
+      stuck, 0.0, [&] { return resting; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+  EXPECT_FALSE(bank.point_in_flow_set());
 }
 
 }  // namespace

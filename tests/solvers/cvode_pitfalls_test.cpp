@@ -7,6 +7,7 @@
 #include "arc_assertions.hpp"
 #include "hybrid/models/bouncing_ball.hpp"
 #include "hybrid/simulate.hpp"
+#include "hybrid/solvers/odeint_integrator.hpp"
 
 namespace hybrid {
 namespace {
@@ -108,15 +109,26 @@ struct BandCrossing {
   }
 };
 
-TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsMissedWithoutInteriorSampling) {
-  // Documents the limitation: with step-end checks only, the band is stepped
-  // over (CVODE's steps on this linear flow are longer than 0.1 near x = 2,
-  // with or without a max step of 1).
+TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsFoundWithoutInteriorSampling) {
+  // CVODE sees only sign changes between step ends, and its steps on this
+  // linear flow are longer than the band near x = 2 (with or without a max
+  // step of 1): the engine's grazing check finds the entry from the atom's
+  // rate at the step's ends (rising, then falling: a maximum in between).
+  // Odeint's steps step over the band too; the same check finds it there.
   for (double max_step : std::array<double, 2>{INFINITY, 1.0}) {
-    const auto r = simulate(BandCrossing{}, Vec<1>{0.0}, Horizon{.t = 20.0}, {.max_step = max_step});
-    EXPECT_EQ(r.arc.jump_count(), 0) << "max_step " << max_step
-                                     << ": CVODE's step pattern changed, the band was hit without sampling";
-    test_support::expect_arc_invariants(r, BandCrossing{});
+    for (bool odeint : {false, true}) {
+      const Horizon h{.t = 20.0, .j = 1};
+      const SimulationOptions o{.max_step = max_step};
+      const auto r =
+          odeint ? simulate_odeint(BandCrossing{}, Vec<1>{0.0}, h, o) : simulate(BandCrossing{}, Vec<1>{0.0}, h, o);
+      const char* back_end = odeint ? " odeint" : " cvode";
+      ASSERT_EQ(r.arc.jump_count(), 1) << "max_step " << max_step << back_end << ": " << r.message;
+      EXPECT_NEAR(r.arc.jump_times()[0], 2.0, 1e-9);  // x = t exactly; the root is bracketed to ~1e-14
+      // CVODE's steps always step over the band here; Odeint's with max_step
+      // 1 may end inside it, and then the change is seen at that step end.
+      if (!odeint) EXPECT_EQ(r.stats.grazing_events, 1) << "max_step " << max_step << ": not the grazing check";
+      test_support::expect_arc_invariants(r, BandCrossing{});
+    }
   }
 }
 
@@ -134,9 +146,10 @@ TEST(CvodePitfalls, DoubleCrossingInsideOneStepIsFoundWithInteriorSampling) {
 // --- tiny guard values -----------------------------------------------------
 
 // D = {1e-200 (x − 1) ≥ 0}: CVODE 6.4.1 tests glo·ghi < 0, which underflows
-// to −0 for values this small. The engine does not use CVODE's rootfinding:
-// it compares each atom with its threshold (g ≥ 0, no product) at step ends
-// and brackets the change itself, so every crossing is located.
+// to −0 for values this small, so its rootfinding misses these crossings.
+// The engine also compares each atom with its threshold (g ≥ 0, no
+// product) at every step end and brackets a change CVODE did not report,
+// so every crossing is located.
 struct TinyGuard {
   static constexpr int dim = 1;
   Vec<1> flow(const Vec<1>&) const { return Vec<1>::Ones(); }
@@ -148,16 +161,17 @@ struct TinyGuard {
 };
 
 TEST(CvodePitfalls, TinyGuardValuesAreLocated) {
-  // set_tolerance is absolute in guard units: with guards of size 1e-200 the
-  // default 1e-9 band would contain every x, so this model needs 0.
-  const auto r = simulate(TinyGuard{}, Vec<1>{0.0}, Horizon{.t = 10.0, .j = 4},
-                          {.rtol = 1e-10, .atol = 1e-12, .set_tolerance = 0.0});
+  // The default tolerances scale with each atom's terms, so guards of size
+  // 1e-200 need no setting (an absolute 1e-9 would contain every x).
+  const auto r = simulate(TinyGuard{}, Vec<1>{0.0}, Horizon{.t = 10.0, .j = 4}, {.rtol = 1e-10, .atol = 1e-12});
   ASSERT_EQ(r.arc.jump_count(), 4) << r.message;
   const auto times = r.arc.jump_times();
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(times[k], k + 1.0, 1e-9);
   // Each crossing located by the engine: four jumps plus the fifth crossing,
-  // at which the jump due at J = 4 ends the solution.
+  // at which the jump due at J = 4 ends the solution; CVODE reported none.
   EXPECT_EQ(r.stats.located_events, 5);
+  EXPECT_EQ(r.stats.bracketed_events, 5);
+  EXPECT_EQ(r.stats.integrator_roots, 0);
   test_support::expect_arc_invariants(r, TinyGuard{}, Priority::jump, 0.0);
 }
 

@@ -102,10 +102,12 @@ TEST(EngineSemantics, AdamsAndBdfAgreeOnTheRamp) {
 namespace hybrid {
 namespace {
 
-// C = {x ≥ 0}, D = ∅, f = rate. A start 1e-12 below the boundary is in C
-// within set_tolerance (1e-9): it counts as on the boundary. Moving out, the
-// flow ends where it leaves the tolerance band (x = −1e-9, after 1e-9 − 1e-12
-// time units) with left_C_and_D; moving in, it flows to T.
+// C = {x ≥ 0}, D = ∅, f = rate. With the absolute tolerance 1e-9 a start
+// 1e-12 below the boundary is in C: it counts as on the boundary. Moving
+// out, the flow ends where it leaves the tolerance band (x = −1e-9, after
+// 1e-9 − 1e-12 time units) with left_C_and_D; moving in, it flows to T.
+// With the default scaled tolerances the same start is outside C: a
+// point no event located has only its rounding tolerance, 1e-9·|x|.
 struct HalfLine {
   static constexpr int dim = 1;
   double rate = -1.0;
@@ -117,7 +119,7 @@ struct HalfLine {
 
 TEST(EngineSemantics, StartInToleranceBandWithOutwardFlowStopsAtTheBandEdge) {
   const HalfLine out{.rate = -1.0};
-  const auto r = simulate(out, Vec<1>{-1e-12}, Horizon{.t = 2.0});
+  const auto r = simulate(out, Vec<1>{-1e-12}, Horizon{.t = 2.0}, {.set_tolerance = 1e-9});
   EXPECT_EQ(r.cause, TerminationCause::left_C_and_D) << r.message;
   EXPECT_LE(r.arc.end_time().t, 1e-9);
   EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], -1e-9, 1e-15);  // the edge of the band, not beyond
@@ -126,10 +128,21 @@ TEST(EngineSemantics, StartInToleranceBandWithOutwardFlowStopsAtTheBandEdge) {
 
 TEST(EngineSemantics, StartInToleranceBandWithInwardFlowFlows) {
   const HalfLine in{.rate = 1.0};
-  const auto r = simulate(in, Vec<1>{-1e-12}, Horizon{.t = 2.0});
+  const auto r = simulate(in, Vec<1>{-1e-12}, Horizon{.t = 2.0}, {.set_tolerance = 1e-9});
   EXPECT_EQ(r.cause, TerminationCause::t_reached) << r.message;
   EXPECT_NEAR(r.arc.x(r.arc.size() - 1)[0], 2.0, 1e-9);
   test_support::expect_arc_invariants(r, in);
+}
+
+TEST(EngineSemantics, AStartJustOutsideCIsOutsideWithTheScaledTolerances) {
+  for (double rate : {-1.0, 1.0}) {
+    const HalfLine m{.rate = rate};
+    const auto r = simulate(m, Vec<1>{-1e-12}, Horizon{.t = 2.0});
+    EXPECT_EQ(r.cause, TerminationCause::left_C_and_D) << r.message;
+    EXPECT_EQ(r.arc.size(), 1u);
+    // The message names the atom that fails at the state it prints.
+    EXPECT_NE(r.message.find("false there: C: x1 >= 0"), std::string::npos) << r.message;
+  }
 }
 
 }  // namespace

@@ -85,8 +85,11 @@ TYPED_TEST(FlowIntegratorContract, RestartsFromAPointOnTheGuardBoundary) {
   const auto r = this->simulate_ball({0.0, v0}, Horizon{.t = 100.0, .j = 1});
   ASSERT_EQ(r.events.size(), 1u) << r.message;
   EXPECT_NEAR(r.events[0].t, 2.0 * v0 / g, kEventTimeTolerance);
-  // A hair below the floor, within set_tolerance: the same flight.
-  const auto below = this->simulate_ball({-1e-12, v0}, Horizon{.t = 100.0, .j = 1});
+  // A hair below the floor, within an absolute set_tolerance: the same
+  // flight (the default scaled tolerances put a given x0 there outside C).
+  SimulationOptions o = this->options();
+  o.set_tolerance = 1e-9;
+  const auto below = this->simulate_ball({-1e-12, v0}, Horizon{.t = 100.0, .j = 1}, o);
   ASSERT_EQ(below.events.size(), 1u) << below.message;
   EXPECT_NEAR(below.events[0].t, 2.0 * v0 / g, kEventTimeTolerance);
 }

@@ -1,11 +1,17 @@
 #pragma once
 // The engine's view of a flow integrator: it advances x' = f(x) one accepted
-// step at a time and offers dense output on the last step. The engine does
-// the rest: it watches the truth of every guard atom at step ends (and at
-// interior points), brackets a change on the dense output, and decides
-// flow/jump. (The integrator's own rootfinding is not used: every crossing
-// was located twice with it. A later issue brings it back, designed as a
-// part of this interface.)
+// step at a time and offers dense output (and its derivative) on the last
+// step. A back end that can locate events itself (CVODE's rootfinding) is
+// handed the event functions r_k(x) of the problem with their directions and
+// stops at every sign change it finds (StepReport::Kind::root); the engine
+// decides what a change means (flow on, jump, leave C). What a back end
+// cannot see, the engine finds on the dense output: a change between step
+// ends that was not reported (a function exactly zero at the start, which
+// CVODE marks inactive), and a guard that enters and leaves its set inside
+// one step (an interior extremum, found from the derivative at the step's
+// ends). A back end without event location (Odeint) reports only steps; the
+// engine then compares the atoms' truths at step ends and brackets a change
+// itself (engine/event_locator.hpp).
 //
 // Back ends live in solvers/ (CVODE, Boost.Odeint); the engine only knows this
 // interface, so libhybrid depends on nothing but Eigen.
@@ -22,6 +28,16 @@ struct FlowProblem {
   int dim = 0;
   const void* rhs_context = nullptr;
   void (*rhs)(const void* context, const double* x, double* dxdt) = nullptr;
+  // Event functions for a back end that locates events (locates_events()):
+  // events(event_context, x, r) writes r_0 … r_{event_count−1}; direction k
+  // is +1 (report only rising crossings of r_k), −1 (only falling) or 0
+  // (both). The values must be continuous in x along the flow; the engine
+  // keeps the functions and directions fixed for a whole simulation, so a
+  // back end may register them once and keep them across restarts.
+  int event_count = 0;
+  const void* event_context = nullptr;
+  void (*events)(const void* context, const double* x, double* r) = nullptr;
+  const int* event_directions = nullptr;
 };
 
 // Why a back end failed, so the engine maps failures to termination causes
@@ -40,6 +56,7 @@ enum class FlowFailure {
 struct StepReport {
   enum class Kind {
     step,          // an accepted step ended at t
+    root,          // an event function changed sign at t (inside the last step); `roots` says which
     stop_reached,  // t equals the requested stop time
     failure,       // the integrator failed: `failure` says why, `message` names the flag
   };
@@ -50,6 +67,9 @@ struct StepReport {
   // valid on [step_begin, t]).
   double step_begin = 0.0;
   const double* x = nullptr;  // valid until the next call
+  // Kind::root: roots[k] is +1 (r_k rose through 0), −1 (fell) or 0, for each
+  // event function; t is the after-crossing end of the back end's bracket.
+  const int* roots = nullptr;
   std::string message;
 };
 
@@ -63,6 +83,12 @@ class FlowIntegrator {
   virtual StepReport advance() = 0;
   // Dense output x(t) for t in the last accepted step.
   virtual void interpolate(double t, double* x) = 0;
+  // Its derivative x'(t) on the last accepted step (the engine's grazing
+  // check reads the guards' rates at checkpoints from it).
+  virtual void interpolate_derivative(double t, double* dxdt) = 0;
+  // True when the back end locates sign changes of the problem's event
+  // functions itself (and reports Kind::root); false: it ignores them.
+  virtual bool locates_events() const = 0;
   // Statistics of the current segment (the engine accumulates them).
   virtual SolverStats segment_stats() const = 0;
   // Human-readable name of the back end ("cvode-bdf", ...).

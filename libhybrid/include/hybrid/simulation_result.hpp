@@ -1,6 +1,7 @@
 #pragma once
 // What a simulation returns: the arc, how and why it ended, solver statistics
 // accumulated over all flow segments, and an event log.
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,12 +31,17 @@ struct SolverStats {
   long error_test_failures = 0;
   long nonlinear_iterations = 0;
   long segments = 0;        // flow segments (integrator restarts + 1)
-  long located_events = 0;  // membership changes located by the engine
-  // The integrator's own root finder: evaluations and roots. 0 while the
-  // engine locates every event itself (flow_integrator.hpp); kept because
-  // the summary JSON prints them and the raw-CVODE benchmark compares them.
+  long located_events = 0;  // located changes whose membership the engine tested
+  // The back end's own root finder (CVODE's rootfinding): evaluations of
+  // the root functions and roots it reported. 0 for a back end without one.
   long guard_evaluations = 0;
   long integrator_roots = 0;
+  // Changes the engine bracketed itself on the dense output (every change
+  // with Odeint; with CVODE the ones its rootfinding cannot see), and of
+  // those, the ones found by the grazing check (a guard that entered and
+  // left its set between two checkpoints).
+  long bracketed_events = 0;
+  long grazing_events = 0;
 };
 
 // One jump, as the simulator decided it.
@@ -59,6 +65,9 @@ struct SimulationResult {
   std::vector<EventRecord> events;
   // Names of the guard atoms (C's atoms first, then D's), for the event log.
   std::vector<std::string> guard_names;
+  // cause == zeno_suspected: the limit of the jump times, extrapolated from
+  // the last ones (NaN otherwise, or when the gaps do not shrink).
+  double zeno_time_estimate = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace hybrid

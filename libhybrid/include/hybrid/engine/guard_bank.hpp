@@ -1,7 +1,9 @@
 #pragma once
 // The guard bank: every atom of the flow set C and of the jump set D as an
 // event function g(x), with the rule that says which change of an atom's
-// truth can alter membership.
+// truth can alter membership, each atom's membership tolerance, and the
+// event functions r = g − threshold handed to a back end that locates
+// events itself (CVODE's rootfinding).
 //
 // Event detection tracks the truth value of every atom, not its sign: an
 // atom a ≥ 0 of C matters when it turns false (the flow leaves C), an atom
@@ -11,14 +13,38 @@
 // harmless (docs/numerics.md):
 //  - a guard exactly zero at the start is "true" and is not an event until it
 //    goes negative (a ball restarted on the floor moving up triggers nothing);
-//  - a post-jump state a hair outside C (within set_tolerance) counts as on
-//    the boundary: moving inwards triggers nothing, moving outwards is "no
-//    flow possible";
+//  - a post-jump state a hair outside C (within the atom's tolerance)
+//    counts as on the boundary: moving inwards triggers nothing, moving
+//    outwards is "no flow possible";
 //  - a guard identically zero never changes truth.
+//
+// Membership tolerances (docs/numerics.md, "Membership tolerances"): unless
+// the options give an absolute one, atom i holds at x when
+//   g_i(x) ≥ −( kRoundingRelative · m_i(x) + kRateSafety · res · |ġ_i(x)| ),
+// m_i the magnitude of the atom's terms (|x_c| + |c| for a bound x_c ≥ c,
+// |x_c x_f| + |c| for a product, Σ_k |∂g/∂x_k| |x_k| for a general atom),
+// ġ_i = ∇g_i · f its rate along the flow, res the time resolution of the
+// event that produced x (0 for a point no event produced). The first term
+// absorbs rounding in the atom's own arithmetic and scales with the model
+// (a model scaled by λ gets tolerances scaled by λ); the second covers a
+// state located a time resolution past a crossing (and, after a jump, the
+// same state mapped by G). Neither has an absolute floor: a ball's apex
+// 1e-12 above the floor is not "on the floor".
+//
+// A tolerance an event gave an atom stays with it while the state stays on
+// that boundary (|g| within it), across checkpoints and jumps: the paper's
+// automata keep v a located 1e-17 off 0 through a stick phase (G keeps v),
+// so the thin set v = 0 must hold there as it did at the event. Atoms of
+// the same component bound (v ≥ 0 in C, v ≤ 0 in D) share it; it is
+// dropped at the first checkpoint where |g| exceeds it (the ball leaving
+// the floor), so it never becomes a floor for later events.
 //
 // Atoms are numbered C's first (0 … flow_atoms − 1), then D's. The bank keeps
 // the values and truths of two checkpoints (the previous and the current
 // one) so the engine can ask what changed in between.
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,13 +52,17 @@
 
 namespace hybrid::engine {
 
+inline constexpr double kRoundingRelative = 1e-9;
+inline constexpr double kRateSafety = 4.0;
+
 class GuardBank {
  public:
-  GuardBank(const StateSet& flow_set, const StateSet& jump_set);
+  GuardBank(const StateSet& flow_set, const StateSet& jump_set, int dim, std::optional<double> absolute_tolerance);
 
   int size() const { return ng_; }
   int flow_atoms() const { return nc_; }
   bool is_flow_atom(int i) const { return i < nc_; }
+  bool atom_is_thin(int i) const { return i < nc_ ? flow_set_.atom_is_thin(i) : jump_set_.atom_is_thin(i - nc_); }
   // Atoms evaluated inline as component or product bounds, after merging
   // copies (the automata repeat q = 0, v = 0, … in several parts of C and D,
   // and Ξ̄ in both): the rest go through StateSet::atom_value.
@@ -69,9 +99,35 @@ class GuardBank {
   bool truth(int i, double g) const { return g >= threshold_[i]; }
   bool truth(int i) const { return truth_[i] != 0; }
 
-  // A flow segment starts at x: evaluates every atom there, sets the
-  // thresholds, and makes x both checkpoints.
-  void start_segment(const double* x, double tol);
+  // Membership at one point with every atom's own tolerance. measure(x, res,
+  // rates, pre_jump_rates) evaluates the atoms at x and their tolerances;
+  // rates() returns ẋ at x and is called at most once, only when some atom
+  // is below its rounding tolerance (an atom that holds needs no tolerance)
+  // and res > 0; pre_jump_rates() returns, for a point right after a jump,
+  // the atoms' rates at the state before it (an atom of C a hair outside
+  // after the jump is as far out as the event's location error made it
+  // before), or null.
+  template <class Rates, class PreJumpRates>
+  void measure(const double* x, double res, Rates&& rates, PreJumpRates&& pre_jump_rates);
+  double point_value(int i) const { return pt_g_[i]; }
+  double point_tolerance(int i) const { return pt_tol_[i]; }
+  bool point_holds(int i) const { return pt_g_[i] >= -pt_tol_[i]; }
+  bool point_in_flow_set();
+  bool point_in_jump_set();
+
+  // The rate ġ_i = ∇g_i(x) · ẋ of every atom into `out` (size()).
+  void rates(const double* x, const double* xdot, std::vector<double>& out) const;
+  double rounding_tolerance(int i, const double* x) const;
+
+  // A flow segment starts at x, the point of the last measure(): evaluates
+  // every atom there, sets the thresholds, and makes x both checkpoints.
+  void start_segment(const double* x);
+
+  // The event functions for a back end that locates events: r_i = g_i −
+  // threshold(i), so r_i ≥ 0 is the atom's truth; an atom of C is watched
+  // falling (−1: turning false), an atom of D rising (+1: turning true).
+  static void event_values(const void* bank, const double* x, double* r);
+  const int* event_directions() const { return directions_.data(); }
   // The next checkpoint at x: evaluates, compares each atom's truth with the
   // last checkpoint's, and returns how many changed.
   int observe(const double* x);
@@ -83,9 +139,10 @@ class GuardBank {
     return i < nc_ ? (before && !after) : (!before && after);
   }
   // Atom i alone changed truth since the last checkpoint, relevantly, and
-  // just past the change x would be in C and not in D (with D's tolerance):
-  // the engine would drop the located change, so it need not locate it.
-  bool change_cannot_matter(int i, double tol);
+  // just past the change x would be in C and not in D (with D's atoms
+  // relaxed by `relax`, one bound per atom valid at both checkpoints): the
+  // engine would drop the located change, so it need not locate it.
+  bool change_cannot_matter(int i, const std::vector<double>& relax);
   // The observed checkpoint becomes the last one.
   void accept();
 
@@ -93,10 +150,21 @@ class GuardBank {
   bool flow_set_holds(const double* x);
 
  private:
+  double general_rate(int i, const double* x, const double* xdot) const;
+  double general_terms(int i, const double* x) const;
+
   const StateSet& flow_set_;
   const StateSet& jump_set_;
   int nc_ = 0, ng_ = 0;
-  std::vector<double> g_, g_prev_;  // atom values at this and at the previous checkpoint
+  int dim_ = 0;
+  std::optional<double> absolute_;
+  std::vector<int> directions_;
+  std::vector<double> pt_g_, pt_tol_;  // the last measured point
+  std::vector<double> rates_at_point_;
+  std::vector<int> group_;             // atoms of one component bound share a group (their |g| is the same)
+  std::vector<double> carried_;        // per group: the tolerance an event gave it, while |g| stays within
+  mutable std::vector<double> probe_;  // general atoms' finite differences
+  std::vector<double> g_, g_prev_;     // atom values at this and at the previous checkpoint
   std::vector<char> truth_, new_truth_, scratch_truth_;
   std::vector<double> threshold_;
   std::vector<int> band_;  // atoms of C (not thin) that started this segment inside their band (threshold −tol)
@@ -104,5 +172,37 @@ class GuardBank {
   std::vector<double> form_values_;
   std::vector<int> source_;  // atom i's entry in forms_, or −1 for a general atom
 };
+
+template <class Rates, class PreJumpRates>
+void GuardBank::measure(const double* x, double res, Rates&& rates, PreJumpRates&& pre_jump_rates) {
+  bool need_rates = false;
+  for (int i = 0; i < ng_; ++i) {
+    pt_g_[i] = atom_value(i, x);
+    if (absolute_) {
+      pt_tol_[i] = *absolute_;
+      continue;
+    }
+    pt_tol_[i] = (pt_g_[i] < 0.0 || atom_is_thin(i)) ? rounding_tolerance(i, x) : 0.0;
+    const double carried = carried_[group_[i]];
+    if (std::abs(pt_g_[i]) <= carried) pt_tol_[i] = std::max(pt_tol_[i], carried);
+    need_rates = need_rates || pt_g_[i] < -pt_tol_[i];
+  }
+  if (absolute_) return;
+  if (need_rates && res > 0.0) {
+    this->rates(x, rates(), rates_at_point_);
+    const std::vector<double>* pre = pre_jump_rates();
+    for (int i = 0; i < ng_; ++i) {
+      if (pt_g_[i] >= -pt_tol_[i]) continue;
+      double rate = std::abs(rates_at_point_[i]);
+      if (pre) rate = std::max(rate, std::abs((*pre)[i]));
+      pt_tol_[i] += kRateSafety * res * rate;
+    }
+  }
+  for (int i = 0; i < ng_; ++i) {
+    if (pt_tol_[i] > 0.0 && std::abs(pt_g_[i]) <= pt_tol_[i]) {
+      carried_[group_[i]] = std::max(carried_[group_[i]], pt_tol_[i]);
+    }
+  }
+}
 
 }  // namespace hybrid::engine

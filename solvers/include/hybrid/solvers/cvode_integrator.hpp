@@ -1,8 +1,10 @@
 #pragma once
 // CVODE (SUNDIALS 6.4) as a FlowIntegrator: BDF with a dense direct linear
 // solver (stiff-safe default) or Adams with a fixed-point nonlinear solver,
-// CV_ONE_STEP stepping with a stop time, dense output through CVodeGetDky.
-// No CVODE rootfinding: the engine locates events on the dense output.
+// CV_ONE_STEP stepping with a stop time, dense output through CVodeGetDky,
+// and CVODE's rootfinding on the problem's event functions (CVodeRootInit,
+// CVodeSetRootDirection): a sign change is reported as StepReport::Kind::root
+// at CVODE's after-crossing end of the bracket (docs/numerics.md).
 //
 // One CVODE memory block lives as long as the integrator and is re-used with
 // CVodeReInit after every jump; CVodeReInit resets CVODE's counters, so
@@ -32,6 +34,8 @@ class CvodeIntegrator final : public FlowIntegrator {
              double t_stop) override;
   StepReport advance() override;
   void interpolate(double t, double* x) override;
+  void interpolate_derivative(double t, double* dxdt) override;
+  bool locates_events() const override;
   SolverStats segment_stats() const override;
   std::string name() const override;
   // The name a run with `options` reports (name() after start()).

@@ -4,10 +4,10 @@
 // (make_dense_output(atol, rtol, max_dt, runge_kutta_dopri5)). Non-stiff
 // flows only; options.method (bdf/adams) is a CVODE choice and is ignored.
 //
-// Odeint has no event support (docs/numerics.md); neither back end needs
-// one: the engine sees every guard at step ends and interior samples and
-// brackets the change on interpolate(), which is calc_state() on the last
-// step.
+// Odeint has no event support (docs/numerics.md): locates_events() is
+// false, and the engine compares every guard's truth at step ends (and
+// interior samples) and brackets a change on interpolate(), which is
+// calc_state() on the last step.
 //
 // Pitfalls handled here: odeint steps past any end time it is not told
 // about, so the step is clipped to land on t_stop and t_stop is reported
@@ -35,6 +35,8 @@ class OdeintIntegrator final : public FlowIntegrator {
              double t_stop) override;
   StepReport advance() override;
   void interpolate(double t, double* x) override;
+  void interpolate_derivative(double t, double* dxdt) override;
+  bool locates_events() const override;
   SolverStats segment_stats() const override;
   std::string name() const override;
   // The name a run with `options` reports (the same for every option).
