@@ -21,6 +21,7 @@ Engine::SegmentEnd Engine::flow_segment() {
   // there: the ball is in C and not in D) once more by CVODE.
   FlowProblem p;
   p.dim = n_;
+  p.j = j_;
   p.rhs_context = m_.context;
   p.rhs = m_.flow;
   integ_.start(p, o_, t_, x_.data(), h_.t);

@@ -81,7 +81,7 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
     return false;
   }
   successors_.clear();
-  m_.jump(m_.context, x_.data(), successors_);
+  m_.jump(m_.context, t_, j_, x_.data(), successors_);
   const int count = static_cast<int>(successors_.size() / static_cast<std::size_t>(n_));
   if (count == 0) {
     end(TerminationCause::left_C_and_D,

@@ -154,8 +154,10 @@ ErasedModel Interconnection::model() const {
     m.jump_set = m.jump_set || s.jump_set.pulled_back(z_of_X, zdim, s.name + ": ");
   }
   m.context = this;
-  m.flow = [](const void* c, const double* X, double* dX) { static_cast<const Interconnection*>(c)->flow(X, dX); };
-  m.jump = [](const void* c, const double* X, std::vector<double>& out) {
+  m.flow = [](const void* c, double, long, const double* X, double* dX) {
+    static_cast<const Interconnection*>(c)->flow(X, dX);
+  };
+  m.jump = [](const void* c, double, long, const double* X, std::vector<double>& out) {
     static_cast<const Interconnection*>(c)->jump(X, out);
   };
   return m;

@@ -101,9 +101,9 @@ struct CvodeIntegrator::Impl {
     dim = -1;
   }
 
-  static int rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user) {
+  static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user) {
     auto* self = static_cast<Impl*>(user);
-    self->problem.rhs(self->problem.rhs_context, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
+    self->problem.rhs(self->problem.rhs_context, t, self->problem.j, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
     for (int i = 0; i < self->dim; ++i) {
       if (!std::isfinite(N_VGetArrayPointer(dxdt)[i])) {
         self->nonfinite_rhs = true;  // remembered: CVODE's final flag may be a convergence failure

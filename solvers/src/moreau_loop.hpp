@@ -198,7 +198,7 @@ class MoreauRun {
   // x ← the first element of G(x), logged; false when G(x) is empty.
   bool jump(double t, double* x) {
     successors_.clear();
-    model_.jump(model_.context, x, successors_);
+    model_.jump(model_.context, t, j_, x, successors_);
     if (successors_.size() < static_cast<std::size_t>(n())) {
       end(TerminationCause::left_C_and_D, "x is in D but the jump map returned no successor");
       return false;

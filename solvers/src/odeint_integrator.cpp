@@ -59,8 +59,8 @@ struct OdeintIntegrator::Impl {
   State tmp;             // interpolate()
   State f0, x1, f1;      // initial step-size estimate
 
-  // odeint's system concept: sys(x, dxdt, t). The flow is autonomous; t is a
-  // stage time, used only in messages.
+  // odeint's system concept: sys(x, dxdt, t), t the stage time (f may read
+  // it: f(x, t, j)).
   struct Rhs {
     Impl* self;
     void operator()(const State& xs, State& dxdt, double t) const { self->eval(xs.data(), dxdt.data(), t); }
@@ -68,7 +68,7 @@ struct OdeintIntegrator::Impl {
 
   void eval(const double* xs, double* dxdt, double t) {
     ++rhs_calls;
-    problem.rhs(problem.rhs_context, xs, dxdt);
+    problem.rhs(problem.rhs_context, t, problem.j, xs, dxdt);
     for (int i = 0; i < dim; ++i) {
       if (!std::isfinite(dxdt[i])) throw NonFiniteDerivative{i, dxdt[i], t};
     }
@@ -107,7 +107,7 @@ struct OdeintIntegrator::Impl {
   // calls, no throw: a non-finite f(x0) is reported by the first step.
   double initial_step(double t0, double cap) {
     const int n = dim;
-    problem.rhs(problem.rhs_context, x.data(), f0.data());
+    problem.rhs(problem.rhs_context, t0, problem.j, x.data(), f0.data());
     ++rhs_calls;
     double d0 = 0.0, d1 = 0.0;
     for (int i = 0; i < n; ++i) {
@@ -120,7 +120,7 @@ struct OdeintIntegrator::Impl {
     double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
     h0 = std::min(h0, cap);
     for (int i = 0; i < n; ++i) x1[i] = x[i] + h0 * f0[i];
-    problem.rhs(problem.rhs_context, x1.data(), f1.data());
+    problem.rhs(problem.rhs_context, t0 + h0, problem.j, x1.data(), f1.data());
     ++rhs_calls;
     double d2 = 0.0;
     for (int i = 0; i < n; ++i) d2 = std::max(d2, std::abs(f1[i] - f0[i]) / (atol + rtol * std::abs(x[i])));

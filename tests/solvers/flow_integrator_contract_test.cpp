@@ -97,7 +97,7 @@ TYPED_TEST(FlowIntegratorContract, CountsStepsAndRightHandSidesPerSegment) {
   FlowProblem p;
   p.dim = 2;
   p.rhs_context = &this->ball;
-  p.rhs = [](const void* ctx, const double* x, double* dxdt) {
+  p.rhs = [](const void* ctx, double, long, const double* x, double* dxdt) {
     dxdt[0] = x[1];
     dxdt[1] = -static_cast<const BouncingBall*>(ctx)->gravity;
   };
@@ -137,8 +137,10 @@ ErasedModel nan_flow_model() {
   m.component_names = {"x"};
   m.flow_set = everywhere();
   m.jump_set = nowhere();
-  m.flow = [](const void*, const double*, double* dxdt) { dxdt[0] = std::numeric_limits<double>::quiet_NaN(); };
-  m.jump = [](const void*, const double*, std::vector<double>&) {};
+  m.flow = [](const void*, double, long, const double*, double* dxdt) {
+    dxdt[0] = std::numeric_limits<double>::quiet_NaN();
+  };
+  m.jump = [](const void*, double, long, const double*, std::vector<double>&) {};
   return m;
 }
 

@@ -355,7 +355,7 @@ TEST(LyapunovBouncingBall, EnergyIsConstantInFlowAndScaledByLambdaSquaredAtImpac
   for (std::size_t k = 0; k < D.size(); ++k) {
     if (D[k][1] == 0.0) continue;  // E(x) = 0: no ratio
     g.clear();
-    e.jump(e.context, D[k].data(), g);
+    e.jump(e.context, 0.0, 0, D[k].data(), g);
     ASSERT_EQ(g.size(), 2u);
     const double ratio = energy.V(g) / energy.V(D[k]);
     worst_ratio_error = std::max(worst_ratio_error, std::abs(ratio - lam * lam) / (lam * lam));

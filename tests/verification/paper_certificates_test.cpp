@@ -446,7 +446,7 @@ TEST(LyapunovPaper, Vbare47OnHdeltaResetStribeck) {
       mine.clear();
       model.clear();
       (*G)((*d)[i], mine);
-      e.jump(e.context, (*d)[i].data(), model);
+      e.jump(e.context, 0.0, 0, (*d)[i].data(), model);
       bool found = false;
       for (std::size_t o = 0; o + 6 <= model.size(); o += 6) {
         found = found || std::equal(mine.begin(), mine.end(), model.begin() + static_cast<long>(o));

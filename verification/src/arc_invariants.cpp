@@ -40,7 +40,7 @@ ArcInvariantReport check_arc_invariants(const HybridArc& arc, const ErasedModel&
     }
     if (dj == 1 && dt == 0.0) {
       successors.clear();
-      m.jump(m.context, arc.x(k).data(), successors);
+      m.jump(m.context, arc.t(k), arc.j(k), arc.x(k).data(), successors);
       bool matched = false;
       for (std::size_t s = 0; s + dim <= successors.size(); s += dim) {
         double err = 0.0;

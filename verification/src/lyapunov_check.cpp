@@ -106,11 +106,14 @@ struct FlowData {
   int dim;
   const StateSet* C;
   const void* context;
-  void (*flow)(const void*, const double*, double*);
+  void (*flow)(const void*, const double*, double*);  // a relay model's smooth f(x)
   // relay part (F = 0: none)
   const double* B = nullptr;
   const double* c = nullptr;
   double F = 0.0;
+  // An ErasedModel's f(x, t, j) (flow == nullptr): the samples are states
+  // without hybrid time, so a map of (x, t, j) is checked at (t, j) = (0, 0).
+  void (*timed_flow)(const void*, double, long, const double*, double*) = nullptr;
 };
 
 CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSamples& samples,
@@ -123,7 +126,11 @@ CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSa
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const auto x = samples[k];
     require_member(*m.C, x, o.membership_tolerance, k, "check_flow", "C");
-    m.flow(m.context, x.data(), f.data());
+    if (m.flow) {
+      m.flow(m.context, x.data(), f.data());
+    } else {
+      m.timed_flow(m.context, 0.0, 0, x.data(), f.data());
+    }
     double s_fixed = 0.0;
     bool set_valued = false;
     if (m.B) {
@@ -208,7 +215,9 @@ CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSa
 CheckReport check_flow(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
                        const FlowCheckOptions& options) {
   if (!model.flow) throw InvalidArgument("check_flow: the model has no flow map");
-  return flow_check({model.dim, &model.flow_set, model.context, model.flow}, V, samples, options, "C");
+  const FlowData d{
+      .dim = model.dim, .C = &model.flow_set, .context = model.context, .flow = nullptr, .timed_flow = model.flow};
+  return flow_check(d, V, samples, options, "C");
 }
 
 CheckReport check_flow(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
@@ -224,14 +233,14 @@ CheckReport check_flow(const ErasedRelayModel& model, const Certificate& V, cons
 CheckReport check_jump(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
                        const JumpCheckOptions& options) {
   if (!model.jump) throw InvalidArgument("check_jump: the model has no jump map");
-  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, x, out); };
+  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
   return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
 }
 
 CheckReport check_jump(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
                        const JumpCheckOptions& options) {
   if (!model.jump) throw InvalidArgument("check_jump: the relay model has no jump map");
-  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, x, out); };
+  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
   return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
 }
 

@@ -16,10 +16,12 @@ struct ErasedModel {
   StateSet flow_set;  // C
   StateSet jump_set;  // D
   const void* context = nullptr;
-  // f(x) into dxdt[0..dim).
-  void (*flow)(const void* context, const double* x, double* dxdt) = nullptr;
-  // All successors G(x), appended to `successors` (dim values each).
-  void (*jump)(const void* context, const double* x, std::vector<double>& successors) = nullptr;
+  // f(x, t, j) into dxdt[0..dim): t is the ordinary time, j the jump count
+  // of the hybrid time (t, j) at which f is evaluated (HyEQ v3's f(x, t, j);
+  // models whose maps do not read them ignore both).
+  void (*flow)(const void* context, double t, long j, const double* x, double* dxdt) = nullptr;
+  // All successors G(x, t, j), appended to `successors` (dim values each).
+  void (*jump)(const void* context, double t, long j, const double* x, std::vector<double>& successors) = nullptr;
   // Optional: throws InvalidArgument for an initial state the model refuses
   // (outside its constraint set, e.g. Ξ̄ of the paper's automata).
   void (*check_initial)(const void* context, const double* x) = nullptr;

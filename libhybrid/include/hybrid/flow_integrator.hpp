@@ -18,10 +18,13 @@ namespace hybrid {
 
 // A type-erased flow problem: the right-hand side on raw arrays. A function
 // pointer (not std::function) keeps the per-call cost to one indirect call.
+// The rhs is f(x, t, j): t is the integrator's (stage) time, j the jump
+// count of the segment, constant while it flows.
 struct FlowProblem {
   int dim = 0;
+  long j = 0;
   const void* rhs_context = nullptr;
-  void (*rhs)(const void* context, const double* x, double* dxdt) = nullptr;
+  void (*rhs)(const void* context, double t, long j, const double* x, double* dxdt) = nullptr;
 };
 
 // Why a back end failed, so the engine maps failures to termination causes

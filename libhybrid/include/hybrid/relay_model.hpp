@@ -78,7 +78,8 @@ struct ErasedRelayModel {
   std::optional<PidLoopCoordinates> pid;
   const void* context = nullptr;
   void (*smooth_flow)(const void* context, const double* x, double* f) = nullptr;
-  void (*jump)(const void* context, const double* x, std::vector<double>& successors) = nullptr;
+  // G(x, t, j), as ErasedModel::jump.
+  void (*jump)(const void* context, double t, long j, const double* x, std::vector<double>& successors) = nullptr;
 };
 
 template <RelayModel M>
@@ -108,7 +109,7 @@ ErasedRelayModel erase_relay(const M& model) {
     Eigen::Map<Vec<n>> out(f);
     out = static_cast<const M*>(ctx)->smooth_flow(Eigen::Map<const Vec<n>>(x));
   };
-  e.jump = [](const void* ctx, const double* x, std::vector<double>& successors) {
+  e.jump = [](const void* ctx, double, long, const double* x, std::vector<double>& successors) {
     for (const Vec<n>& y : jump_successors(*static_cast<const M*>(ctx), Vec<n>(Eigen::Map<const Vec<n>>(x)))) {
       successors.insert(successors.end(), y.data(), y.data() + n);
     }

@@ -63,12 +63,12 @@ ErasedModel erase(const M& model) {
   e.flow_set = model.flow_set();
   e.jump_set = model.jump_set();
   e.context = &model;
-  e.flow = [](const void* ctx, const double* x, double* dxdt) {
+  e.flow = [](const void* ctx, double, long, const double* x, double* dxdt) {
     const Vec<n> dx = static_cast<const M*>(ctx)->flow(Eigen::Map<const Vec<n>>(x));
     Eigen::Map<Vec<n>> out(dxdt);
     out = dx;
   };
-  e.jump = [](const void* ctx, const double* x, std::vector<double>& out) {
+  e.jump = [](const void* ctx, double, long, const double* x, std::vector<double>& out) {
     for (const Vec<n>& y : jump_successors(*static_cast<const M*>(ctx), Vec<n>(Eigen::Map<const Vec<n>>(x)))) {
       out.insert(out.end(), y.data(), y.data() + n);
     }

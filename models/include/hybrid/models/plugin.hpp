@@ -46,7 +46,8 @@ namespace hybrid::plugin {
 // (2: ModelEntry's description and aliases; CertificateEntry's label,
 // leading_components and sampling; CertificateFunctions' generalized gradient).
 // 3: RunnableModelT and RunnableRelayModelT share the base CatalogueModel.
-inline constexpr int kPluginAbiVersion = 3;
+// 4: ErasedModel's flow and jump (and ErasedRelayModel's jump) take (t, j).
+inline constexpr int kPluginAbiVersion = 4;
 
 struct ModelEntry {
   std::string name;
