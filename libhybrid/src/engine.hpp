@@ -79,6 +79,7 @@ class Engine {
   void collect_changes(double s_prev, double s, const int* roots);
   bool change_cannot_matter(int i, double s);
   void find_grazing(double s_prev, double s);
+  double hermite_peak(int i, double s_prev, double s, double sign) const;
   bool stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why);
   bool finish_step(const StepReport& rep, SegmentEnd& why);
   Bracket locate(int i, double lo, double hi, bool before);

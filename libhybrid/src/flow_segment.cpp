@@ -29,6 +29,7 @@ Engine::SegmentEnd Engine::flow_segment() {
   guards_.start_segment(x_.data());  // with the tolerances measured at x_ (hybrid_loop.cpp)
   FlowProblem p;
   p.dim = n_;
+  p.j = j_;
   p.rhs_context = m_.context;
   p.rhs = m_.flow;
   if (integ_.locates_events()) {
@@ -200,17 +201,23 @@ void Engine::find_grazing(double s_prev, double s) {
     const bool flow_atom = guards_.is_flow_atom(i);
     const bool watched = flow_atom ? guards_.truth(i) : !guards_.truth(i);
     if (!watched) continue;
-    const double towards = flow_atom ? -rates_prev_[i] : rates_prev_[i];
-    const double away = flow_atom ? rates_[i] : -rates_[i];
-    if (!(towards > 0.0 && away > 0.0)) continue;
+    // u = ±(g − threshold), oriented so that u crossing 0 upwards is the
+    // change that matters (D's atom turning true, C's turning false).
     const double sign = flow_atom ? -1.0 : 1.0;
-    auto rate_at = [&](double t) {
-      integ_.interpolate(t, xc_.data());
-      integ_.interpolate_derivative(t, xdot_pt_.data());
-      guards_.rates(xc_.data(), xdot_pt_.data(), rates_pt_);
-      return sign * rates_pt_[i];
-    };
-    const double t_ext = locate_change(rate_at, s_prev, s, true).hi;
+    const double towards = sign * rates_prev_[i], away = -sign * rates_[i];
+    double t_ext;
+    if (towards > 0.0 && away > 0.0) {
+      auto rate_at = [&](double t) {
+        integ_.interpolate(t, xc_.data());
+        integ_.interpolate_derivative(t, xdot_pt_.data());
+        guards_.rates(xc_.data(), xdot_pt_.data(), rates_pt_);
+        return sign * rates_pt_[i];
+      };
+      t_ext = locate_change(rate_at, s_prev, s, true).hi;
+    } else {
+      t_ext = hermite_peak(i, s_prev, s, sign);
+      if (!(t_ext > s_prev && t_ext < s)) continue;
+    }
     integ_.interpolate(t_ext, xc_.data());
     const double r_ext = guards_.atom_value(i, xc_.data()) - guards_.threshold(i);  // g − threshold: ≥ 0 is true
     // Across the boundary: C's atom false there, D's true.
@@ -220,6 +227,18 @@ void Engine::find_grazing(double s_prev, double s) {
     ++r_.stats.bracketed_events;
     ++r_.stats.grazing_events;
   }
+}
+
+// Two extrema of u = sign (g − threshold) between the checkpoints leave its
+// rate with one sign at both: the cubic Hermite interpolant of u from the
+// values and rates there (event_locator.hpp) says where a maximum across
+// the boundary can be. The time to probe, or NaN.
+double Engine::hermite_peak(int i, double s_prev, double s, double sign) const {
+  const double w = s - s_prev;
+  const double sigma = hermite_maximum(sign * (guards_.previous_value(i) - guards_.threshold(i)),
+                                       sign * (guards_.value(i) - guards_.threshold(i)), sign * rates_prev_[i] * w,
+                                       sign * rates_[i] * w);
+  return s_prev + sigma * w;  // NaN stays NaN
 }
 
 // Membership just past a located change (xs: the state at the checkpoint s).

@@ -158,7 +158,7 @@ bool GuardBank::point_in_jump_set() {
   return jump_set_.contains_truths(scratch_truth_.data());
 }
 
-void GuardBank::event_values(const void* bank, const double* x, double* r) {
+void GuardBank::event_values(const void* bank, double, const double* x, double* r) {
   const auto& b = *static_cast<const GuardBank*>(bank);
   for (int i = 0; i < b.ng_; ++i) r[i] = b.atom_value(i, x) - b.threshold_[i];
 }

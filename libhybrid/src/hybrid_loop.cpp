@@ -75,12 +75,12 @@ void Engine::measure_current_point() {
   guards_.measure(
       x_.data(), point_res_,
       [&] {
-        m_.flow(m_.context, x_.data(), xdot_pt_.data());
+        m_.flow(m_.context, t_, j_, x_.data(), xdot_pt_.data());
         return xdot_pt_.data();
       },
       [&]() -> const std::vector<double>* {
         if (!after_jump_) return nullptr;
-        m_.flow(m_.context, pre_jump_x_.data(), xdot_.data());
+        m_.flow(m_.context, t_, j_ - 1, pre_jump_x_.data(), xdot_.data());  // before the jump: j − 1
         guards_.rates(pre_jump_x_.data(), xdot_.data(), pre_jump_rates_);
         return &pre_jump_rates_;
       });
@@ -142,7 +142,7 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
     return false;
   }
   successors_.clear();
-  m_.jump(m_.context, x_.data(), successors_);
+  m_.jump(m_.context, t_, j_, x_.data(), successors_);
   const int count = static_cast<int>(successors_.size() / static_cast<std::size_t>(n_));
   if (count == 0) {
     end(TerminationCause::left_C_and_D,

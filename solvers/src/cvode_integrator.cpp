@@ -117,9 +117,9 @@ struct CvodeIntegrator::Impl {
     roots_for = nullptr;
   }
 
-  static int rhs(sunrealtype, N_Vector x, N_Vector dxdt, void* user) {
+  static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user) {
     auto* self = static_cast<Impl*>(user);
-    self->problem.rhs(self->problem.rhs_context, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
+    self->problem.rhs(self->problem.rhs_context, t, self->problem.j, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
     for (int i = 0; i < self->dim; ++i) {
       if (!std::isfinite(N_VGetArrayPointer(dxdt)[i])) {
         self->nonfinite_rhs = true;  // remembered: CVODE's final flag may be a convergence failure
@@ -129,9 +129,9 @@ struct CvodeIntegrator::Impl {
     return 0;
   }
   // CVODE's root function: the problem's event functions at y.
-  static int root_values(sunrealtype, N_Vector x, sunrealtype* r, void* user) {
+  static int root_values(sunrealtype t, N_Vector x, sunrealtype* r, void* user) {
     auto* self = static_cast<Impl*>(user);
-    self->problem.events(self->problem.event_context, N_VGetArrayPointer(x), r);
+    self->problem.events(self->problem.event_context, t, N_VGetArrayPointer(x), r);
     return 0;
   }
 

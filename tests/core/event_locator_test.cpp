@@ -127,3 +127,25 @@ TEST(EventLocator, ABracketAlreadyBelowTheResolutionIsReturnedAsIs) {
 
 }  // namespace
 }  // namespace hybrid
+
+namespace hybrid {
+namespace {
+
+// u(σ) = −σ³ + 1.5σ² − 0.63σ + c has u' = −3(σ − 0.3)(σ − 0.7): a
+// minimum at 0.3 and a maximum at 0.7,
+// u'(0) = −0.63 and u'(1) = −0.63 (the same sign at both ends). Hermite
+// interpolation is exact for a cubic, so the maximum is found at 0.7 when
+// u(0.7) = −0.049 + c ≥ 0, and not at all below.
+TEST(HermiteMaximum, FindsTheInteriorMaximumOfACubicWithSameSignEndRates) {
+  auto u = [](double s, double c) { return -s * s * s + 1.5 * s * s - 0.63 * s + c; };
+  for (double c : {0.0495, 0.05, 0.2}) {
+    const double sigma = engine::hermite_maximum(u(0.0, c), u(1.0, c), -0.63, -0.63);
+    EXPECT_NEAR(sigma, 0.7, 1e-12) << "c = " << c;
+  }
+  EXPECT_TRUE(std::isnan(engine::hermite_maximum(u(0.0, 0.0485), u(1.0, 0.0485), -0.63, -0.63)));
+  // A monotone cubic has no interior maximum.
+  EXPECT_TRUE(std::isnan(engine::hermite_maximum(-1.0, -0.5, 0.4, 0.6)));
+}
+
+}  // namespace
+}  // namespace hybrid

@@ -269,7 +269,7 @@ TEST(GuardBankScaled, EventFunctionsAreTheTruthsWithDirections) {
   const double x[2] = {0.5, 1.0};
   start_at(bank, x);
   double r[3];
-  GuardBank::event_values(&bank, x, r);
+  GuardBank::event_values(&bank, 0.0, x, r);
   EXPECT_EQ(r[0], 0.5);
   EXPECT_EQ(r[1], -0.5);
   EXPECT_EQ(r[2], -1.0);

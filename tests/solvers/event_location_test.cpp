@@ -75,6 +75,41 @@ TEST(CeilingGrazing, AnApexJustBelowTheCeilingIsNoEvent) {
   }
 }
 
+// x' = p'(τ) = −3(τ − 0.3)(τ − 0.7), τ' = 1: x(τ) = p(τ) + x0 with
+// p(τ) = −τ³ + 1.5τ² − 0.63τ, a minimum at τ = 0.3 and a maximum at 0.7 (the
+// rate is negative before, between the extrema positive, negative after).
+// From τ = 0.25 with the maximum δ above D = {x ≥ 0}: a step over
+// [0.25, 1] sees x < 0 and ẋ < 0 at both ends. G: x ↦ x − 1.
+struct TwoExtrema {
+  static constexpr int dim = 2;
+  Vec<2> flow(const Vec<2>& x) const { return {-3.0 * (x[1] - 0.3) * (x[1] - 0.7), 1.0}; }
+  Vec<2> jump(const Vec<2>& x) const { return {x[0] - 1.0, x[1]}; }
+  StateSet flow_set() const { return everywhere(); }
+  StateSet jump_set() const { return at_least<dim>(0, 0.0); }
+  static double p(double tau) { return -tau * tau * tau + 1.5 * tau * tau - 0.63 * tau; }
+};
+
+TEST(TwoExtremaInOneStep, TheCrossingBeforeTheMaximumIsFound) {
+  const double delta = 1e-3, tau0 = 0.25;
+  const double x0 = TwoExtrema::p(tau0) - TwoExtrema::p(0.7) + delta;
+  // Closed form: the root of p(τ) − p(0.7) + δ in (0.3, 0.7), by bisection
+  // of the polynomial (monotone there).
+  double lo = 0.3, hi = 0.7;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (TwoExtrema::p(mid) - TwoExtrema::p(0.7) + delta < 0.0 ? lo : hi) = mid;
+  }
+  for (bool odeint : {false, true}) {
+    const Horizon h{.t = 2.0, .j = 1};
+    const auto r =
+        odeint ? simulate_odeint(TwoExtrema{}, Vec<2>{x0, tau0}, h) : simulate(TwoExtrema{}, Vec<2>{x0, tau0}, h);
+    ASSERT_EQ(r.arc.jump_count(), 1) << (odeint ? "odeint: " : "cvode: ") << r.message;
+    // x is a cubic in t, integrated to rtol 1e-8 (Dopri5 exactly); the
+    // crossing's slope is p'(t*) ≈ 0.07: 1e-6.
+    EXPECT_NEAR(r.arc.jump_times()[0] + tau0, hi, 1e-6) << (odeint ? "odeint" : "cvode");
+  }
+}
+
 TEST(CvodeRootfinding, LocatesEveryCrossingOfTheBouncingBall) {
   // Dropped from rest at 1 m with restitution 0.8, J = 5: the sixth impact
   // ends the run (j_reached). CVODE reports each impact once (C's h ≥ 0

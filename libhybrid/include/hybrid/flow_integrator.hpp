@@ -24,19 +24,22 @@ namespace hybrid {
 
 // A type-erased flow problem: the right-hand side on raw arrays. A function
 // pointer (not std::function) keeps the per-call cost to one indirect call.
+// The rhs is f(x, t, j): t is the integrator's (stage) time, j the jump
+// count of the segment, constant while it flows.
 struct FlowProblem {
   int dim = 0;
+  long j = 0;
   const void* rhs_context = nullptr;
-  void (*rhs)(const void* context, const double* x, double* dxdt) = nullptr;
+  void (*rhs)(const void* context, double t, long j, const double* x, double* dxdt) = nullptr;
   // Event functions for a back end that locates events (locates_events()):
-  // events(event_context, x, r) writes r_0 … r_{event_count−1}; direction k
+  // events(event_context, t, x, r) writes r_0 … r_{event_count−1}; direction k
   // is +1 (report only rising crossings of r_k), −1 (only falling) or 0
   // (both). The values must be continuous in x along the flow; the engine
   // keeps the functions and directions fixed for a whole simulation, so a
   // back end may register them once and keep them across restarts.
   int event_count = 0;
   const void* event_context = nullptr;
-  void (*events)(const void* context, const double* x, double* r) = nullptr;
+  void (*events)(const void* context, double t, const double* x, double* r) = nullptr;
   const int* event_directions = nullptr;
 };
 

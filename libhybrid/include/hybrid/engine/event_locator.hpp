@@ -79,4 +79,23 @@ Bracket locate_change(Guard&& g, double lo, double hi, bool before) {
   return {lo, hi, lo_moved};
 }
 
+// The cubic Hermite interpolant of u on σ ∈ [0, 1] from u(0) = u0, u(1) = u1
+// and the derivatives u'(0) = d0, u'(1) = d1 (rates times the interval's
+// width): H(σ) = u0 + c1 σ + c2 σ² + c3 σ³. Returns σ of an interior maximum
+// of H with H(σ) ≥ 0 (the first, if two), or NaN. The engine's grazing check
+// probes the guard there when its rate has the same sign at both ends (a
+// maximum and a minimum inside); H is exact when u is a cubic in time.
+inline double hermite_maximum(double u0, double u1, double d0, double d1) {
+  const double c1 = d0, c2 = 3.0 * (u1 - u0) - 2.0 * d0 - d1, c3 = 2.0 * (u0 - u1) + d0 + d1;
+  // H'(σ) = c1 + 2 c2 σ + 3 c3 σ²: its roots, a maximum where H'' = 2 c2 + 6 c3 σ < 0.
+  const double a = 3.0 * c3, b = 2.0 * c2, disc = b * b - 4.0 * a * c1;
+  if (a == 0.0 || !(disc > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  const double root = std::sqrt(disc);
+  for (const double sigma : {(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)}) {
+    if (!(sigma > 0.0 && sigma < 1.0) || !(2.0 * c2 + 6.0 * c3 * sigma < 0.0)) continue;
+    if (u0 + sigma * (c1 + sigma * (c2 + sigma * c3)) >= 0.0) return sigma;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace hybrid::engine

@@ -126,7 +126,7 @@ class GuardBank {
   // The event functions for a back end that locates events: r_i = g_i −
   // threshold(i), so r_i ≥ 0 is the atom's truth; an atom of C is watched
   // falling (−1: turning false), an atom of D rising (+1: turning true).
-  static void event_values(const void* bank, const double* x, double* r);
+  static void event_values(const void* bank, double t, const double* x, double* r);
   const int* event_directions() const { return directions_.data(); }
   // The next checkpoint at x: evaluates, compares each atom's truth with the
   // last checkpoint's, and returns how many changed.
