@@ -50,6 +50,11 @@ struct chosen_type<std::optional<E>> {
   using type = E;
 };
 
+// A number that may be unset, where unset is a rule of its own (e.g.
+// SimulationOptions::set_tolerance: unset = scaled per atom).
+template <class T>
+inline constexpr bool is_optional_number_v = std::is_same_v<T, std::optional<double>>;
+
 // A field of RunArguments; nothing of the library checks it.
 template <class T>
 struct OwnMember {
@@ -77,6 +82,9 @@ struct OptionField {
 
   At at;
   std::vector<Choice<choice_type>> choices = {};  // empty: not a choice option
+  // An optional number: what leaving it unset means ("scaled per atom"),
+  // the docs' default text when the library's initializer is unset.
+  std::string unset_text = {};
 
   T& of(RunArguments& a) const { return at(a); }
   const T& of(const RunArguments& a) const { return at(a); }
@@ -118,6 +126,11 @@ OptionField<T, LibraryMember<hybrid::SimulationOptions, T>> in_simulation(T hybr
                                                                           std::vector<Choice<T>> choices = {}) {
   return {{&RunArguments::simulation, member}, std::move(choices)};
 }
+// A field held as std::optional<double>, with what unset means.
+inline OptionField<std::optional<double>, LibraryMember<hybrid::SimulationOptions, std::optional<double>>>
+in_simulation(std::optional<double> hybrid::SimulationOptions::*member, std::string unset_text) {
+  return {{&RunArguments::simulation, member}, {}, std::move(unset_text)};
+}
 template <class T>
 OptionField<T, LibraryMember<hybrid::MoreauOptions, T>> in_moreau(T hybrid::MoreauOptions::*member,
                                                                   std::vector<Choice<T>> choices = {}) {
@@ -135,8 +148,9 @@ std::string shortest_text(double v);
 
 // The docs' default column for a field whose declaration does not spell
 // it out: the value in a default RunArguments (the library's initializer),
-// as `text` for a choice, shortest_text for a double, digits for an
-// integer, false/true for a boolean; "" when the type has no such text (a
+// as `text` for a choice, shortest_text for a double (and for a set
+// optional number; an unset one: its unset_text), digits for an integer,
+// false/true for a boolean; "" when the type has no such text (a
 // declaration must then give default_text; a test checks none is empty).
 template <class F>
 std::string default_text_of(const F& field) {
@@ -148,6 +162,8 @@ std::string default_text_of(const F& field) {
     return {};
   } else if constexpr (std::is_same_v<T, bool>) {
     return v ? "true" : "false";
+  } else if constexpr (is_optional_number_v<T>) {
+    return v ? shortest_text(*v) : field.unset_text;
   } else if constexpr (std::is_floating_point_v<T>) {
     return shortest_text(v);
   } else if constexpr (std::is_integral_v<T>) {

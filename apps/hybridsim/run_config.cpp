@@ -346,7 +346,7 @@ class Schema {
   typename F::value_type value_of(const ConfigNode& n, const std::string& key, const F& field) const {
     using T = typename F::value_type;
     if (field.is_choice()) return *field.value_of(choice(n, key, field.choice_texts()));
-    if constexpr (std::is_same_v<T, double>) {
+    if constexpr (std::is_same_v<T, double> || is_optional_number_v<T>) {
       return number(n, key);
     } else if constexpr (std::is_same_v<T, int>) {
       return static_cast<int>(integer(n, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));

@@ -32,7 +32,9 @@
 //      gives its table, in_simulation(&S::field, {{"text", value}, ...}),
 //      and no .type; .echo = "key" puts it in the summary's "solver"
 //      object). The field's type is double, int, long, std::uint64_t,
-//      bool, std::string or an enum with its choices.
+//      bool, std::string, an enum with its choices, or std::optional<double>
+//      with what unset means: in_simulation(&S::field, "scaled per atom")
+//      (the docs' default; the summary echoes unset as null).
 // That gives it a flag, a run-file key with type, choice and range checks,
 // its value in the simulator's options (no conversion code: the run hands
 // the struct over), its docs row and, with `echo`, its place in the
@@ -179,6 +181,7 @@ void visit_cvode_options(V& v) {
 template <class V>
 void visit_engine_options(V& v) {
   using S = hybrid::SimulationOptions;
+  using hybrid::AfterLastJump;
   using hybrid::JumpSelection;
   using hybrid::Priority;
   v(OptionInfo{.flag = "--rtol",
@@ -205,6 +208,13 @@ void visit_engine_options(V& v) {
                .help = "guard checks inside each step (double crossings)",
                .type = "integer ≥ 0"},
     in_simulation(&S::interior_samples));
+  v(OptionInfo{.flag = "--set-tolerance",
+               .table = "solver",
+               .key = "set_tolerance",
+               .help = "membership tolerance of every atom of C and D, absolute (default: scaled per atom)",
+               .type = "number ≥ 0",
+               .echo = "set_tolerance"},
+    in_simulation(&S::set_tolerance, "scaled per atom"));
   // Not SimulationOptions::priority: unset (the default) means the model's
   // rule, which is known only once the model is (simulation_options).
   v(OptionInfo{.flag = "--priority",
@@ -234,6 +244,32 @@ void visit_engine_options(V& v) {
                .key = "jump_selection",
                .help = "successor of a set-valued G: first or random"},
     in_simulation(&S::jump_selection, {{"first", JumpSelection::first}, {"random", JumpSelection::random}}));
+  v(OptionInfo{.flag = "--zeno-jumps",
+               .table = "solver",
+               .key = "zeno_jumps",
+               .help = "Zeno suspicion: this many consecutive jumps, at most --zeno-flow-time apart, end the run",
+               .type = "integer > 0"},
+    in_simulation(&S::zeno_jumps));
+  v(OptionInfo{.flag = "--zeno-flow-time",
+               .table = "solver",
+               .key = "zeno_flow_time",
+               .help = "Zeno suspicion: largest flow time between two jumps that counts as consecutive",
+               .type = "number ≥ 0"},
+    in_simulation(&S::zeno_flow_time));
+  v(OptionInfo{.flag = "--output-step",
+               .table = "solver",
+               .key = "output_step",
+               .help = "output grid: samples at T0 + k*DT inside every flow interval, from the dense output (0: none)",
+               .type = "number ≥ 0 (0: no grid)",
+               .echo = "output_step"},
+    in_simulation(&S::output_step));
+  v(OptionInfo{.flag = "--after-last-jump",
+               .table = "solver",
+               .key = "after_last_jump",
+               .help = "after the last jump JSPAN allows: flow (on until a jump is due again) or stop (at once, "
+                       "HyEQ's rule)",
+               .echo = "after_last_jump"},
+    in_simulation(&S::after_last_jump, {{"flow", AfterLastJump::flow}, {"stop", AfterLastJump::stop}}));
 }
 
 // [solver], Moreau time stepping's own block (echoed in the summary).

@@ -38,6 +38,10 @@ struct CliBinder {
                                              : n < 0 ? ProgressMode::never
                                                      : value; },
           o.help);
+    } else if constexpr (is_optional_number_v<T>) {
+      // Given: that value; not given: left unset (its own rule).
+      run.add_option_function<double>(
+          o.flag, [&value](double v) { value = v; }, o.help);
     } else if constexpr (std::is_enum_v<typename F::choice_type>) {
       throw std::logic_error("the option " + o.flag + " holds an enum: declare its choices");
     } else {

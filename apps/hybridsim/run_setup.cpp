@@ -38,10 +38,33 @@ std::vector<std::vector<double>> initial_states(const RunArguments& a, const hyb
   return states;
 }
 
+namespace {
+
+// An output grid finer than this on a bounded TSPAN is refused before the
+// run: 10⁷ samples are already ~0.5 GB of CSV, and a mistyped step (1e-12
+// for 1e-2) would otherwise end in an out-of-memory crash hours later.
+constexpr double kMaxGridSamples = 1e7;
+
+void check_output_grid(double output_step, const hybrid::Horizon& h) {
+  if (!(output_step > 0.0) || !std::isfinite(h.t) || !std::isfinite(h.t0)) return;  // validate() or no bound
+  const double samples = (h.t - h.t0) / output_step;
+  if (!(samples > kMaxGridSamples)) return;
+  std::ostringstream os;
+  os << "output_step = " << output_step << " is invalid: TSPAN [" << h.t0 << ", " << h.t << "] would hold " << samples
+     << " grid samples (at most 1e7: give a larger step)";
+  throw hybrid::InvalidArgument(os.str());
+}
+
+}  // namespace
+
 hybrid::Horizon run_horizon(const RunArguments& a) {
   const auto [t0, t1] = parse_time_span(a.tspan);
   const auto [j0, j1] = parse_jump_span(a.jspan);
-  return {.t0 = t0, .t = t1, .j0 = j0, .j = j1};
+  const hybrid::Horizon h{.t0 = t0, .t = t1, .j0 = j0, .j = j1};
+  if (hybrid::solver_backend(a.solver).kind == hybrid::SolverKind::flow_integrator) {
+    check_output_grid(a.simulation.output_step, h);
+  }
+  return h;
 }
 
 hybrid::SimulationOptions simulation_options(const RunArguments& a, const hybrid::RunnableModel& model) {
@@ -55,6 +78,13 @@ std::string flow_integrator_name(const hybrid::SolverBackend& backend, const hyb
 }
 
 namespace {
+
+// The tolerance of the run's first membership test of x0: --set-tolerance
+// when given. Unset (scaled per atom), the engine's tolerance at a point
+// with no rate of change yet, so the warning and the run agree on x0.
+double x0_membership_tolerance(const hybrid::SimulationOptions& options) {
+  return options.set_tolerance.value_or(1e-9);
+}
 
 void warn_outside_C_and_D(const hybrid::StateSet& C, const hybrid::StateSet& D, double tol,
                           const std::vector<std::string>& names, const std::vector<double>& x0,
@@ -81,10 +111,12 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
   }
   if (model.relay()) return;
   const hybrid::ErasedModel erased = model.erased();
-  // The model's own refusal comes first: an error, not a warning.
+  // The model's own refusal comes first: an error, not a warning; so does
+  // a bad option (the warning reads set_tolerance: a NaN would warn first).
   if (erased.check_initial) erased.check_initial(erased.context, x0.data());
-  warn_outside_C_and_D(erased.flow_set, erased.jump_set, hybrid::SimulationOptions{}.set_tolerance.value_or(1e-9),
-                       model.component_names(), x0, label, err);
+  a.simulation.validate();
+  warn_outside_C_and_D(erased.flow_set, erased.jump_set, x0_membership_tolerance(a.simulation), model.component_names(),
+                       x0, label, err);
 }
 
 std::optional<hybrid::ErasedRelayModel> require_relay(const hybrid::RunnableModel& model, const RunArguments& a) {
@@ -101,12 +133,21 @@ std::optional<hybrid::ErasedRelayModel> require_relay(const hybrid::RunnableMode
 }
 
 nlohmann::json solver_json(const RunArguments& a, const std::string& integrator_name) {
-  nlohmann::json j{{"name", integrator_name}};
-  // The options the schema echoes for this back end (Moreau: dt, variant,
-  // theta, sample_every); a choice as its text.
+  const hybrid::SolverBackend& backend = hybrid::solver_backend(a.solver);
+  nlohmann::json j{{"name", integrator_name}, {"event_locator", std::string(backend.event_locator)}};
+  // The options the schema echoes for this back end: its own block (Moreau:
+  // dt, variant, theta, sample_every) and, for a flow integrator, the
+  // engine's (set_tolerance, output_step, after_last_jump); a choice as its
+  // text, an unset optional number as null.
+  const bool flow_integrator = backend.kind == hybrid::SolverKind::flow_integrator;
   visit_run_options([&](const OptionInfo& o, const auto& field) {
-    if (o.echo.empty() || o.solver != a.solver) return;
+    if (o.echo.empty() || (o.solver.empty() ? !flow_integrator : o.solver != a.solver)) return;
     using F = std::decay_t<decltype(field)>;
+    if constexpr (is_optional_number_v<typename F::value_type>) {
+      const auto& v = field.of(a);
+      j[o.echo] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+      return;
+    }
     if constexpr (std::is_same_v<typename F::value_type, typename F::choice_type>) {
       if (field.is_choice()) {
         j[o.echo] = field.text_of(field.of(a));

@@ -24,6 +24,8 @@ std::unique_ptr<hybrid::RunnableModel> configured_model(const RunArguments& a);
 // One state per --x0 (the model's default state when there is none).
 std::vector<std::vector<double>> initial_states(const RunArguments& a, const hybrid::RunnableModel& model);
 
+// The horizon of --tspan and --jspan. For a flow integrator it also refuses
+// an output grid (--output-step) of more than 10⁷ samples on a bounded TSPAN.
 hybrid::Horizon run_horizon(const RunArguments& a);
 
 // The run's SimulationOptions (a.simulation) with the priority rule: the

@@ -26,6 +26,10 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
   j["j_end"] = end.j;
   j["jumps"] = r.arc.jump_count();
   j["jump_times"] = r.arc.jump_times();
+  // The limit of the jump times of a run that ended zeno_suspected; null
+  // for any other run (NaN in the result: JSON has no NaN).
+  j["zeno_time_estimate"] =
+      std::isnan(r.zeno_time_estimate) ? nlohmann::json(nullptr) : nlohmann::json(r.zeno_time_estimate);
   nlohmann::json x_end = nlohmann::json::object();
   const auto names = r.arc.component_names();
   const auto x = r.arc.x(r.arc.size() - 1);

@@ -5,6 +5,8 @@
 //   priority.cpp       the choices: priority on C ∩ D, successor of a
 //                      set-valued G, the progress callback
 //   flow_segment.cpp   one flow segment: steps, checkpoints, stops
+//   output_samples.cpp the samples besides steps and events: output_times
+//                      and the output grid
 // with the guard bank (engine/guard_bank.hpp: the atoms of C and D as event
 // functions) and the event locator (engine/event_locator.hpp).
 #include <algorithm>
@@ -74,9 +76,17 @@ class Engine {
   bool stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why);
   bool finish_step(const StepReport& rep, SegmentEnd& why);
   Bracket locate(int i, double lo, double hi, bool before);
-  // Samples at the requested output times strictly before t (dense output of
-  // the current step; times at or before the last stored sample are skipped).
+
+  // output_samples.cpp
+  // Samples at the requested output times and on the output grid strictly
+  // before t, in time order (dense output of the current step; times at or
+  // before the last stored sample are skipped).
   void emit_outputs_before(double t);
+  // The step ends at t: true when t is a requested output time or a grid
+  // point (stored then even with store_steps = false), consumed once.
+  bool output_due_at(double t);
+  // t0 + k·output_step for the next grid index k; ∞ without a grid.
+  double next_grid_time() const;
   // Equal up to a few ulps per component: the flow has not moved x.
   bool same_state(const double* a, const double* b) const {
     constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -100,6 +110,7 @@ class Engine {
   std::vector<double> xs_, xhi_;
   std::vector<double> successors_;
   std::size_t next_output_ = 0;
+  long long next_grid_ = 1;  // index k of the next grid point t0 + k·output_step (k = 0 is x0's sample)
 
   SimulationResult r_;
   double t_ = 0.0;

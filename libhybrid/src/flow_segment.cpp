@@ -186,8 +186,7 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
     why = SegmentEnd::reached_t;
     return true;
   }
-  const bool on_output = next_output_ < o_.output_times.size() && o_.output_times[next_output_] == t_;
-  if (on_output) ++next_output_;
+  const bool on_output = output_due_at(t_);
   if (o_.store_steps || on_output) r_.arc.push_back(t_, j_, x_.data());
   // A visit of C ∩ D ends when the flow leaves D (checked at step ends: a
   // leave-and-return inside one step is one visit).
@@ -208,16 +207,6 @@ Bracket Engine::locate(int i, double lo, double hi, bool before) {
     return guards_.atom_value(i, xs_.data()) - guards_.threshold(i);
   };
   return locate_change(value_at, lo, hi, before);
-}
-
-void Engine::emit_outputs_before(double t) {
-  const auto& times = o_.output_times;
-  while (next_output_ < times.size() && times[next_output_] < t) {
-    const double s = times[next_output_++];
-    if (s <= r_.arc.end_time().t) continue;
-    integ_.interpolate(s, xs_.data());
-    r_.arc.push_back(s, j_, xs_.data());
-  }
 }
 
 }  // namespace hybrid::engine

@@ -35,6 +35,12 @@ SimulationResult Engine::run(std::span<const double> x0) {
   j_ = h_.j0;
   x_.assign(x0.begin(), x0.end());
   r_.arc.push_back(t_, j_, x_.data());
+  if (o_.after_last_jump == AfterLastJump::stop && j_ >= h_.j) {
+    // HyEQ's rule with j0 = J: no jump is allowed, and nothing follows one.
+    end(TerminationCause::j_reached,
+        "j = " + std::to_string(j_) + " is the end of JSPAN: the solution is x0 alone (after_last_jump = stop)");
+    return std::move(r_);
+  }
 
   const double tol = o_.set_tolerance.value_or(1e-9);
   bool flow_blocked = false;  // the last segment stopped: flow from here is not possible or not wanted
@@ -119,6 +125,14 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
     os << zeno_run << " consecutive jumps with at most " << o_.zeno_flow_time
        << " flow time between them, at t = " << t_ << " (zeno_jumps)";
     end(TerminationCause::zeno_suspected, os.str());
+    return false;
+  }
+  if (o_.after_last_jump == AfterLastJump::stop && j_ >= h_.j) {
+    // HyEQ's rule: the solution ends right after jump J (no flow after it).
+    std::ostringstream os;
+    os << "j = " << j_ << " is the end of JSPAN: the solution stops right after that jump, at t = " << t_
+       << " (after_last_jump = stop)";
+    end(TerminationCause::j_reached, os.str());
     return false;
   }
   return true;

@@ -34,7 +34,10 @@ void SimulationOptions::validate() const {
     bad("output_step", output_step, "must be a finite number >= 0 (0: no output grid)");
   }
   if (zeno_jumps <= 0) bad("zeno_jumps", zeno_jumps, "must be > 0");
-  if (!(zeno_flow_time >= 0.0)) bad("zeno_flow_time", zeno_flow_time, "must be >= 0");
+  // ∞ would make every run of zeno_jumps jumps "Zeno", however far apart.
+  if (!(zeno_flow_time >= 0.0) || !std::isfinite(zeno_flow_time)) {
+    bad("zeno_flow_time", zeno_flow_time, "must be a finite number >= 0");
+  }
   if (!(max_state_magnitude > 0.0)) bad("max_state_magnitude", max_state_magnitude, "must be > 0");
   for (std::size_t k = 0; k < output_times.size(); ++k) {
     if (!std::isfinite(output_times[k]) || (k > 0 && output_times[k] < output_times[k - 1])) {

@@ -14,10 +14,12 @@ std::unique_ptr<FlowIntegrator> make() {
 }
 
 constexpr SolverBackend kBackends[] = {
-    {"cvode", "BDF or Adams; events located on its dense output", SolverKind::flow_integrator, &make<CvodeIntegrator>,
-     &CvodeIntegrator::name_for},
-    {"odeint", "Dormand-Prince", SolverKind::flow_integrator, &make<OdeintIntegrator>, &OdeintIntegrator::name_for},
-    {"moreau", "relay inclusions", SolverKind::time_stepping, nullptr, nullptr},
+    {"cvode", "BDF or Adams; events located by CVODE's rootfinding", "cvode-rootfinding", SolverKind::flow_integrator,
+     &make<CvodeIntegrator>, &CvodeIntegrator::name_for},
+    {"odeint", "Dormand-Prince; events bracketed by the engine on its dense output", "engine-bracketing",
+     SolverKind::flow_integrator, &make<OdeintIntegrator>, &OdeintIntegrator::name_for},
+    {"moreau", "relay inclusions; time-stepping, no event location", "time-stepping", SolverKind::time_stepping,
+     nullptr, nullptr},
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // What a simulation returns: the arc, how and why it ended, solver statistics
 // accumulated over all flow segments, and an event log.
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +60,9 @@ struct SimulationResult {
   std::vector<EventRecord> events;
   // Names of the guard atoms (C's atoms first, then D's), for the event log.
   std::vector<std::string> guard_names;
+  // A run that ends zeno_suspected: the limit of its jump times (the Zeno
+  // time), extrapolated from the last ones; NaN otherwise.
+  double zeno_time_estimate = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace hybrid

@@ -7,6 +7,23 @@
 // Two kinds: a flow integrator with event location drives the hybrid
 // engine (flow set C, jump set D, any model); time-stepping (Moreau) works
 // on relay inclusions only (set-valued friction), with its own options.
+//
+// How each back end locates events (SolverBackend::event_locator, echoed as
+// "event_locator" in a run summary's "solver" object):
+//   "cvode-rootfinding"  cvode: the atoms of C and D are CVODE root functions
+//                        (CVodeRootInit, with directions: an atom of C is
+//                        watched for turning false, an atom of D for turning
+//                        true) and CVODE locates their sign changes;
+//   "engine-bracketing"  odeint (no rootfinding of its own): the engine
+//                        compares the atoms' truths at step ends and
+//                        brackets a change on the dense output
+//                        (Anderson–Björck);
+//   "time-stepping"      moreau: no event location; the resets and the
+//                        relay are evaluated at the start of each fixed step.
+// For both flow integrators the engine also checks each step for a guard
+// that enters and leaves its set inside the step (from the guard's
+// derivative at the step's ends, located on the dense output): grazing
+// contacts and double crossings are found with default options.
 #include <memory>
 #include <span>
 #include <string>
@@ -23,8 +40,9 @@ enum class SolverKind {
 };
 
 struct SolverBackend {
-  std::string_view name;         // "cvode"
-  std::string_view description;  // "BDF or Adams; events located on its dense output" (for help texts)
+  std::string_view name;           // "cvode"
+  std::string_view description;    // "BDF or Adams; events located by CVODE's rootfinding" (for help texts)
+  std::string_view event_locator;  // "cvode-rootfinding", "engine-bracketing", "time-stepping" (above)
   SolverKind kind;
   // flow_integrator only: a fresh integrator (an integrator holds the
   // state of one run; one per run, one per thread). Null for time stepping.
@@ -43,8 +61,8 @@ const SolverBackend& solver_backend(std::string_view name);
 // "cvode", "odeint", "moreau" (for a choice check).
 std::vector<std::string> solver_names();
 
-// "cvode (BDF or Adams; events located on its dense output), odeint (Dormand-Prince), or
-// moreau (relay inclusions)".
+// "cvode (BDF or Adams; ...), odeint (Dormand-Prince; ...), or moreau (...)":
+// each name with its description.
 std::string solver_choices_text();
 
 }  // namespace hybrid
