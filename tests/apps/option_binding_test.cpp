@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -65,12 +66,15 @@ TEST(OptionSchema, LibraryFieldsTakeTheirDefaultsFromTheLibrary) {
       EXPECT_FALSE(o.default_text.empty() && hybridsim::default_text_of(field).empty()) << o.key;
     }
   });
-  EXPECT_EQ(library_fields, 14);  // 8 of SimulationOptions, 4 of MoreauOptions, 2 of ExploreLimits
+  EXPECT_EQ(library_fields, 19);  // 13 of SimulationOptions, 4 of MoreauOptions, 2 of ExploreLimits
   using S = hybrid::SimulationOptions;
   EXPECT_EQ(hybridsim::default_text_of(hybridsim::in_simulation(&S::rtol)),
             hybridsim::shortest_text(hybrid::SimulationOptions{}.rtol));
   EXPECT_EQ(hybridsim::default_text_of(hybridsim::in_simulation(&S::max_step)), "∞");
   EXPECT_EQ(hybridsim::default_text_of(hybridsim::in_moreau(&hybrid::MoreauOptions::h)), "1e-3");
+  // An optional number: the unset text while the library leaves it unset.
+  EXPECT_EQ(hybridsim::default_text_of(hybridsim::in_simulation(&S::set_tolerance, "scaled per atom")),
+            "scaled per atom");
   const std::string t = hybridsim::config_key_table();
   EXPECT_NE(t.find("| `solver.variant` | `algorithm1`, `prox`, `theta` | `prox` | `--moreau-variant` |\n"),
             std::string::npos)
@@ -93,8 +97,8 @@ TEST(OptionSchema, ChoiceTablesMapTextsToValues) {
     }
     EXPECT_EQ(field.value_of("no such choice"), nullptr);
   });
-  EXPECT_EQ(choice_flags,
-            (std::vector<std::string>{"--solver", "--method", "--priority", "--jump-selection", "--moreau-variant"}));
+  EXPECT_EQ(choice_flags, (std::vector<std::string>{"--solver", "--method", "--priority", "--jump-selection",
+                                                    "--after-last-jump", "--moreau-variant"}));
   // compare reads its --moreau-variant with the library's parser: same names.
   for (const auto& text : hybridsim::declared_choices("--moreau-variant")) {
     EXPECT_EQ(hybrid::to_string(hybrid::moreau_variant_from_string(text)), text);
@@ -113,6 +117,11 @@ void expect_library_fields_set(const hybridsim::RunArguments& a) {
   EXPECT_EQ(a.simulation.jump_probability, 0.25);
   EXPECT_EQ(a.simulation.seed, 9u);
   EXPECT_EQ(a.simulation.jump_selection, hybrid::JumpSelection::random);
+  EXPECT_EQ(a.simulation.set_tolerance, std::optional<double>(1e-7));
+  EXPECT_EQ(a.simulation.zeno_jumps, 50);
+  EXPECT_EQ(a.simulation.zeno_flow_time, 1e-6);
+  EXPECT_EQ(a.simulation.output_step, 0.05);
+  EXPECT_EQ(a.simulation.after_last_jump, hybrid::AfterLastJump::stop);
   EXPECT_EQ(a.moreau.h, 2e-3);
   EXPECT_EQ(a.moreau.variant, hybrid::MoreauVariant::theta);
   EXPECT_EQ(a.moreau.theta, 0.75);
@@ -132,14 +141,16 @@ TEST(OptionBinding, CommandLineWritesTheLibrarysFields) {
   run.parse(
       "bouncing_ball --rtol 1e-6 --max-step 0.25 --interior-samples 3 --method adams --priority flow "
       "--jump-probability 0.25 --seed 9 --jump-selection random --dt 2e-3 --moreau-variant theta "
-      "--theta 0.75 --sample-every 4 --explore --explore-priority --max-solutions 3",
+      "--theta 0.75 --sample-every 4 --explore --explore-priority --max-solutions 3 --set-tolerance 1e-7 "
+      "--zeno-jumps 50 --zeno-flow-time 1e-6 --output-step 0.05 --after-last-jump stop",
       false);
   expect_library_fields_set(a);
   hybridsim::RunArguments none;
   CLI::App bare{"run"};
   hybridsim::add_run_options(bare, none);
   bare.parse("bouncing_ball", false);
-  EXPECT_FALSE(none.priority.has_value());  // the model's rule
+  EXPECT_FALSE(none.priority.has_value());                  // the model's rule
+  EXPECT_FALSE(none.simulation.set_tolerance.has_value());  // scaled per atom
   EXPECT_EQ(none.simulation.method, hybrid::FlowMethod::bdf);
 }
 
@@ -154,6 +165,11 @@ priority = "flow"
 jump_probability = 0.25
 seed = 9
 jump_selection = "random"
+set_tolerance = 1e-7
+zeno_jumps = 50
+zeno_flow_time = 1e-6
+output_step = 0.05
+after_last_jump = "stop"
 h = 2e-3
 variant = "theta"
 theta = 0.75
@@ -167,6 +183,7 @@ max_solutions = 3
   expect_library_fields_set(a);
   const auto b = hybridsim::parse_run_config(R"({"model": "bouncing_ball"})", hybridsim::ConfigFormat::json, "b.json");
   EXPECT_FALSE(b.priority.has_value());
+  EXPECT_FALSE(b.simulation.set_tolerance.has_value());
 }
 
 // Unset --priority: the model's own default rule, else jump; a given one wins.

@@ -38,8 +38,11 @@ TEST(OptionSchema, FlagsAndKeysAreUnique) {
       EXPECT_TRUE(keys.insert(o.table + "." + o.key).second) << o.table << "." << o.key;
     }
   });
-  EXPECT_EQ(flags.size(), 29u);  // what add_run_options declared by hand before the schema
-  EXPECT_EQ(keys.size(), 30u);   // the rows of docs/config.md's key table
+  // What add_run_options declared by hand before the schema (29 flags, 30
+  // keys), and issue 14's five: --set-tolerance, --zeno-jumps,
+  // --zeno-flow-time, --output-step, --after-last-jump.
+  EXPECT_EQ(flags.size(), 34u);
+  EXPECT_EQ(keys.size(), 35u);  // the rows of docs/config.md's key table
 }
 
 TEST(OptionSchema, EveryFlagIsInTheHelpOfRun) {
@@ -61,26 +64,57 @@ TEST(OptionSchema, KeyTableRowsAsTheDocHadThem) {
   EXPECT_NE(t.find("| `solver.name` | `cvode`, `odeint`, `moreau` | `cvode` | `--solver` |\n"), std::string::npos);
   EXPECT_NE(t.find("| `horizon.j` | integer | 1000 | `--jspan J0,J1` |\n"), std::string::npos);
   EXPECT_NE(t.find("| `solver.h` | number > 0 (Moreau step) | 1e-3 | `--dt` |\n"), std::string::npos);
+  // An optional number: its unset text, not a number (SimulationOptions::set_tolerance).
+  EXPECT_NE(t.find("| `solver.set_tolerance` | number ≥ 0 | scaled per atom | `--set-tolerance` |\n"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| `solver.after_last_jump` | `flow`, `stop` | `flow` | `--after-last-jump` |\n"),
+            std::string::npos);
+  EXPECT_NE(t.find("| `solver.output_step` | number ≥ 0 (0: no grid) | 0 | `--output-step` |\n"), std::string::npos);
 }
 
-// The summary's "solver" object: the Moreau options for moreau, the
-// integrator's name alone for a flow integrator (as before the schema).
+// The summary's "solver" object: the integrator's name, how it locates
+// events (the registry's event_locator), and the options the schema echoes
+// for the back end: the Moreau options for moreau, the engine's
+// set_tolerance (null: unset, scaled per atom), output_step and
+// after_last_jump for a flow integrator.
 TEST(OptionSchema, SummaryEchoesTheBackEndsOptions) {
   hybridsim::RunArguments a;
   a.solver = "moreau";
   a.moreau.h = 2e-3;
   const auto m = hybridsim::solver_json(a, "moreau");
-  EXPECT_EQ(
-      m, (nlohmann::json{{"name", "moreau"}, {"variant", "prox"}, {"dt", 2e-3}, {"theta", 0.5}, {"sample_every", 1}}));
+  EXPECT_EQ(m, (nlohmann::json{{"name", "moreau"},
+                               {"event_locator", "time-stepping"},
+                               {"variant", "prox"},
+                               {"dt", 2e-3},
+                               {"theta", 0.5},
+                               {"sample_every", 1}}));
   a.solver = "cvode";
-  EXPECT_EQ(hybridsim::solver_json(a, "cvode-bdf"), (nlohmann::json{{"name", "cvode-bdf"}}));
+  EXPECT_EQ(hybridsim::solver_json(a, "cvode-bdf"), (nlohmann::json{{"name", "cvode-bdf"},
+                                                                    {"event_locator", "cvode-rootfinding"},
+                                                                    {"set_tolerance", nullptr},
+                                                                    {"output_step", 0.0},
+                                                                    {"after_last_jump", "flow"}}));
+  a.solver = "odeint";
+  a.simulation.set_tolerance = 1e-7;
+  a.simulation.output_step = 0.05;
+  a.simulation.after_last_jump = hybrid::AfterLastJump::stop;
+  EXPECT_EQ(hybridsim::solver_json(a, "odeint-dopri5"), (nlohmann::json{{"name", "odeint-dopri5"},
+                                                                        {"event_locator", "engine-bracketing"},
+                                                                        {"set_tolerance", 1e-7},
+                                                                        {"output_step", 0.05},
+                                                                        {"after_last_jump", "stop"}}));
 }
 
 TEST(SolverRegistry, NamesKindsAndHelp) {
   EXPECT_EQ(hybrid::solver_names(), (std::vector<std::string>{"cvode", "odeint", "moreau"}));
+  // How each locates events (issue 14, item 7: the help says what the code does).
   EXPECT_EQ(hybrid::solver_choices_text(),
-            "cvode (BDF or Adams; events located on its dense output), odeint (Dormand-Prince), or moreau (relay "
-            "inclusions)");
+            "cvode (BDF or Adams; events located by CVODE's rootfinding), odeint (Dormand-Prince; events bracketed by "
+            "the engine on its dense output), or moreau (relay inclusions; time-stepping, no event location)");
+  EXPECT_EQ(hybrid::solver_backend("cvode").event_locator, "cvode-rootfinding");
+  EXPECT_EQ(hybrid::solver_backend("odeint").event_locator, "engine-bracketing");
+  EXPECT_EQ(hybrid::solver_backend("moreau").event_locator, "time-stepping");
   EXPECT_EQ(hybrid::solver_backend("moreau").kind, hybrid::SolverKind::time_stepping);
   EXPECT_EQ(hybrid::solver_backend("cvode").make_integrator()->name(), "cvode-bdf");
   EXPECT_EQ(hybrid::solver_backend("odeint").make_integrator()->name(), "odeint-dopri5");
