@@ -205,7 +205,8 @@ void visit_engine_options(V& v) {
   v(OptionInfo{.flag = "--interior-samples",
                .table = "solver",
                .key = "interior_samples",
-               .help = "guard checks inside each step (double crossings)",
+               .help = "extra guard checks at N points inside each step (a guard entered and left inside one step is "
+                       "found without them)",
                .type = "integer ≥ 0"},
     in_simulation(&S::interior_samples));
   v(OptionInfo{.flag = "--set-tolerance",

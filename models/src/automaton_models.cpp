@@ -49,8 +49,8 @@ const std::string kHdelta =
     "- q F\n"
     "jumps: D_1 / D_-1 (stick, |phi| reaches F, sign of phi) -> q+ = +-1, tau+ = 0; D_0 (slip, v = 0, |phi| <= F) -> "
     "q+ = 0\n"
-    "simulated event-driven (events located on the flow integrator's dense output), priority: the model's own rule "
-    "(flow unless no flow is possible)\n";
+    "simulated event-driven (events located by CVODE's rootfinding; with --solver odeint bracketed on its dense "
+    "output), priority: the model's own rule (flow unless no flow is possible)\n";
 const std::string kReset32 =
     "logic a in {-1, 1} with a phi >= 0, a v >= 0 (32a): the sign of the next slip; flow (32b) v' = -kd v + |q| (phi - "
     "a Fs)\n"

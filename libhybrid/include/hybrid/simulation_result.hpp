@@ -32,9 +32,10 @@ struct SolverStats {
   long nonlinear_iterations = 0;
   long segments = 0;        // flow segments (integrator restarts + 1)
   long located_events = 0;  // membership changes located by the engine
-  // The integrator's own root finder: evaluations and roots. 0 while the
-  // engine locates every event itself (flow_integrator.hpp); kept because
-  // the summary JSON prints them and the raw-CVODE benchmark compares them.
+  // The integrator's own root finder (CVODE's rootfinding): evaluations of
+  // its root functions and the roots it reported; 0 for a back end without
+  // one (odeint: the engine brackets every event itself). The summary JSON
+  // prints them and the raw-CVODE benchmark compares them.
   long guard_evaluations = 0;
   long integrator_roots = 0;
 };
