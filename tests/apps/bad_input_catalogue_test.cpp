@@ -66,8 +66,72 @@ std::ostream& operator<<(std::ostream& os, const BadInput& c) {
   return os;
 }
 
-const std::vector<BadInput>& catalogue() {
-  static const std::vector<BadInput> cases = {
+// Issue 14's options: membership tolerance, Zeno suspicion, output grid,
+// the end of JSPAN; on the command line and in run files (written by
+// SetUpTestSuite).
+std::vector<BadInput> engine_option_cases() {
+  return {
+      {"SetToleranceNotANumber", {"run", "bouncing_ball", "--set-tolerance", "tight"}, "--set-tolerance = tight"},
+      {"SetToleranceNaN", {"run", "bouncing_ball", "--set-tolerance", "nan"}, "set_tolerance = nan is invalid"},
+      {"SetToleranceInfinite", {"run", "bouncing_ball", "--set-tolerance", "inf"}, "set_tolerance = inf is invalid"},
+      {"SetToleranceNegative",
+       {"run", "bouncing_ball", "--set-tolerance", "-1e-9"},
+       "set_tolerance = -1e-09 is invalid: must be a finite number >= 0"},
+      // The error alone: no "outside C and D" warning first (a NaN tolerance
+      // puts every x0 outside).
+      {"SetToleranceNaNWithX0OutsideCAndD",
+       {"run", "bouncing_ball", "--x0", "-1,1", "--set-tolerance", "nan"},
+       "set_tolerance = nan is invalid"},
+      {"ZenoJumpsNotAnInteger", {"run", "bouncing_ball", "--zeno-jumps", "1.5"}, "--zeno-jumps = 1.5"},
+      {"ZenoJumpsText", {"run", "bouncing_ball", "--zeno-jumps", "many"}, "--zeno-jumps = many"},
+      {"ZenoJumpsInfinite", {"run", "bouncing_ball", "--zeno-jumps", "inf"}, "--zeno-jumps = inf"},
+      {"ZenoJumpsZero", {"run", "bouncing_ball", "--zeno-jumps", "0"}, "zeno_jumps = 0 is invalid: must be > 0"},
+      {"ZenoJumpsNegative", {"run", "bouncing_ball", "--zeno-jumps", "-5"}, "zeno_jumps = -5 is invalid"},
+      {"ZenoFlowTimeNotANumber", {"run", "bouncing_ball", "--zeno-flow-time", "short"}, "--zeno-flow-time = short"},
+      {"ZenoFlowTimeNaN", {"run", "bouncing_ball", "--zeno-flow-time", "nan"}, "zeno_flow_time = nan is invalid"},
+      {"ZenoFlowTimeInfinite",
+       {"run", "bouncing_ball", "--zeno-flow-time", "inf"},
+       "zeno_flow_time = inf is invalid: must be a finite number >= 0"},
+      {"ZenoFlowTimeNegative", {"run", "bouncing_ball", "--zeno-flow-time", "-1"}, "zeno_flow_time = -1 is invalid"},
+      {"OutputStepNotANumber", {"run", "bouncing_ball", "--output-step", "fine"}, "--output-step = fine"},
+      {"OutputStepNaN", {"run", "bouncing_ball", "--output-step", "nan"}, "output_step = nan is invalid"},
+      {"OutputStepInfinite", {"run", "bouncing_ball", "--output-step", "inf"}, "output_step = inf is invalid"},
+      {"OutputStepNegative",
+       {"run", "bouncing_ball", "--output-step", "-0.01"},
+       "output_step = -0.01 is invalid: must be a finite number >= 0"},
+      // 10¹² samples would exhaust memory long before the run ends.
+      {"OutputStepTooFine",
+       {"run", "bouncing_ball", "--tspan", "0,10", "--output-step", "1e-11"},
+       "TSPAN [0, 10] would hold 1e+12 grid samples (at most 1e7"},
+      {"OutputStepTooFineForSeveralX0",
+       {"run", "bouncing_ball", "--x0", "1,0", "--x0", "2,0", "--output-step", "1e-11"},
+       "would hold 1e+12 grid samples"},
+      {"AfterLastJumpUnknown", {"run", "bouncing_ball", "--after-last-jump", "never"}, "--after-last-jump: never"},
+      {"AfterLastJumpMissing", {"run", "bouncing_ball", "--after-last-jump"}, "--after-last-jump"},
+      {"SettleThresholdNegative",
+       {"run", "pid-coulomb", "--solver", "moreau", "--settle-threshold", "-1"},
+       "--settle-threshold = -1.000000 is invalid"},
+      {"ConfigSetToleranceNegative",
+       {"run", "--config", "bad_cfg_set_tolerance.toml"},
+       "bad_cfg_set_tolerance.toml:3:1: solver.set_tolerance: set_tolerance = -1 is invalid"},
+      {"ConfigSetToleranceInfinite",
+       {"run", "--config", "bad_cfg_set_tolerance_inf.toml"},
+       "solver.set_tolerance: set_tolerance = inf is invalid"},
+      {"ConfigOutputStepNaN",
+       {"run", "--config", "bad_cfg_output_step.toml"},
+       "solver.output_step: NaN is not allowed"},
+      {"ConfigOutputStepText",
+       {"run", "--config", "bad_cfg_output_step.json"},
+       "solver.output_step must be a number, got string"},
+      {"ConfigZenoJumpsZero", {"run", "--config", "bad_cfg_zeno.toml"}, "solver.zeno_jumps: zeno_jumps = 0 is invalid"},
+      {"ConfigAfterLastJumpUnknown",
+       {"run", "--config", "bad_cfg_after_last_jump.toml"},
+       "solver.after_last_jump: 'never' is not one of flow, stop"},
+  };
+}
+
+std::vector<BadInput> general_cases() {
+  return {
       // --- commands and options (CLI11) ---
       {"UnknownSubcommand", {"frobnicate"}, "unknown command 'frobnicate'"},
       {"NoSubcommand", {}, "a command is required"},
@@ -153,47 +217,6 @@ const std::vector<BadInput>& catalogue() {
        {"run", "ramp_reset", "--priority", "random", "--jump-probability", "2"},
        "jump_probability = 2 is invalid"},
       {"MaxSolutionsZero", {"run", "branching_reset", "--explore", "--max-solutions", "0"}, "max_solutions = 0"},
-      // --- issue 14's options: membership tolerance, Zeno suspicion, output grid, end of JSPAN ---
-      {"SetToleranceNotANumber", {"run", "bouncing_ball", "--set-tolerance", "tight"}, "--set-tolerance = tight"},
-      {"SetToleranceNaN", {"run", "bouncing_ball", "--set-tolerance", "nan"}, "set_tolerance = nan is invalid"},
-      {"SetToleranceInfinite", {"run", "bouncing_ball", "--set-tolerance", "inf"}, "set_tolerance = inf is invalid"},
-      {"SetToleranceNegative",
-       {"run", "bouncing_ball", "--set-tolerance", "-1e-9"},
-       "set_tolerance = -1e-09 is invalid: must be a finite number >= 0"},
-      // The error alone: no "outside C and D" warning first (a NaN tolerance
-      // puts every x0 outside).
-      {"SetToleranceNaNWithX0OutsideCAndD",
-       {"run", "bouncing_ball", "--x0", "-1,1", "--set-tolerance", "nan"},
-       "set_tolerance = nan is invalid"},
-      {"ZenoJumpsNotAnInteger", {"run", "bouncing_ball", "--zeno-jumps", "1.5"}, "--zeno-jumps = 1.5"},
-      {"ZenoJumpsText", {"run", "bouncing_ball", "--zeno-jumps", "many"}, "--zeno-jumps = many"},
-      {"ZenoJumpsInfinite", {"run", "bouncing_ball", "--zeno-jumps", "inf"}, "--zeno-jumps = inf"},
-      {"ZenoJumpsZero", {"run", "bouncing_ball", "--zeno-jumps", "0"}, "zeno_jumps = 0 is invalid: must be > 0"},
-      {"ZenoJumpsNegative", {"run", "bouncing_ball", "--zeno-jumps", "-5"}, "zeno_jumps = -5 is invalid"},
-      {"ZenoFlowTimeNotANumber", {"run", "bouncing_ball", "--zeno-flow-time", "short"}, "--zeno-flow-time = short"},
-      {"ZenoFlowTimeNaN", {"run", "bouncing_ball", "--zeno-flow-time", "nan"}, "zeno_flow_time = nan is invalid"},
-      {"ZenoFlowTimeInfinite",
-       {"run", "bouncing_ball", "--zeno-flow-time", "inf"},
-       "zeno_flow_time = inf is invalid: must be a finite number >= 0"},
-      {"ZenoFlowTimeNegative", {"run", "bouncing_ball", "--zeno-flow-time", "-1"}, "zeno_flow_time = -1 is invalid"},
-      {"OutputStepNotANumber", {"run", "bouncing_ball", "--output-step", "fine"}, "--output-step = fine"},
-      {"OutputStepNaN", {"run", "bouncing_ball", "--output-step", "nan"}, "output_step = nan is invalid"},
-      {"OutputStepInfinite", {"run", "bouncing_ball", "--output-step", "inf"}, "output_step = inf is invalid"},
-      {"OutputStepNegative",
-       {"run", "bouncing_ball", "--output-step", "-0.01"},
-       "output_step = -0.01 is invalid: must be a finite number >= 0"},
-      // 10¹² samples would exhaust memory long before the run ends.
-      {"OutputStepTooFine",
-       {"run", "bouncing_ball", "--tspan", "0,10", "--output-step", "1e-11"},
-       "TSPAN [0, 10] would hold 1e+12 grid samples (at most 1e7"},
-      {"OutputStepTooFineForSeveralX0",
-       {"run", "bouncing_ball", "--x0", "1,0", "--x0", "2,0", "--output-step", "1e-11"},
-       "would hold 1e+12 grid samples"},
-      {"AfterLastJumpUnknown", {"run", "bouncing_ball", "--after-last-jump", "never"}, "--after-last-jump: never"},
-      {"AfterLastJumpMissing", {"run", "bouncing_ball", "--after-last-jump"}, "--after-last-jump"},
-      {"SettleThresholdNegative",
-       {"run", "pid-coulomb", "--solver", "moreau", "--settle-threshold", "-1"},
-       "--settle-threshold = -1.000000 is invalid"},
       // --- Moreau ---
       {"MoreauStepZero", {"run", "pid-coulomb", "--solver", "moreau", "--dt", "0"}, "h = 0 is invalid"},
       {"MoreauStepNegative", {"run", "pid-coulomb", "--solver", "moreau", "--dt", "-1e-3"}, "h = -0.001 is invalid"},
@@ -256,22 +279,6 @@ const std::vector<BadInput>& catalogue() {
        {"run", "--config", "bad_cfg_model.toml"},
        "bad_cfg_model.toml:1:1: model: unknown model 'no_such_model'"},
       {"ConfigWrongExtension", {"run", "--config", "bad_cfg.yaml"}, "'bad_cfg.yaml' must end in .toml or .json"},
-      {"ConfigSetToleranceNegative",
-       {"run", "--config", "bad_cfg_set_tolerance.toml"},
-       "bad_cfg_set_tolerance.toml:3:1: solver.set_tolerance: set_tolerance = -1 is invalid"},
-      {"ConfigSetToleranceInfinite",
-       {"run", "--config", "bad_cfg_set_tolerance_inf.toml"},
-       "solver.set_tolerance: set_tolerance = inf is invalid"},
-      {"ConfigOutputStepNaN",
-       {"run", "--config", "bad_cfg_output_step.toml"},
-       "solver.output_step: NaN is not allowed"},
-      {"ConfigOutputStepText",
-       {"run", "--config", "bad_cfg_output_step.json"},
-       "solver.output_step must be a number, got string"},
-      {"ConfigZenoJumpsZero", {"run", "--config", "bad_cfg_zeno.toml"}, "solver.zeno_jumps: zeno_jumps = 0 is invalid"},
-      {"ConfigAfterLastJumpUnknown",
-       {"run", "--config", "bad_cfg_after_last_jump.toml"},
-       "solver.after_last_jump: 'never' is not one of flow, stop"},
       {"ConfigMissingFile", {"run", "--config", "no_such_config.toml"}, "cannot open 'no_such_config.toml'"},
       // --- arc (solution files) ---
       {"ArcUnknownCommand", {"arc", "frob"}, "unknown arc command 'frob'"},
@@ -299,6 +306,15 @@ const std::vector<BadInput>& catalogue() {
        {"arc", "select", "bad_input_ok.csv", "--components", "mass"},
        "unknown component name 'mass'"},
   };
+}
+
+const std::vector<BadInput>& catalogue() {
+  static const std::vector<BadInput> cases = [] {
+    std::vector<BadInput> all = general_cases();
+    const std::vector<BadInput> more = engine_option_cases();
+    all.insert(all.end(), more.begin(), more.end());
+    return all;
+  }();
   return cases;
 }
 
