@@ -93,6 +93,12 @@ SimulationResult Engine::run(std::span<const double> x0) {
   j_ = h_.j0;
   x_.assign(x0.begin(), x0.end());
   r_.arc.push_back(t_, j_, x_.data());
+  if (o_.after_last_jump == AfterLastJump::stop && j_ >= h_.j) {
+    // HyEQ's rule with j0 = J: no jump is allowed, and nothing follows one.
+    end(TerminationCause::j_reached,
+        "j = " + std::to_string(j_) + " is the end of JSPAN: the solution is x0 alone (after_last_jump = stop)");
+    return std::move(r_);
+  }
 
   point_res_ = 0.0;  // x0 was given, not located: only rounding tolerances
   after_jump_ = false;
@@ -188,6 +194,14 @@ bool Engine::jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump
        << " flow time between them, at t = " << t_
        << " (zeno_jumps); the jump times converge to t = " << r_.zeno_time_estimate;
     end(TerminationCause::zeno_suspected, os.str());
+    return false;
+  }
+  if (o_.after_last_jump == AfterLastJump::stop && j_ >= h_.j) {
+    // HyEQ's rule: the solution ends right after jump J (no flow after it).
+    std::ostringstream os;
+    os << "j = " << j_ << " is the end of JSPAN: the solution stops right after that jump, at t = " << t_
+       << " (after_last_jump = stop)";
+    end(TerminationCause::j_reached, os.str());
     return false;
   }
   return true;
