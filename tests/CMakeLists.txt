@@ -24,6 +24,7 @@ hybrid_test_suite(allocation_tests allocation hybrid::models hybrid::solvers)
 if(HYBRID_BUILD_APPS)
   add_subdirectory(apps)
   add_subdirectory(plugins)
+  add_subdirectory(faults)
 endif()
 add_subdirectory(install_consumer)
 

@@ -9,6 +9,8 @@
 #include "hybrid/arc_operations.hpp"
 #include "hybrid/errors.hpp"
 #include "hybrid/verification/arc_distance.hpp"
+#include "hybridsim/atomic_output.hpp"
+#include "hybridsim/output_paths.hpp"
 
 namespace hybridsim {
 
@@ -27,14 +29,16 @@ void emit(const hybrid::HybridArc& arc, const std::string& path, std::ostream& o
   if (path.empty() || path == "-") {
     arc.write_csv(out);
   } else {
-    arc.write_csv(path);
+    write_file_atomically(path, [&arc](std::ostream& os) { arc.write_csv(os); });
   }
 }
+
+}  // namespace
 
 // read_csv checks the format; a solution file must also lie on a hybrid time
 // domain: finite, nondecreasing t and nondecreasing j (else stats and
 // closeness would be computed on nonsense, e.g. negative flow lengths).
-hybrid::HybridArc read_arc(const std::string& path) {
+hybrid::HybridArc read_solution_csv(const std::string& path) {
   auto arc = hybrid::HybridArc::read_csv(path);
   for (std::size_t k = 0; k < arc.size(); ++k) {
     const std::string where = path + ": sample " + std::to_string(k + 1) + ": ";
@@ -51,6 +55,8 @@ hybrid::HybridArc read_arc(const std::string& path) {
   }
   return arc;
 }
+
+namespace {
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -95,8 +101,9 @@ ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a) {
 
 bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& out) {
   if (!c.resample) return false;
+  refuse_overwriting_inputs({{"--out", a.out}}, {a.input});  // (the CSV is read before it is written, still: a typo)
   if (c.resample->parsed()) {
-    const auto arc = read_arc(a.input);
+    const auto arc = read_solution_csv(a.input);
     if (!(a.dt > 0.0)) throw hybrid::InvalidArgument("--dt must be > 0");
     std::vector<double> grid;
     const double t0 = arc.t(0), t1 = arc.end_time().t;
@@ -106,7 +113,7 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     return true;
   }
   if (c.restrict->parsed()) {
-    auto arc = read_arc(a.input);
+    auto arc = read_solution_csv(a.input);
     if (!a.t_range.empty()) arc = hybrid::restrict_t(arc, a.t_range[0], a.t_range[1]);
     if (!a.j_range.empty()) {
       arc = hybrid::restrict_j(arc, static_cast<long>(a.j_range[0]), static_cast<long>(a.j_range[1]));
@@ -115,12 +122,12 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     return true;
   }
   if (c.select->parsed()) {
-    const auto arc = read_arc(a.input);
+    const auto arc = read_solution_csv(a.input);
     emit(hybrid::select_components(arc, a.components), a.out, out);
     return true;
   }
   if (c.stats->parsed()) {
-    const auto arc = read_arc(a.input);
+    const auto arc = read_solution_csv(a.input);
     nlohmann::json j;
     j["samples"] = arc.size();
     j["jumps"] = arc.jump_count();
@@ -128,13 +135,17 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     j["flow_lengths"] = hybrid::flow_lengths(arc);
     j["total_flow_time"] = hybrid::total_flow_time(arc);
     j["shortest_flow_interval"] = number_or_null(hybrid::shortest_flow_interval(arc));
-    j["shortest_positive_flow_interval"] = number_or_null(hybrid::shortest_flow_interval(arc, true));
+    // An arc that never flows (one point; a burst of jumps at t0) is a
+    // hybrid time domain too: it has no positive flow interval (null).
+    const bool flows = hybrid::total_flow_time(arc) > 0.0;
+    j["shortest_positive_flow_interval"] =
+        flows ? number_or_null(hybrid::shortest_flow_interval(arc, true)) : nlohmann::json(nullptr);
     out << j.dump(2) << "\n";
     return true;
   }
   if (c.closeness->parsed()) {
-    const auto a1 = read_arc(a.input);
-    const auto a2 = read_arc(a.other);
+    const auto a1 = read_solution_csv(a.input);
+    const auto a2 = read_solution_csv(a.other);
     const auto rep = hybrid::verification::tau_epsilon_closeness(a1, a2, a.tau);
     nlohmann::json j;
     j["tau"] = a.tau;

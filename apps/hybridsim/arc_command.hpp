@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "hybrid/hybrid_arc.hpp"
+
 namespace hybridsim {
 
 struct ArcArguments {
@@ -29,6 +31,10 @@ ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a);
 // `args` starts with "arc": the message for a missing or unknown arc
 // command (CLI11's own is less clear), or "" when the words may be parsed.
 std::string arc_word_problem(const std::vector<std::string>& args);
+
+// A solution CSV as every command reads it: read_csv's format, then a
+// hybrid time domain (finite t, j >= 0, neither going back).
+hybrid::HybridArc read_solution_csv(const std::string& path);
 
 // Runs the parsed arc subcommand; returns false when none was parsed.
 bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& out);

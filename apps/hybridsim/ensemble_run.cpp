@@ -1,6 +1,5 @@
 #include "hybridsim/ensemble_run.hpp"
 
-#include <fstream>
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,6 +9,7 @@
 #include "hybrid/errors.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/solver_registry.hpp"
+#include "hybridsim/atomic_output.hpp"
 #include "hybridsim/ensemble_progress.hpp"
 #include "hybridsim/output_paths.hpp"
 #include "hybridsim/parallel_runs.hpp"
@@ -26,7 +26,16 @@ namespace {
 struct Finished {
   nlohmann::json entry;  // its element of the summary's "solutions"
   std::string line;      // its line on stdout
+  // Its CSV, written but not yet in place: every CSV and the summary are
+  // published together at the end (atomic_output.hpp). An error opening it
+  // is kept here and thrown on the calling thread.
+  std::unique_ptr<PendingOutput> csv;
+  std::string csv_error;
 };
+
+// Past this many solutions the CSVs wait as named temporaries, closed,
+// rather than as open unnamed ones (the usual limit is 1024 descriptors).
+constexpr std::size_t kManyPendingFiles = 64;
 
 nlohmann::json named_state(const std::vector<std::string>& names, const std::vector<double>& x) {
   nlohmann::json j = nlohmann::json::object();
@@ -99,9 +108,18 @@ struct Ensemble {
     e["index"] = k;
     e["x0"] = named_state(names, states[k]);
     if (steps_outside_C) e["steps_outside_C"] = *steps_outside_C;
+    Finished done;
     if (!a.out_csv.empty()) {
       const std::string path = numbered_path(a.out_csv, k);
-      result.arc.write_csv(path);
+      try {
+        const bool many = states.size() > kManyPendingFiles;
+        done.csv = std::make_unique<PendingOutput>(path, many);
+        result.arc.write_csv(done.csv->stream());
+        if (many) done.csv->finish();
+      } catch (const std::exception& error) {
+        done.csv.reset();
+        done.csv_error = error.what();
+      }
       e["csv"] = path;
     } else {
       e["csv"] = nullptr;
@@ -110,12 +128,14 @@ struct Ensemble {
     line << std::setprecision(12) << "  " << k << ": " << hybrid::to_string(result.cause) << ", "
          << result.arc.jump_count() << " jumps, ends at (t, j) = (" << result.arc.end_time().t << ", "
          << result.arc.end_time().j << ")\n";
-    return Finished{std::move(e), line.str()};
+    done.entry = std::move(e);
+    done.line = line.str();
+    return done;
   }
 };
 
 // The summary (model, parameters, solver, solutions, not_run) and stdout.
-void write_ensemble(const Ensemble& ens, const std::vector<std::optional<Finished>>& finished,
+void write_ensemble(const Ensemble& ens, std::vector<std::optional<Finished>>& finished,
                     std::vector<std::size_t>& not_run, std::ostream& out) {
   const RunArguments& a = ens.a;
   const hybrid::RunnableModel& model = *ens.models[0];
@@ -136,11 +156,17 @@ void write_ensemble(const Ensemble& ens, const std::vector<std::optional<Finishe
     }
   }
   if (!not_run.empty()) summary["not_run"] = not_run;  // after Ctrl-C: never started
-  if (!a.summary.empty()) {
-    std::ofstream f(a.summary);
-    if (!f) throw hybrid::InvalidArgument("--summary: cannot write '" + a.summary + "'");
-    f << summary.dump(2) << "\n";
+  std::vector<PendingOutput*> files;
+  for (auto& f : finished) {
+    if (f && !f->csv_error.empty()) throw hybrid::InvalidArgument(f->csv_error);
+    if (f && f->csv) files.push_back(f->csv.get());
   }
+  std::optional<PendingOutput> json;
+  if (!a.summary.empty()) {
+    json.emplace(a.summary).stream() << summary.dump(2) << "\n";
+    files.push_back(&*json);
+  }
+  publish_together(files);
   out << "model        " << model.name() << "\n";
   out << "solutions    " << n << "\n";
   for (std::size_t k = 0; k < n; ++k)

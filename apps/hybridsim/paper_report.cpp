@@ -1,10 +1,12 @@
 #include "hybridsim/paper_report.hpp"
 
-#include <stdexcept>
+#include <system_error>
 #include <utility>
 
+#include "hybrid/errors.hpp"
+#include "hybridsim/atomic_output.hpp"
 #include "hybridsim/paper_format.hpp"
-#include "hybridsim/plot_command.hpp"
+#include "hybridsim/plot_script.hpp"
 
 namespace hybridsim::paper {
 
@@ -29,8 +31,11 @@ Figure::Figure(std::string id_, std::string caption_, std::string model_, std::s
 
 Report::Report(fs::path dir, std::ostream& log)
     : dir_(std::move(dir)), log_(log), start_(std::chrono::steady_clock::now()) {
-  fs::create_directories(dir_ / "csv");
-  fs::create_directories(dir_ / "figures");
+  for (const fs::path& sub : {dir_ / "csv", dir_ / "figures"}) {
+    std::error_code ec;
+    fs::create_directories(sub, ec);
+    if (ec) throw hybrid::InvalidArgument("paper --out: cannot create '" + sub.string() + "': " + ec.message());
+  }
 }
 
 std::string Report::csv_path(const std::string& name) const { return (dir_ / "csv" / name).string(); }
@@ -45,22 +50,23 @@ void Report::progress(const std::string& what) {
 
 void Report::add_arc(Figure& f, const hybrid::HybridArc& arc, const std::string& name) {
   const std::string path = csv_path(name);
-  arc.write_csv(path);
+  write_file_atomically(path, [&arc](std::ostream& os) { arc.write_csv(os); });
   f.csv.push_back(path);
 }
 
 void Report::draw(Figure& f, const std::string& kind, const std::string& components, const std::string& suffix,
                   const std::string& what, std::vector<std::string> files) {
   const std::string rel = "figures/" + f.id + "_" + suffix + ".png";
-  std::vector<std::string> args{"--kind", kind, "--out", (dir_ / rel).string()};
+  std::vector<std::string> args{"--kind", kind};
   if (!components.empty()) {
     args.push_back("--components");
     args.push_back(components);
   }
   if (files.empty()) files = f.csv;
   args.insert(args.end(), files.begin(), files.end());
-  const int rc = run_plot_script(args, log_);  // the script prints the file it wrote
-  if (rc != 0) throw std::runtime_error("plot script failed for " + rel);
+  const std::string png = (dir_ / rel).string();
+  draw_figure(args, png);
+  log_ << png << "\n";  // (what the script printed when it wrote the figure itself)
   md_ << "![" << f.id << ": " << what << "](" << rel << ")\n\n";
   f.pngs.push_back(rel);
 }

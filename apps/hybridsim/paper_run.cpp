@@ -1,6 +1,6 @@
 #include "hybridsim/paper_run.hpp"
 
-#include <fstream>
+#include "hybridsim/atomic_output.hpp"
 
 namespace hybridsim::paper {
 
@@ -12,8 +12,12 @@ void PaperRun::add_figure(const Figure& f) { numbers["figures"][f.id] = rep.figu
 void PaperRun::write_files() {
   numbers["run"] = {
       {"quick", s.quick}, {"h", s.h}, {"sample_every", s.every}, {"horizon", s.T}, {"seconds", rep.elapsed()}};
-  std::ofstream(rep.dir() / "numbers.json") << numbers.dump(2) << "\n";
-  std::ofstream(rep.dir() / "report.md") << md().str();
+  // Both written first, then renamed into place together.
+  PendingOutput numbers_file((rep.dir() / "numbers.json").string());
+  numbers_file.stream() << numbers.dump(2) << "\n";
+  PendingOutput report_file((rep.dir() / "report.md").string());
+  report_file.stream() << md().str();
+  publish_together({&numbers_file, &report_file});
 }
 
 const std::vector<hybrid::Vec<3>>& coulomb_initial_conditions() {

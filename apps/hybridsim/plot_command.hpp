@@ -16,9 +16,5 @@ struct PlotArguments {
 
 CLI::App* add_plot_command(CLI::App& app, PlotArguments& a);
 int run_plot(const PlotArguments& a, std::ostream& out);
-// Runs the plot script with these arguments; returns its exit status. The
-// interpreter is $HYBRID_PYTHON, else /usr/bin/python3 (Debian's, which has
-// python3-matplotlib), else python3 from PATH.
-int run_plot_script(const std::vector<std::string>& args, std::ostream& log);
 
 }  // namespace hybridsim

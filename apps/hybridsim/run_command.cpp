@@ -7,6 +7,7 @@
 #include "hybrid/errors.hpp"
 #include "hybridsim/arc_command.hpp"
 #include "hybridsim/command_table.hpp"
+#include "hybridsim/output_paths.hpp"
 #include "hybridsim/plugin_loader.hpp"
 
 namespace hybridsim {
@@ -60,6 +61,7 @@ int hybridsim_main(const std::vector<std::string>& raw_args, std::ostream& out, 
       err << "hybridsim: error: " << problem << "\n";
       return kBadInput;
     }
+    refuse_bad_output_words(args);  // before CLI11 takes `--out --summary` as a file name
     return parse_and_run(args, out, err);
   } catch (const hybrid::InvalidArgument& e) {
     err << "hybridsim: error: " << e.what() << "\n";

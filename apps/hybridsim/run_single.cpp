@@ -5,15 +5,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "hybrid/errors.hpp"
 #include "hybrid/explore.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/solver_registry.hpp"
+#include "hybridsim/atomic_output.hpp"
 #include "hybridsim/ensemble_run.hpp"
 #include "hybridsim/output_paths.hpp"
 #include "hybridsim/parallel_runs.hpp"
@@ -24,6 +25,12 @@
 namespace hybridsim {
 
 namespace {
+
+// More pending files than this are written to named temporaries (closed
+// until published) rather than held open as unnamed ones: --explore may
+// find max_solutions = 1000 solutions, near the usual limit of 1024
+// descriptors.
+constexpr std::size_t kManyPendingFiles = 64;
 
 // A one-line progress indicator on stderr, shown only when the run takes
 // more than a second and stderr is a terminal (never in logs or pipes).
@@ -67,13 +74,24 @@ int explore_model(const hybrid::RunnableModel& model, const std::vector<double>&
     nlohmann::json e = summary_json(model, s.result);
     e["choices"] = s.choices;
     j["solutions"].push_back(e);
-    if (!a.out_csv.empty()) s.result.arc.write_csv(numbered_path(a.out_csv, k));
+  }
+  // Every CSV and the summary are published as one set.
+  std::vector<std::unique_ptr<PendingOutput>> files;
+  const bool many = ex.solutions.size() > kManyPendingFiles;  // named temporaries: no descriptor each
+  if (!a.out_csv.empty()) {
+    for (std::size_t k = 0; k < ex.solutions.size(); ++k) {
+      files.push_back(std::make_unique<PendingOutput>(numbered_path(a.out_csv, k), many));
+      ex.solutions[k].result.arc.write_csv(files.back()->stream());
+      if (many) files.back()->finish();
+    }
   }
   if (!a.summary.empty()) {
-    std::ofstream f(a.summary);
-    if (!f) throw hybrid::InvalidArgument("--summary: cannot write '" + a.summary + "'");
-    f << j.dump(2) << "\n";
+    files.push_back(std::make_unique<PendingOutput>(a.summary));
+    files.back()->stream() << j.dump(2) << "\n";
   }
+  std::vector<PendingOutput*> set;
+  for (const auto& f : files) set.push_back(f.get());
+  publish_together(set);
   out << "model        " << model.name() << "\n";
   out << "solutions    " << ex.solutions.size() << (ex.truncated ? " (truncated: " : " (") << ex.message << ")\n";
   for (std::size_t k = 0; k < ex.solutions.size(); ++k) {
@@ -86,12 +104,15 @@ int explore_model(const hybrid::RunnableModel& model, const std::vector<double>&
 
 void write_outputs(const hybrid::RunnableModel& model, const hybrid::SimulationResult& result, nlohmann::json summary,
                    const RunArguments& a, std::ostream& out) {
-  if (!a.out_csv.empty()) result.arc.write_csv(a.out_csv);
-  if (!a.summary.empty()) {
-    std::ofstream f(a.summary);
-    if (!f) throw hybrid::InvalidArgument("--summary: cannot write '" + a.summary + "'");
-    f << summary.dump(2) << "\n";
+  // The CSV and the summary: written first, then renamed into place together.
+  std::optional<PendingOutput> csv, json;
+  if (!a.out_csv.empty()) result.arc.write_csv(csv.emplace(a.out_csv).stream());
+  if (!a.summary.empty()) json.emplace(a.summary).stream() << summary.dump(2) << "\n";
+  std::vector<PendingOutput*> set;
+  for (auto* f : {&csv, &json}) {
+    if (*f) set.push_back(&**f);
   }
+  publish_together(set);
   out << std::setprecision(12);
   out << "model        " << model.name() << "\n";
   out << "termination  " << hybrid::to_string(result.cause) << " (" << result.message << ")\n";
@@ -153,6 +174,22 @@ int run_flow(const hybrid::RunnableModel& model, const std::vector<double>& x0, 
   return 0;
 }
 
+// Every file the run may write, for refuse_overwriting_inputs: FILE.<k>.csv
+// for several states or --explore (as many as it may find, up to a bound
+// that keeps the check cheap), FILE itself for one solution.
+std::vector<std::pair<std::string, std::string>> output_files(const RunArguments& a, std::size_t states) {
+  std::vector<std::pair<std::string, std::string>> files;
+  const std::size_t numbered =
+      a.explore ? static_cast<std::size_t>(std::clamp<long>(a.explore_limits.max_solutions, 1, 10000)) : states;
+  if (!a.out_csv.empty() && numbered > 1) {
+    for (std::size_t k = 0; k < numbered; ++k) files.emplace_back("--out", numbered_path(a.out_csv, k));
+  } else if (!a.out_csv.empty()) {
+    files.emplace_back("--out", a.explore ? numbered_path(a.out_csv, 0) : a.out_csv);
+  }
+  files.emplace_back("--summary", a.summary);
+  return files;
+}
+
 }  // namespace
 
 int run_model(RunArguments a, std::ostream& out, std::ostream& err) {
@@ -167,6 +204,7 @@ int run_model(RunArguments a, std::ostream& out, std::ostream& err) {
   apply_output_dir(a.out_dir, a.out_csv, a.summary);
   check_writable("--out", a.out_csv);
   check_writable("--summary", a.summary);
+  refuse_overwriting_inputs(output_files(a, states.size()), {a.config});
   if (states.size() > 1) return run_ensemble(a, states, out, err);
 
   // One initial state: the run as it has always been.

@@ -9,7 +9,7 @@ marker at both ends. Kinds:
   3d      the hybrid-time view (t, j, x) of one component
   phase   one component against another
   logdist log10 of a column or of |x|_A = sqrt(sigma^2 + v^2 + dz(phi)^2)
-Usage: hybrid_plot.py --kind t --out fig.png [--components a,b] [--Fs 1] [--title T] FILE.csv [...]
+Usage: hybrid_plot.py --kind t --out fig.png [--format png] [--components a,b] [--Fs 1] [--title T] FILE.csv [...]
 """
 import argparse
 import csv
@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def read_arc(path):
-    with open(path) as f:
+    with open(path, newline="") as f:  # csv splits LF and CRLF lines itself
         rows = list(csv.reader(f))
     header = rows[0]
     if header[:2] != ["t", "j"]:
@@ -60,6 +60,9 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--Fs", type=float, default=1.0)
     ap.add_argument("--title", default="")
+    # hybridsim draws into a temporary and renames it: the format is said
+    # here, not read from the temporary's name.
+    ap.add_argument("--format", default=None)
     a = ap.parse_args()
     arcs = [read_arc(f) for f in a.files]
     header = arcs[0][0]
@@ -123,7 +126,7 @@ def main():
     if a.title:
         fig.suptitle(a.title)
     fig.tight_layout()
-    fig.savefig(a.out)
+    fig.savefig(a.out, format=a.format)
     print(a.out)
 
 

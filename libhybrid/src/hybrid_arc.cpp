@@ -1,7 +1,11 @@
 #include "hybrid/hybrid_arc.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -130,15 +134,44 @@ void HybridArc::write_csv(std::ostream& os) const {
 }
 
 void HybridArc::write_csv(const std::string& path) const {
-  std::ofstream out(path);
+  // Never half-written: a temporary next to the file, checked after it is
+  // flushed and closed (a full disk often shows only then), then renamed
+  // over it. (hybridsim's own outputs also fsync: apps/hybridsim/atomic_output.hpp.)
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    std::ofstream device(path);  // /dev/null, a FIFO: nothing to rename over
+    write_csv(device);
+    device.close();
+    if (!device) throw InvalidArgument("error while writing '" + path + "'");
+    return;
+  }
+  static std::atomic<unsigned long> counter{0};
+  const std::string tmp = path + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter.fetch_add(1));
+  std::ofstream out(tmp);
   if (!out) throw InvalidArgument("cannot open output file '" + path + "' for writing");
   write_csv(out);
-  if (!out) throw InvalidArgument("error while writing '" + path + "'");
+  out.close();
+  if (!out) {
+    std::filesystem::remove(tmp, ec);
+    throw InvalidArgument("error while writing '" + path + "'");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InvalidArgument("cannot replace '" + path + "': " + ec.message());
+  }
 }
 
 HybridArc HybridArc::read_csv(std::istream& is, const std::string& source) {
   std::string line;
-  if (!std::getline(is, line)) throw InvalidArgument(source + ": empty file (expected a header t,j,...)");
+  // Windows line endings too: a line's trailing '\r' is not part of its last cell.
+  auto next_line = [&is, &line] {
+    if (!std::getline(is, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!next_line()) throw InvalidArgument(source + ": empty file (expected a header t,j,...)");
   auto split = [](const std::string& l) {
     std::vector<std::string> out;
     std::stringstream ss(l);
@@ -152,7 +185,7 @@ HybridArc HybridArc::read_csv(std::istream& is, const std::string& source) {
   }
   HybridArc arc(static_cast<int>(header.size() - 2), std::vector<std::string>(header.begin() + 2, header.end()));
   std::vector<double> x(arc.dim());
-  for (long row = 2; std::getline(is, line); ++row) {
+  for (long row = 2; next_line(); ++row) {
     if (line.empty()) continue;
     const auto cells = split(line);
     if (cells.size() != header.size()) {

@@ -244,6 +244,19 @@ const std::vector<BadInput>& catalogue() {
       {"ArcSelectUnknownComponent",
        {"arc", "select", "bad_input_ok.csv", "--components", "mass"},
        "unknown component name 'mass'"},
+      // --- outputs (issue 17): no empty or flag-like names, no output over an input or another output ---
+      {"OutEmptyName", {"run", "bouncing_ball", "--out", ""}, "--out: an empty file name"},
+      {"OutFollowedByAFlag", {"run", "bouncing_ball", "--out", "--summary", "s.json"}, "--out needs a file name"},
+      {"SummaryEmptyName", {"run", "bouncing_ball", "--summary="}, "--summary: an empty file name"},
+      {"OutAndSummaryOneFile",
+       {"run", "bouncing_ball", "--out", "bad_input_one.csv", "--summary", "./bad_input_one.csv"},
+       "each output needs a file of its own"},
+      {"ConfigWritesItself", {"run", "--config", "bad_cfg_writes_itself.toml"}, "is an input of this run"},
+      {"ArcOutIsItsInput",
+       {"arc", "select", "bad_input_ok.csv", "--components", "x", "--out", "bad_input_ok.csv"},
+       "is an input of this run"},
+      {"PlotBadCsv", {"plot", "bad_input_cell.csv", "--out", "bad_input_cell.png"}, "'abc' is not a number"},
+      {"PaperOutIsAFile", {"paper", "--quick", "--out", "bad_input_ok.csv/sub"}, "paper --out: cannot create"},
   };
   return cases;
 }
@@ -265,6 +278,8 @@ class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {
     write_file("bad_cfg_nomodel.toml", "[horizon]\nt = 3\n");
     write_file("bad_cfg_model.toml", "model = \"no_such_model\"\n");
     write_file("bad_cfg.yaml", "model: bouncing_ball\n");
+    write_file("bad_cfg_writes_itself.toml",
+               "model = \"bouncing_ball\"\n[output]\ncsv = \"bad_cfg_writes_itself.toml\"\n");
   }
 };
 

@@ -73,8 +73,11 @@ class HybridArc {
   // CSV with header "t,j,<component names>", one row per sample (a jump is
   // two rows with the same t). Full double precision.
   void write_csv(std::ostream& os) const;
+  // To a temporary next to `path`, checked, then renamed over it: `path` is
+  // never left half-written (a device such as /dev/null is written directly).
   void write_csv(const std::string& path) const;
-  // The inverse of write_csv; errors name the source, line and column.
+  // The inverse of write_csv (LF or CRLF line endings); errors name the
+  // source, line and column.
   static HybridArc read_csv(std::istream& is, const std::string& source = "csv");
   static HybridArc read_csv(const std::string& path);
 
