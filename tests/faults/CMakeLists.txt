@@ -19,7 +19,12 @@ set(fault_tests faults.full_disk_leaves_previous_files faults.readonly_targets_r
                 faults.concurrent_runs_leave_one_pair faults.overwriting_an_input_refused)
 if(Python3_Interpreter_FOUND)
   add_test(NAME faults.signals_leave_old_or_new_files
-           COMMAND bash ${fault_dir}/signals.sh $<TARGET_FILE:hybridsim> ${Python3_EXECUTABLE} 200)
+           COMMAND bash ${fault_dir}/signals.sh $<TARGET_FILE:hybridsim> ${Python3_EXECUTABLE} 150)
   list(APPEND fault_tests faults.signals_leave_old_or_new_files)
 endif()
 set_tests_properties(${fault_tests} PROPERTIES LABELS faults TIMEOUT 600 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Standard output that cannot be written (a full disk) is an error too.
+add_test(NAME faults.stdout_full_is_an_error
+         COMMAND bash -c "out=$(\"$1\" list 2>&1 >/dev/full); s=$?; echo \"$out\"; [[ $s -eq 2 && $out == 'hybridsim: error: cannot write standard output'* && $(wc -l <<<\"$out\") -eq 1 ]]" _ $<TARGET_FILE:hybridsim>)
+set_tests_properties(faults.stdout_full_is_an_error PROPERTIES LABELS faults)

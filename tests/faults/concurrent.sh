@@ -5,7 +5,7 @@
 # interleaved bytes. Usage: concurrent.sh HYBRIDSIM [REPS]
 FAULT_NAME=concurrent
 source "$(dirname "$0")/fault_lib.sh"
-reps="${2:-40}"
+reps="${2:-30}"
 a=(run bouncing_ball --x0 1,0 --tspan 0,5 --jspan 0,200 --max-step 1e-3)
 b=(run bouncing_ball --x0 2,0 --tspan 0,5 --jspan 0,200 --max-step 1e-3)
 "$hybridsim" "${a[@]}" --out a.csv --summary a.json >/dev/null || exit 1

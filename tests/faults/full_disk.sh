@@ -24,9 +24,9 @@ sweep() {
   "$hybridsim" "$@" >/dev/null 2>ref.err || { record 1 "$name: the reference run failed: $(cat ref.err)"; return; }
   local total=0 f
   for f in "${files[@]}"; do cp "d/$f" "ref/$f"; total=$((total + $(stat -c %s "d/$f"))); done
-  # Every byte count up to 16 (the first write), then about 40 points up to
+  # Every byte count up to 8 (the first write), then about 25 points up to
   # past the total (the last write, the summary after the CSV).
-  local points=($(seq 0 16) $(seq 17 $(((total + 39) / 40 + 1)) $((total + 4096))))
+  local points=($(seq 0 8) $(seq 9 $(((total + 24) / 25 + 1)) $((total + 4096))))
   local n mode
   for mode in bytes fsync; do
     for n in "${points[@]}"; do

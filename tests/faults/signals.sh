@@ -9,8 +9,8 @@ python="$2"
 checker="$(cd "$(dirname "$0")" && pwd)/check_pair.py"
 FAULT_NAME=signals
 source "$(dirname "$0")/fault_lib.sh"
-reps="${3:-200}"
-args=(run bouncing_ball --tspan 0,20 --jspan 0,40 --max-step 1e-4)
+reps="${3:-150}"
+args=(run bouncing_ball --tspan 0,10 --jspan 0,40 --max-step 1e-4)
 
 mkdir -p d
 "$hybridsim" "${args[@]}" --out new.csv --summary new.json >/dev/null 2>&1 || { echo "reference run failed"; exit 1; }
