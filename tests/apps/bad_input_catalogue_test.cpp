@@ -305,6 +305,19 @@ std::vector<BadInput> general_cases() {
       {"ArcSelectUnknownComponent",
        {"arc", "select", "bad_input_ok.csv", "--components", "mass"},
        "unknown component name 'mass'"},
+      // --- outputs (issue 17): no empty or flag-like names, no output over an input or another output ---
+      {"OutEmptyName", {"run", "bouncing_ball", "--out", ""}, "--out: an empty file name"},
+      {"OutFollowedByAFlag", {"run", "bouncing_ball", "--out", "--summary", "s.json"}, "--out needs a file name"},
+      {"SummaryEmptyName", {"run", "bouncing_ball", "--summary="}, "--summary: an empty file name"},
+      {"OutAndSummaryOneFile",
+       {"run", "bouncing_ball", "--out", "bad_input_one.csv", "--summary", "./bad_input_one.csv"},
+       "each output needs a file of its own"},
+      {"ConfigWritesItself", {"run", "--config", "bad_cfg_writes_itself.toml"}, "is an input of this run"},
+      {"ArcOutIsItsInput",
+       {"arc", "select", "bad_input_ok.csv", "--components", "x", "--out", "bad_input_ok.csv"},
+       "is an input of this run"},
+      {"PlotBadCsv", {"plot", "bad_input_cell.csv", "--out", "bad_input_cell.png"}, "'abc' is not a number"},
+      {"PaperOutIsAFile", {"paper", "--quick", "--out", "bad_input_ok.csv/sub"}, "paper --out: cannot create"},
   };
 }
 
@@ -341,6 +354,8 @@ class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {
     write_file("bad_cfg_output_step.json", "{\"model\": \"bouncing_ball\", \"solver\": {\"output_step\": \"0.1\"}}\n");
     write_file("bad_cfg_zeno.toml", "model = \"bouncing_ball\"\n[solver]\nzeno_jumps = 0\n");
     write_file("bad_cfg_after_last_jump.toml", "model = \"bouncing_ball\"\n[solver]\nafter_last_jump = \"never\"\n");
+    write_file("bad_cfg_writes_itself.toml",
+               "model = \"bouncing_ball\"\n[output]\ncsv = \"bad_cfg_writes_itself.toml\"\n");
   }
 };
 
