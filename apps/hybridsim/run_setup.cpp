@@ -58,8 +58,12 @@ namespace {
 
 void warn_outside_C_and_D(const hybrid::StateSet& C, const hybrid::StateSet& D, double tol,
                           const std::vector<std::string>& names, const std::vector<double>& x0,
-                          const std::string& label, std::ostream& err) {
-  if (C.contains(x0.data(), tol) || D.contains(x0.data(), tol)) return;
+                          const std::string& label, std::ostream& err, const hybrid::Horizon& horizon) {
+  // Sets of hybrid time are evaluated at (x0, t0, j0) (state_set.hpp).
+  std::vector<double> point = x0;
+  point.push_back(horizon.t0);
+  point.push_back(static_cast<double>(horizon.j0));
+  if (C.contains(point.data(), tol) || D.contains(point.data(), tol)) return;
   std::ostringstream os;
   os << std::setprecision(12) << "(";
   for (std::size_t i = 0; i < x0.size(); ++i) os << (i ? ", " : "") << names[i] << " = " << x0[i];
@@ -75,7 +79,7 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
   if (hybrid::solver_backend(a.solver).kind == hybrid::SolverKind::time_stepping) {
     if (const auto relay = model.relay()) {
       warn_outside_C_and_D(relay->flow_set, relay->jump_set, hybrid::MoreauOptions{}.set_tolerance,
-                           model.component_names(), x0, label, err);
+                           model.component_names(), x0, label, err, run_horizon(a));
     }
     return;
   }
@@ -84,7 +88,7 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
   // The model's own refusal comes first: an error, not a warning.
   if (erased.check_initial) erased.check_initial(erased.context, x0.data());
   warn_outside_C_and_D(erased.flow_set, erased.jump_set, hybrid::SimulationOptions{}.set_tolerance.value_or(1e-9),
-                       model.component_names(), x0, label, err);
+                       model.component_names(), x0, label, err, run_horizon(a));
 }
 
 std::optional<hybrid::ErasedRelayModel> require_relay(const hybrid::RunnableModel& model, const RunArguments& a) {

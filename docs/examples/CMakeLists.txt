@@ -27,6 +27,12 @@ if(HYBRID_BUILD_APPS)
     COMMAND bash -c "bash '${PROJECT_SOURCE_DIR}/scripts/model_catalogue' '$<TARGET_FILE:hybridsim>' | diff -u '${PROJECT_SOURCE_DIR}/docs/model_catalogue.md' -")
 endif()
 
+# Data that depend on hybrid time: the sample-and-hold loop in its two
+# forms against the closed-form recursion (the program exits 1 when off).
+add_executable(example_sample_and_hold sample_and_hold.cpp)
+target_link_libraries(example_sample_and_hold PRIVATE hybrid::solvers)
+add_test(NAME docs.example_sample_and_hold COMMAND example_sample_and_hold)
+
 add_executable(example_certificate_and_comparison certificate_and_comparison.cpp)
 target_link_libraries(example_certificate_and_comparison PRIVATE hybrid::solvers hybrid::models hybrid::verification)
 add_test(NAME docs.example_certificate_and_comparison COMMAND example_certificate_and_comparison)
@@ -48,7 +54,8 @@ endif()
 # of the examples above (each built and run by its test), so a snippet
 # cannot drift from code that compiles. The second test feeds the checker
 # drifted_snippets.md: its excerpt accepted, its two drifted blocks refused.
-set(compiled_examples bouncing_ball.cpp certificate_and_comparison.cpp counter_plugin.cpp plugin/thermostat_plugin.cpp)
+set(compiled_examples bouncing_ball.cpp certificate_and_comparison.cpp counter_plugin.cpp plugin/thermostat_plugin.cpp
+                      sample_and_hold.cpp)
 list(TRANSFORM compiled_examples PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 string(JOIN "|" compiled_examples_arg ${compiled_examples})
 add_test(NAME docs.user_guide_snippets_compile

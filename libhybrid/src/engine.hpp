@@ -77,6 +77,16 @@ class Engine {
   // Samples at the requested output times strictly before t (dense output of
   // the current step; times at or before the last stored sample are skipped).
   void emit_outputs_before(double t);
+  // Where C and D are evaluated for the state x at time t (of the current
+  // j_): x itself, or, when the model's sets read hybrid time, the extended
+  // point (x, t, j) in point_ (valid until the next call).
+  const double* set_point(const double* x, double t) {
+    if (!m_.sets_read_hybrid_time) return x;
+    std::copy(x, x + n_, point_.begin());
+    point_[n_] = t;
+    point_[n_ + 1] = static_cast<double>(j_);
+    return point_.data();
+  }
   // Equal up to a few ulps per component: the flow has not moved x.
   bool same_state(const double* a, const double* b) const {
     constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -98,6 +108,7 @@ class Engine {
   GuardBank guards_;
   std::vector<Change> changes_;  // of one checkpoint interval (reused: no allocation per step)
   std::vector<double> xs_, xhi_;
+  std::vector<double> point_;  // set_point's (x, t, j)
   std::vector<double> successors_;
   std::size_t next_output_ = 0;
 

@@ -11,7 +11,7 @@ namespace hybrid::engine {
 
 Engine::SegmentEnd Engine::flow_segment() {
   t_segment_start_ = t_;
-  guards_.start_segment(x_.data(), o_.set_tolerance.value_or(1e-9));
+  guards_.start_segment(set_point(x_.data(), t_), o_.set_tolerance.value_or(1e-9));
   // The guards are not handed to the integrator's own root finder. The
   // engine compares every atom's truth at each step end (and at the interior
   // samples) and brackets a change on the dense output itself, which is all
@@ -87,7 +87,7 @@ bool Engine::scan_step(const StepReport& rep, double prev_t, SegmentEnd& why) {
       xs = xs_.data();
     }
     changes_.clear();
-    if (guards_.observe(xs) > 0) collect_changes(s_prev, s);
+    if (guards_.observe(set_point(xs, s)) > 0) collect_changes(s_prev, s);
     for (const Change& ch : changes_) {
       if (stop_at(ch, xs, s, why)) return true;
     }
@@ -138,8 +138,8 @@ bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& w
     integ_.interpolate(ch.hi, xhi_.data());
     xh = xhi_.data();
   }
-  const bool in_d = m_.jump_set.contains(xh, tol);
-  const bool in_c = guards_.flow_set_holds(xh);
+  const bool in_d = m_.jump_set.contains(set_point(xh, ch.hi), tol);
+  const bool in_c = guards_.flow_set_holds(set_point(xh, ch.hi));
   if (!in_d) visit_flows_ = false;
   current_point_ = xh;
   const bool jump_due = in_d && (!in_c || jump_preferred_on_c_and_d());
@@ -192,7 +192,9 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
   if (o_.store_steps || on_output) r_.arc.push_back(t_, j_, x_.data());
   // A visit of C ∩ D ends when the flow leaves D (checked at step ends: a
   // leave-and-return inside one step is one visit).
-  if (visit_flows_ && !m_.jump_set.contains(x_.data(), o_.set_tolerance.value_or(1e-9))) visit_flows_ = false;
+  if (visit_flows_ && !m_.jump_set.contains(set_point(x_.data(), t_), o_.set_tolerance.value_or(1e-9))) {
+    visit_flows_ = false;
+  }
   if (!report_progress()) {
     if (!o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
     why = SegmentEnd::cancelled;
@@ -206,7 +208,7 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
 Bracket Engine::locate(int i, double lo, double hi, bool before) {
   auto value_at = [&](double t) {
     integ_.interpolate(t, xs_.data());
-    return guards_.atom_value(i, xs_.data()) - guards_.threshold(i);
+    return guards_.atom_value(i, set_point(xs_.data(), t)) - guards_.threshold(i);
   };
   return locate_change(value_at, lo, hi, before);
 }

@@ -26,6 +26,7 @@ Engine::Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& 
     : m_(m), h_(h), o_(o), integ_(integ), n_(m.dim), plan_(plan), rng_(o.seed), guards_(m.flow_set, m.jump_set) {
   xs_.resize(n_);
   xhi_.resize(n_);
+  point_.resize(n_ + 2);
 }
 
 SimulationResult Engine::run(std::span<const double> x0) {
@@ -45,8 +46,8 @@ SimulationResult Engine::run(std::span<const double> x0) {
       end(TerminationCause::state_not_finite, "state not finite at t = " + std::to_string(t_));
       break;
     }
-    const bool in_c = m_.flow_set.contains(x_.data(), tol);
-    const bool in_d = m_.jump_set.contains(x_.data(), tol);
+    const bool in_c = m_.flow_set.contains(set_point(x_.data(), t_), tol);
+    const bool in_d = m_.jump_set.contains(set_point(x_.data(), t_), tol);
     if (!in_d) visit_flows_ = false;
     current_point_ = x_.data();
     if (in_d && (!in_c || flow_blocked || jump_preferred_on_c_and_d())) {

@@ -33,6 +33,38 @@ StateSet StateSet::atom(std::string name, AtomFunction g, int reads) {
   return s;
 }
 
+StateSet StateSet::atom(std::string name, TimedAtomFunction g, int dim) {
+  if (dim <= 0) throw InvalidArgument("atom " + name + ": a set of hybrid time needs the state dimension (> 0)");
+  // The extended point holds j as a double; it is an integer, so the cast is exact.
+  StateSet s = atom(std::move(name), AtomFunction([g = std::move(g), dim](const double* p) {
+                      return g(p, p[dim], static_cast<long>(p[dim + 1]));
+                    }));
+  s.atoms_.front().reads = dim + 2;
+  s.atoms_.front().time_at = dim;
+  return s;
+}
+
+bool StateSet::reads_hybrid_time() const {
+  return std::any_of(atoms_.begin(), atoms_.end(), [](const Atom& a) { return a.time_at >= 0; });
+}
+
+StateSet StateSet::reading_hybrid_time(int dim) const {
+  StateSet s = *this;
+  // "x[n] >= 1" → "t >= 1": the extended point's components by their names.
+  auto rename = [](std::string& name, const std::string& token, const std::string& by) {
+    for (std::size_t pos = name.find(token); pos != std::string::npos; pos = name.find(token, pos + by.size())) {
+      name.replace(pos, token.size(), by);
+    }
+  };
+  for (Atom& a : s.atoms_) {
+    a.time_at = dim;
+    a.reads = std::max(a.reads, dim + 2);
+    rename(a.name, "x[" + std::to_string(dim) + "]", "t");
+    rename(a.name, "x[" + std::to_string(dim + 1) + "]", "j");
+  }
+  return s;
+}
+
 int StateSet::compile(int node, int if_true, int if_false) {
   const Node& n = nodes_[node];
   switch (n.kind) {
@@ -222,24 +254,33 @@ int StateSet::components_read() const {
 void StateSet::require_components(int dim, const std::string& what) const {
   for (int i = 0; i < atom_count(); ++i) {
     const Atom& a = atoms_[i];
-    if (a.reads <= dim) continue;
+    if (a.time_at >= 0 && a.time_at != dim) {
+      throw InvalidArgument(what + " has the atom '" + atom_name(i) + "' of hybrid time written for a state of " +
+                            std::to_string(a.time_at) + " components, but the state has " + std::to_string(dim));
+    }
+    if (a.reads <= (a.time_at >= 0 ? dim + 2 : dim)) continue;
     throw InvalidArgument(what + " reads component " + std::to_string(a.reads - 1) + " (atom '" + atom_name(i) +
                           "'), but the state has " + std::to_string(dim) + (dim == 1 ? " component" : " components"));
   }
 }
 
-StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix) const {
+StateSet StateSet::pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix,
+                               int X_reads_time_at) const {
   std::string who = prefix;  // "firefly1: " → "firefly1"
   while (!who.empty() && (who.back() == ' ' || who.back() == ':')) who.pop_back();
   require_components(z_dim,
                      "a set of subsystem " + (who.empty() ? std::string("(unnamed)") : who) + " over (state, inputs)");
   StateSet s = *this;
+  // Room for (z, t, j): a map may append hybrid time for a set of it (the
+  // interconnection does when any set of the subsystem reads it).
+  const int z_size = z_dim + 2;
   for (Atom& a : s.atoms_) {
     a.name = prefix + a.name;
     a.component = -1;  // the bound reads z = map(X), not X: go through g
     a.factor = -1;
-    a.reads = 0;  // X through the map: not known
-    a.g = [g = a.g, map, z_dim](const double* X) {
+    a.reads = X_reads_time_at >= 0 ? X_reads_time_at + 2 : 0;  // X through the map: not known
+    a.time_at = X_reads_time_at;
+    a.g = [g = a.g, map, z_dim = z_size](const double* X) {
       // A stack buffer for the usual small subsystems; nested
       // interconnections call this recursively, so no shared scratch space.
       constexpr int kSmall = 32;
@@ -293,6 +334,21 @@ StateSet product_at_most(int i, int k, double value, std::string name) {
   s.mark_bound(i, value, true, k);
   return s;
 }
+
+namespace {
+StateSet hybrid_time_bound(int dim, bool jump_count, bool upper, double value) {
+  if (dim <= 0) throw InvalidArgument("a bound of hybrid time needs the state dimension (> 0)");
+  const int component = jump_count ? dim + 1 : dim;  // the extended point (x, t, j)
+  StateSet s = upper ? at_most(component, value) : at_least(component, value);
+  s = s.reading_hybrid_time(dim);
+  return s;
+}
+}  // namespace
+
+StateSet time_at_least(int dim, double value) { return hybrid_time_bound(dim, false, false, value); }
+StateSet time_at_most(int dim, double value) { return hybrid_time_bound(dim, false, true, value); }
+StateSet jump_count_at_least(int dim, double value) { return hybrid_time_bound(dim, true, false, value); }
+StateSet jump_count_at_most(int dim, double value) { return hybrid_time_bound(dim, true, true, value); }
 
 StateSet equal_to(int component, double value) {
   return (at_least(component, value) && at_most(component, value)).as_thin();

@@ -1,9 +1,11 @@
-// The bouncing ball and the scalar corner cases of hybrid inclusions
-// (bouncing_ball.hpp, elementary_systems.hpp) in the catalogue. Names are
+// The bouncing ball, the scalar corner cases of hybrid inclusions and the
+// sample-and-hold loop (bouncing_ball.hpp, elementary_systems.hpp,
+// sample_and_hold.hpp) in the catalogue. Names are
 // kebab-case; the snake_case spellings of before stay as aliases.
 #include "builtin_models.hpp"
 #include "hybrid/models/bouncing_ball.hpp"
 #include "hybrid/models/elementary_systems.hpp"
+#include "hybrid/models/sample_and_hold.hpp"
 
 namespace hybrid::models::builtin {
 
@@ -47,6 +49,15 @@ void register_elementary_models(plugin::Registrar& r) {
       .with_alias("quadratic_blowup")
       .with_description(
           "flow x' = x^2 on C = R: finite escape time 1/x0 (the run must stop with a failure, not hang)\n");
+  r.add_model<SampleAndHoldLoop>("sample-and-hold", "sample-and-hold feedback: z' = a z + u, u+ = -k z every period",
+                                 {{"a", &SampleAndHoldLoop::a, "plant pole"},
+                                  {"k", &SampleAndHoldLoop::k, "feedback gain"},
+                                  {"period", &SampleAndHoldLoop::period, "sampling period T (> 0)"}},
+                                 {1.0, 0.0, 0.0})
+      .with_description(
+          "flow: z' = a z + u, u' = 0, tau' = 1 on C = {tau <= period}\n"
+          "jump: u+ = -k z, tau+ = 0 on D = {tau >= period} (a zero-order hold of the control law)\n"
+          "samples in closed form: z_{k+1} = e^{aT} z_k + (e^{aT} - 1) u_k / a, u_{k+1} = -k z_{k+1}\n");
 }
 
 }  // namespace hybrid::models::builtin

@@ -26,7 +26,7 @@ const std::vector<std::pair<std::string, std::string>> kRenamed{{"bouncing-ball"
 TEST(Registration, EveryBuiltInNameIsKebabCase) {
   const std::regex kebab("[a-z0-9]+(-[a-z0-9]+)*");
   const auto all = models::catalogue();
-  ASSERT_EQ(all.size(), 20u);
+  ASSERT_EQ(all.size(), 21u);  // 20, and sample-and-hold (issue 14)
   for (const auto& e : all) EXPECT_TRUE(std::regex_match(e.name, kebab)) << e.name;
 }
 

@@ -4,6 +4,7 @@
 // closed form t_k = k / rate.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "hybridsim/run_command.hpp"
@@ -35,6 +36,22 @@ TEST(Plugin, OneLinePluginIsListedDescribedAndRun) {
   const auto bad = hybridsim({"run", "test-counter", "--param", "rate=-1"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("rate must be > 0"), std::string::npos) << bad.err;
+}
+
+// A plugin model with f(x, t, j) and a jump set of (t, j) (clock_plugin.cpp):
+// one jump at t = pi, then x = 2 sin t, so x(4) = 2 sin 4.
+TEST(Plugin, AModelOfHybridTimeRunsThroughAPlugin) {
+  const auto run = hybridsim(
+      {"--plugin", CLOCK_PLUGIN, "run", "test-hybrid-clock", "--tspan", "0,4", "--rtol", "1e-10", "--atol", "1e-12"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("jumps        1"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("at t = 3.14159265"), std::string::npos) << run.out;  // pi, to the printed digits
+  const std::string key = "x_end        {\"x\":";
+  const auto at = run.out.find(key);
+  ASSERT_NE(at, std::string::npos) << run.out;
+  // 1e-7: rtol 1e-10 over 4 time units with |x| <= 2 gives a global error
+  // ~1e-8 (about 100 rtol |x|, as CVODE's local control allows).
+  EXPECT_NEAR(std::stod(run.out.substr(at + key.size())), 2.0 * std::sin(4.0), 1e-7) << run.out;
 }
 
 TEST(Plugin, LoadingTheSameLibraryTwiceIsANameClash) {

@@ -27,7 +27,7 @@ ArcInvariantReport check_arc_invariants(const HybridArc& arc, const ErasedModel&
     r.violations.push_back("empty arc: a solution has at least its initial point");
     return r;
   }
-  std::vector<double> successors;
+  std::vector<double> successors, point;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double dt = arc.t(k + 1) - arc.t(k);
     const long dj = arc.j(k + 1) - arc.j(k);
@@ -54,7 +54,11 @@ ArcInvariantReport check_arc_invariants(const HybridArc& arc, const ErasedModel&
     const bool flow_before = k > 0 && arc.t(k) > arc.t(k - 1);
     const bool flow_after = k + 1 < n && arc.t(k + 1) > arc.t(k);
     if (!(flow_before || flow_after)) continue;
-    const double* x = arc.x(k).data();
+    // Sets of hybrid time are evaluated at (x, t, j) (state_set.hpp).
+    point.assign(arc.x(k).begin(), arc.x(k).end());
+    point.push_back(arc.t(k));
+    point.push_back(static_cast<double>(arc.j(k)));
+    const double* x = point.data();
     if (!m.flow_set.contains(x, o.set_tolerance)) {
       std::ostringstream os;
       os << "flow sample outside C (tolerance " << o.set_tolerance << ")";

@@ -215,6 +215,7 @@ CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSa
 CheckReport check_flow(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
                        const FlowCheckOptions& options) {
   if (!model.flow) throw InvalidArgument("check_flow: the model has no flow map");
+  if (model.sets_read_hybrid_time) throw InvalidArgument("check_flow: the model's sets depend on hybrid time (t, j)");
   const FlowData d{
       .dim = model.dim, .C = &model.flow_set, .context = model.context, .flow = nullptr, .timed_flow = model.flow};
   return flow_check(d, V, samples, options, "C");
@@ -233,6 +234,7 @@ CheckReport check_flow(const ErasedRelayModel& model, const Certificate& V, cons
 CheckReport check_jump(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
                        const JumpCheckOptions& options) {
   if (!model.jump) throw InvalidArgument("check_jump: the model has no jump map");
+  if (model.sets_read_hybrid_time) throw InvalidArgument("check_jump: the model's sets depend on hybrid time (t, j)");
   auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
   return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
 }

@@ -54,6 +54,9 @@ StateSamples sample_in_set(const StateSet& set, const Box& box, const SamplerOpt
     }
   }
   if (o.count < 1) throw InvalidArgument("sample_in_set: count = " + std::to_string(o.count) + " must be >= 1");
+  if (set.reads_hybrid_time()) {
+    throw InvalidArgument("sample_in_set: the set depends on hybrid time (t, j); states alone do not sample it");
+  }
   const long cap = o.max_attempts > 0 ? o.max_attempts : 1000 * o.count;
 
   StateSamples s;
@@ -91,6 +94,9 @@ StateSamples samples_from_arcs(std::span<const HybridArc> arcs, const StateSet& 
   for (const HybridArc& a : arcs) {
     if (a.empty()) continue;
     if (s.dim == 0) s.dim = a.dim();
+    if (filter.reads_hybrid_time()) {
+      throw InvalidArgument("samples_from_arcs: the filter set depends on hybrid time (t, j)");
+    }
     if (a.dim() != s.dim) {
       throw InvalidArgument("samples_from_arcs: arcs of dimensions " + std::to_string(s.dim) + " and " +
                             std::to_string(a.dim()));

@@ -15,6 +15,10 @@ struct ErasedModel {
   std::vector<std::string> component_names;
   StateSet flow_set;  // C
   StateSet jump_set;  // D
+  // C or D reads hybrid time: the engine evaluates them at the extended
+  // point (x_0 … x_{dim−1}, t, j) of dim + 2 values (state_set.hpp); false:
+  // at x itself, as always.
+  bool sets_read_hybrid_time = false;
   const void* context = nullptr;
   // f(x, t, j) into dxdt[0..dim): t is the ordinary time, j the jump count
   // of the hybrid time (t, j) at which f is evaluated (HyEQ v3's f(x, t, j);

@@ -4,7 +4,13 @@
 // Subsystem k:  x_k' = f_k(x_k, u_k)  on C_k,   x_k⁺ = g_k(x_k, u_k)  on D_k,
 //               y_k = h_k(x_k)   (outputs do not depend on inputs: no
 //               algebraic loops), C_k and D_k are sets over z_k = (x_k, u_k).
-// The user wires inputs to outputs: u_k[i] = y_m[o].
+// The user wires inputs to outputs, u_k[i] = y_m[o], or to exogenous
+// signals of time, u_k[i] = w(t) (connect_input). Every input is wired.
+//
+// Hybrid time: the composite's sets read it (ErasedModel::sets_read_hybrid_time)
+// when an input is exogenous (then z_k holds w(t)) or a subsystem's set
+// reads hybrid time; a subsystem's set of hybrid time sees (x_k, u_k, t, j_k),
+// its own jump count j_k.
 //
 // The composite, on X = (x_1, ..., x_N, j_1, ..., j_N):
 //   C = ∩_k C_k        every subsystem can flow
@@ -15,6 +21,7 @@
 //         counts the composite jumps.
 // The composite is an ErasedModel, so it simulates like any model; there is
 // no limit on the number of subsystems.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +91,10 @@ class Interconnection {
   // u_to[input] = y_from[output]. Throws InvalidArgument for an index out of
   // range or an input wired twice.
   void connect(int from, int output, int to, int input);
+  // u_to[input] = signal(t), an exogenous input (used in flows, jumps and
+  // sets alike). Throws InvalidArgument for an index out of range, an empty
+  // signal or an input wired twice.
+  void connect_input(int to, int input, std::function<double(double t)> signal);
   // Membership tolerance used to decide which subsystems jump (keep it equal
   // to SimulationOptions::set_tolerance).
   double set_tolerance = 1e-9;
@@ -103,14 +114,21 @@ class Interconnection {
  private:
   struct Wire {
     int from = -1, output = -1;
+    int signal = -1;  // ≥ 0: an exogenous input, signals_[signal](t)
+    bool wired() const { return from >= 0 || signal >= 0; }
   };
-  void compute_inputs(const double* X) const;  // fills u_
-  void flow(const double* X, double* dX) const;
-  void jump(const double* X, std::vector<double>& successors) const;
+  void check_input(int to, int input) const;             // exists, not yet wired
+  bool reads_hybrid_time() const;                        // an exogenous input, or a subsystem's set of (t, j)
+  void compute_inputs(const double* X, double t) const;  // fills u_
+  // z_k = (x_k, u_k), then (t, j_k) when k's own sets read hybrid time.
+  void fill_z(int k, const double* X, double t, double* z) const;
+  void flow(const double* X, double t, double* dX) const;
+  void jump(const double* X, double t, std::vector<double>& successors) const;
 
   std::vector<Subsystem> subs_;
   std::vector<int> offsets_;
   std::vector<std::vector<Wire>> wires_;                // per subsystem, per input
+  std::vector<std::function<double(double)>> signals_;  // the exogenous inputs
   mutable std::vector<std::vector<double>> y_, u_, z_;  // scratch, sized once in model()
 };
 

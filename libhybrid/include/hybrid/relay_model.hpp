@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "hybrid/errors.hpp"
 #include "hybrid/model.hpp"
 
 namespace hybrid {
@@ -60,7 +61,7 @@ concept RelayModel = requires(const M& m, const Vec<M::dim>& x) {
   { m.relay_input() } -> std::convertible_to<Vec<M::dim>>;
   { m.relay_output() } -> std::convertible_to<Vec<M::dim>>;
   { m.relay_bound() } -> std::convertible_to<double>;
-  m.jump(x);
+  requires HasJumpMap<M>;
   { m.flow_set() } -> std::convertible_to<StateSet>;
   { m.jump_set() } -> std::convertible_to<StateSet>;
 };
@@ -94,6 +95,10 @@ ErasedRelayModel erase_relay(const M& model) {
   }
   e.flow_set = model.flow_set();
   e.jump_set = model.jump_set();
+  if (e.flow_set.reads_hybrid_time() || e.jump_set.reads_hybrid_time()) {
+    // The Moreau loop tests membership at the state itself.
+    throw InvalidArgument("relay model: sets of hybrid time (t, j) are not supported by the Moreau solver");
+  }
   const Vec<n> B = model.relay_input(), c = model.relay_output();
   e.B.assign(B.data(), B.data() + n);
   e.c.assign(c.data(), c.data() + n);
@@ -109,8 +114,8 @@ ErasedRelayModel erase_relay(const M& model) {
     Eigen::Map<Vec<n>> out(f);
     out = static_cast<const M*>(ctx)->smooth_flow(Eigen::Map<const Vec<n>>(x));
   };
-  e.jump = [](const void* ctx, double, long, const double* x, std::vector<double>& successors) {
-    for (const Vec<n>& y : jump_successors(*static_cast<const M*>(ctx), Vec<n>(Eigen::Map<const Vec<n>>(x)))) {
+  e.jump = [](const void* ctx, double t, long j, const double* x, std::vector<double>& successors) {
+    for (const Vec<n>& y : jump_successors(*static_cast<const M*>(ctx), Vec<n>(Eigen::Map<const Vec<n>>(x)), t, j)) {
       successors.insert(successors.end(), y.data(), y.data() + n);
     }
   };

@@ -63,13 +63,15 @@ ErasedModel erase(const M& model) {
   e.flow_set = model.flow_set();
   e.jump_set = model.jump_set();
   e.context = &model;
-  e.flow = [](const void* ctx, double, long, const double* x, double* dxdt) {
-    const Vec<n> dx = static_cast<const M*>(ctx)->flow(Eigen::Map<const Vec<n>>(x));
+  e.sets_read_hybrid_time = e.flow_set.reads_hybrid_time() || e.jump_set.reads_hybrid_time();
+  // One thunk per form of f: flow(x) is called as before, without t or j.
+  e.flow = [](const void* ctx, double t, long j, const double* x, double* dxdt) {
+    const Vec<n> dx = flow_at(*static_cast<const M*>(ctx), Vec<n>(Eigen::Map<const Vec<n>>(x)), t, j);
     Eigen::Map<Vec<n>> out(dxdt);
     out = dx;
   };
-  e.jump = [](const void* ctx, double, long, const double* x, std::vector<double>& out) {
-    for (const Vec<n>& y : jump_successors(*static_cast<const M*>(ctx), Vec<n>(Eigen::Map<const Vec<n>>(x)))) {
+  e.jump = [](const void* ctx, double t, long j, const double* x, std::vector<double>& out) {
+    for (const Vec<n>& y : jump_successors(*static_cast<const M*>(ctx), Vec<n>(Eigen::Map<const Vec<n>>(x)), t, j)) {
       out.insert(out.end(), y.data(), y.data() + n);
     }
   };

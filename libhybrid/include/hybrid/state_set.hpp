@@ -28,6 +28,17 @@
 //   - at compile time, where the index is a constant: at_least<N>(i, c) and
 //     the other bounds with the dimension given take a Component<N>, whose
 //     consteval constructor does not compile for i outside [0, N).
+//
+// Sets of hybrid time (HyEQ's C and D over (x, t, j)). A set that reads t or
+// j is evaluated at the extended point (x_0 … x_{N−1}, t, j) of N + 2
+// values: t is component N, j component N + 1 (a double holding an
+// integer). So an atom of t is an ordinary atom of component N, and the
+// bounds time_at_least<N>(c), jump_count_at_most<N>(c), ... are inline
+// component bounds like any other; a callable g(const Vec<N>& x, double t,
+// long j) is a general atom. Such atoms mark the set reads_hybrid_time():
+// the engine then builds the extended point (and only then: the sets of
+// other models are evaluated at x itself, as before), and
+// require_components(n) accepts them only with N = n.
 #include <functional>
 #include <memory>
 #include <string>
@@ -42,6 +53,9 @@ namespace hybrid {
 class StateSet {
  public:
   using AtomFunction = std::function<double(const double* x)>;
+  // g(x, t, j) on a state of `dim` components (the raw form of a set of
+  // hybrid time).
+  using TimedAtomFunction = std::function<double(const double* x, double t, long j)>;
 
   StateSet();  // ℝⁿ
 
@@ -53,9 +67,14 @@ class StateSet {
   // (require_components) then knows it.
   static StateSet atom(std::string name, AtomFunction g, int reads);
 
-  // An atom from a callable taking `const Vec<N>&` (the dimension is deduced).
+  // {(x, t, j) : g(x, t, j) >= 0} for a state of `dim` components.
+  static StateSet atom(std::string name, TimedAtomFunction g, int dim);
+
+  // An atom from a callable taking `const Vec<N>&`, or `(const Vec<N>&,
+  // double t, long j)` for a set of hybrid time (the dimension is deduced).
   template <class F>
-  requires(!std::is_invocable_v<F, const double*>) static StateSet atom(std::string name, F g);
+  requires(!std::is_invocable_v<F, const double*> &&
+           !std::is_invocable_v<F, const double*, double, long>) static StateSet atom(std::string name, F g);
 
   friend StateSet operator&&(const StateSet& a, const StateSet& b);
   friend StateSet operator||(const StateSet& a, const StateSet& b);
@@ -120,21 +139,34 @@ class StateSet {
   std::string describe(const std::vector<std::string>& components) const;
   std::string atom_name(int i, const std::vector<std::string>& components) const;
 
+  // Some atom reads hybrid time (t or j, at components n and n + 1).
+  bool reads_hybrid_time() const;
+  // The set with atom i marked as reading hybrid time at components dim and
+  // dim + 1 (what time_at_least and friends return for their one atom).
+  StateSet reading_hybrid_time(int dim) const;
+
   // How many leading state components the set reads at least (the largest
   // component index of its atoms, plus 1; 0 for ℝⁿ, ∅, or atoms over a raw
   // pointer, whose reads are not known).
   int components_read() const;
   // Throws InvalidArgument when the set reads past a state of `dim`
   // components, naming `what` (e.g. "model ramp: flow set C"), the index and
-  // the atom.
+  // the atom. An atom of hybrid time may read dim + 2 components, and must
+  // have been written for a state of exactly `dim` components (else its t
+  // would be a state component).
   void require_components(int dim, const std::string& what) const;
 
   // {X : map(X) ∈ S}, the set seen through a map z = map(X) of dimension
   // z_dim: every atom g becomes g ∘ map, named prefix + its name. This is how
   // an interconnection sees a subsystem's set over (x_k, u_k) from the
-  // composite state.
+  // composite state. A set of hybrid time over z reads z_dim + 2 values: the
+  // map must then write (z, t, j) (the caller's business). With
+  // X_reads_time_at >= 0 the pulled-back set reads hybrid time itself, at
+  // components X_reads_time_at and X_reads_time_at + 1 of X (the composite's
+  // extended point: an exogenous input u(t) in z).
   using StateMap = std::function<void(const double* X, double* z)>;
-  StateSet pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix) const;
+  StateSet pulled_back(std::shared_ptr<const StateMap> map, int z_dim, const std::string& prefix,
+                       int X_reads_time_at = -1) const;
 
  private:
   struct Atom {
@@ -153,6 +185,9 @@ class StateSet {
     bool upper = false;
     // Leading components read (see components_read); 0: not known.
     int reads = 0;
+    // ≥ 0: the atom reads hybrid time, t at this component and j at the next
+    // (it is the state dimension the atom was written for).
+    int time_at = -1;
   };
   std::string atom_text(const Atom& a, const std::vector<std::string>* components) const;
   // The formula compiled to short-circuit code, so membership is a loop
@@ -223,17 +258,31 @@ template <class C, class R, class A>
 struct call_argument<R (C::*)(A)> {
   using type = std::remove_cvref_t<A>;
 };
+template <class C, class R, class A>
+struct call_argument<R (C::*)(A, double, long) const> {
+  using type = std::remove_cvref_t<A>;
+};
 }  // namespace detail
 
 template <class F>
-requires(!std::is_invocable_v<F, const double*>) StateSet StateSet::atom(std::string name, F g) {
+requires(!std::is_invocable_v<F, const double*> &&
+         !std::is_invocable_v<F, const double*, double, long>) StateSet StateSet::atom(std::string name, F g) {
   using Arg = typename detail::call_argument<decltype(&F::operator())>::type;
   static_assert(Arg::RowsAtCompileTime > 0 && Arg::ColsAtCompileTime == 1, "an atom takes the state as const Vec<N>&");
-  StateSet s = atom(std::move(name), AtomFunction([g = std::move(g)](const double* x) {
-                      return static_cast<double>(g(Arg(Eigen::Map<const Arg>(x))));
-                    }));
-  s.atoms_.front().reads = Arg::RowsAtCompileTime;  // it maps N components
-  return s;
+  constexpr int n = Arg::RowsAtCompileTime;
+  if constexpr (std::is_invocable_v<F, const Arg&, double, long>) {
+    // x, then t and j from the extended point (x, t, j).
+    return atom(std::move(name), TimedAtomFunction([g = std::move(g)](const double* x, double t, long j) {
+                  return static_cast<double>(g(Arg(Eigen::Map<const Arg>(x)), t, j));
+                }),
+                n);
+  } else {
+    StateSet s = atom(std::move(name), AtomFunction([g = std::move(g)](const double* x) {
+                        return static_cast<double>(g(Arg(Eigen::Map<const Arg>(x))));
+                      }));
+    s.atoms_.front().reads = n;  // it maps N components
+    return s;
+  }
 }
 
 // Component bounds, the most common atoms: x[i] >= c, x[i] <= c, x[i] = c.
@@ -247,6 +296,30 @@ StateSet equal_to(int component, double value);
 StateSet product_at_least(int i, int k, double value, std::string name);
 StateSet product_at_most(int i, int k, double value, std::string name);
 inline StateSet everywhere() { return StateSet::everything(); }
+
+// Bounds of hybrid time for a model of N state components: t ≥ c, t ≤ c,
+// j ≥ c, j ≤ c, inline component bounds of the extended point (t is its
+// component N, j its component N + 1), named "t >= c" etc.
+StateSet time_at_least(int dim, double value);
+StateSet time_at_most(int dim, double value);
+StateSet jump_count_at_least(int dim, double value);
+StateSet jump_count_at_most(int dim, double value);
+template <int N>
+StateSet time_at_least(double value) {
+  return time_at_least(N, value);
+}
+template <int N>
+StateSet time_at_most(double value) {
+  return time_at_most(N, value);
+}
+template <int N>
+StateSet jump_count_at_least(double value) {
+  return jump_count_at_least(N, value);
+}
+template <int N>
+StateSet jump_count_at_most(double value) {
+  return jump_count_at_most(N, value);
+}
 inline StateSet nowhere() { return StateSet::nothing(); }
 
 // Reached only by a constant evaluation of Component<N> with a bad index:
