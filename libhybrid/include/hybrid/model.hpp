@@ -77,12 +77,11 @@ concept JumpReadsHybridTime = requires(const M& m, const Vec<M::dim>& x, double 
   m.jump(x, t, j);
 };
 template <class M>
-concept HasJumpMap = JumpOfX<M>
-!= JumpReadsHybridTime<M>;
+concept HasJumpMap = (JumpOfX<M> != JumpReadsHybridTime<M>);  // exactly one form of G
 
-template <class M>
 // (The parameter Vec<M::dim> asks for a constant dim first: ErasedModel's
 // member dim makes the concept false, not the program ill-formed.)
+template <class M>
 concept HybridModel = requires(const M& m, const Vec<M::dim>&) {
   requires M::dim >
   0;
