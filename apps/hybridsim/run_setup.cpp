@@ -84,11 +84,17 @@ namespace {
 // x0 ∈ C ∪ D as the engine's first test decides it: each atom with its own
 // tolerance (hybrid/engine/guard_bank.hpp; a given x0 has no event's rate
 // allowance), or --set-tolerance for every atom when given.
+// Sets of hybrid time are evaluated at (x0, t0, j0) (state_set.hpp).
 bool in_c_or_d(const hybrid::StateSet& C, const hybrid::StateSet& D, std::optional<double> absolute,
-               const std::vector<double>& x0) {
-  hybrid::engine::GuardBank bank(C, D, static_cast<int>(x0.size()), absolute);
+               const std::vector<double>& x0, const hybrid::Horizon& horizon) {
+  std::vector<double> point = x0;
+  if (C.reads_hybrid_time() || D.reads_hybrid_time()) {
+    point.push_back(horizon.t0);
+    point.push_back(static_cast<double>(horizon.j0));
+  }
+  hybrid::engine::GuardBank bank(C, D, static_cast<int>(point.size()), absolute);
   bank.measure(
-      x0.data(), 0.0, [] { return static_cast<const double*>(nullptr); },
+      point.data(), 0.0, [] { return static_cast<const double*>(nullptr); },
       [] { return static_cast<const std::vector<double>*>(nullptr); });
   return bank.point_in_flow_set() || bank.point_in_jump_set();
 }
@@ -122,7 +128,7 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
   // a bad option (the warning reads set_tolerance: a NaN would warn first).
   if (erased.check_initial) erased.check_initial(erased.context, x0.data());
   a.simulation.validate();
-  warn_outside_C_and_D(in_c_or_d(erased.flow_set, erased.jump_set, a.simulation.set_tolerance, x0),
+  warn_outside_C_and_D(in_c_or_d(erased.flow_set, erased.jump_set, a.simulation.set_tolerance, x0, run_horizon(a)),
                        model.component_names(), x0, label, err);
 }
 

@@ -96,6 +96,29 @@ class Engine {
   bool output_due_at(double t);
   // t0 + k·output_step for the next grid index k; ∞ without a grid.
   double next_grid_time() const;
+
+  // Where C and D are evaluated for the state x at time t: x itself, or,
+  // when the model's sets read hybrid time, the extended point (x, t, j)
+  // in `buffer` (state_set.hpp); set_point(x, t) uses point_ and the
+  // current j_. set_rate extends a rate ẋ the same way (ṫ = 1, j̇ = 0), for
+  // the guard bank's rates.
+  const double* set_point(const double* x, double t, std::vector<double>& buffer, long j) const {
+    if (!m_.sets_read_hybrid_time) return x;
+    std::copy(x, x + n_, buffer.begin());
+    buffer[n_] = t;
+    buffer[n_ + 1] = static_cast<double>(j);
+    return buffer.data();
+  }
+  const double* set_point(const double* x, double t) { return set_point(x, t, point_, j_); }
+  const double* set_rate(const double* xdot) {
+    if (!m_.sets_read_hybrid_time) return xdot;
+    std::copy(xdot, xdot + n_, rate_point_.begin());
+    rate_point_[n_] = 1.0;
+    rate_point_[n_ + 1] = 0.0;
+    return rate_point_.data();
+  }
+  // CVODE's root functions: the guard bank's event values at (x, t, j).
+  static void event_values(const void* engine, double t, const double* x, double* r);
   // Equal up to a few ulps per component: the flow has not moved x.
   bool same_state(const double* a, const double* b) const {
     constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -128,6 +151,10 @@ class Engine {
   double point_res_ = 0.0;
   bool after_jump_ = false;
   std::vector<double> pre_jump_x_, pre_jump_rates_;
+  // set_point's extended points: the current one, the pre-jump one, the
+  // root functions' (called from inside the integrator), and set_rate's.
+  std::vector<double> point_, pre_jump_point_, rate_point_;
+  mutable std::vector<double> root_point_;
   std::vector<double> successors_;
   std::size_t next_output_ = 0;
   long long next_grid_ = 1;  // index k of the next grid point t0 + k·output_step (k = 0 is x0's sample)

@@ -26,7 +26,7 @@ namespace hybrid::engine {
 
 Engine::SegmentEnd Engine::flow_segment() {
   t_segment_start_ = t_;
-  guards_.start_segment(x_.data());  // with the tolerances measured at x_ (hybrid_loop.cpp)
+  guards_.start_segment(set_point(x_.data(), t_));  // with the tolerances measured at x_ (hybrid_loop.cpp)
   FlowProblem p;
   p.dim = n_;
   p.j = j_;
@@ -34,8 +34,8 @@ Engine::SegmentEnd Engine::flow_segment() {
   p.rhs = m_.flow;
   if (integ_.locates_events()) {
     p.event_count = guards_.size();
-    p.event_context = &guards_;
-    p.events = &GuardBank::event_values;
+    p.event_context = this;
+    p.events = &Engine::event_values;
     p.event_directions = guards_.event_directions();
   }
   integ_.start(p, o_, t_, x_.data(), h_.t);
@@ -122,13 +122,13 @@ bool Engine::scan_step(const StepReport& rep, double prev_t, SegmentEnd& why) {
 bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why) {
   if (!have_start_rates_) {  // the segment's start: its first step's dense output covers it
     integ_.interpolate_derivative(s_prev, xdot_.data());
-    guards_.rates(x_.data(), xdot_.data(), rates_prev_);
+    guards_.rates(set_point(x_.data(), s_prev), set_rate(xdot_.data()), rates_prev_);
     have_start_rates_ = true;
   }
   integ_.interpolate_derivative(s, xdot_.data());
-  guards_.rates(xs, xdot_.data(), rates_);
+  guards_.rates(set_point(xs, s), set_rate(xdot_.data()), rates_);
   changes_.clear();
-  if (guards_.observe(xs) > 0) collect_changes(s_prev, s, roots);
+  if (guards_.observe(set_point(xs, s)) > 0) collect_changes(s_prev, s, roots);
   find_grazing(s_prev, s);
   if (changes_.size() > 1) {
     // At equal times an atom of D first, so the event log names the guard
@@ -210,7 +210,7 @@ void Engine::find_grazing(double s_prev, double s) {
       auto rate_at = [&](double t) {
         integ_.interpolate(t, xc_.data());
         integ_.interpolate_derivative(t, xdot_pt_.data());
-        guards_.rates(xc_.data(), xdot_pt_.data(), rates_pt_);
+        guards_.rates(set_point(xc_.data(), t), set_rate(xdot_pt_.data()), rates_pt_);
         return sign * rates_pt_[i];
       };
       t_ext = locate_change(rate_at, s_prev, s, true).hi;
@@ -219,7 +219,8 @@ void Engine::find_grazing(double s_prev, double s) {
       if (!(t_ext > s_prev && t_ext < s)) continue;
     }
     integ_.interpolate(t_ext, xc_.data());
-    const double r_ext = guards_.atom_value(i, xc_.data()) - guards_.threshold(i);  // g − threshold: ≥ 0 is true
+    const double r_ext =
+        guards_.atom_value(i, set_point(xc_.data(), t_ext)) - guards_.threshold(i);  // g − threshold: ≥ 0 is true
     // Across the boundary: C's atom false there, D's true.
     if ((r_ext >= 0.0) == flow_atom) continue;
     const Bracket b = locate(i, s_prev, t_ext, guards_.truth(i));
@@ -256,14 +257,14 @@ bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& w
   // C by the segment's truths (its thresholds), as the change was found.
   const double res = time_resolution(ch.hi, step_width_);
   guards_.measure(
-      xh, res,
+      set_point(xh, ch.hi), res,
       [&] {
         integ_.interpolate_derivative(ch.hi, xdot_pt_.data());
-        return xdot_pt_.data();
+        return set_rate(xdot_pt_.data());
       },
       [] { return static_cast<const std::vector<double>*>(nullptr); });
   const bool in_d = guards_.point_in_jump_set();
-  const bool in_c = guards_.flow_set_holds(xh);
+  const bool in_c = guards_.flow_set_holds(set_point(xh, ch.hi));
   if (!in_d) visit_flows_ = false;
   current_point_ = xh;
   const bool jump_due = in_d && (!in_c || jump_preferred_on_c_and_d());
@@ -318,7 +319,7 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
   // leave-and-return inside one step is one visit).
   if (visit_flows_) {
     guards_.measure(
-        x_.data(), time_resolution(t_, step_width_), [&] { return xdot_.data(); },
+        set_point(x_.data(), t_), time_resolution(t_, step_width_), [&] { return set_rate(xdot_.data()); },
         [] { return static_cast<const std::vector<double>*>(nullptr); });
     if (!guards_.point_in_jump_set()) visit_flows_ = false;
   }
@@ -335,7 +336,7 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
 Bracket Engine::locate(int i, double lo, double hi, bool before) {
   auto value_at = [&](double t) {
     integ_.interpolate(t, xc_.data());
-    return guards_.atom_value(i, xc_.data()) - guards_.threshold(i);
+    return guards_.atom_value(i, set_point(xc_.data(), t)) - guards_.threshold(i);
   };
   return locate_change(value_at, lo, hi, before);
 }

@@ -66,22 +66,24 @@ Engine::Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& 
       n_(m.dim),
       plan_(plan),
       rng_(o.seed),
-      guards_(m.flow_set, m.jump_set, m.dim, o.set_tolerance) {
+      guards_(m.flow_set, m.jump_set, m.dim + (m.sets_read_hybrid_time ? 2 : 0), o.set_tolerance) {
   for (auto* v : {&xs_, &xhi_, &xc_, &xdot_, &xdot_pt_, &pre_jump_x_}) v->resize(n_);
+  for (auto* v : {&point_, &pre_jump_point_, &root_point_, &rate_point_}) v->resize(n_ + 2);
   for (auto* v : {&rates_prev_, &rates_, &rates_pt_, &relax_, &pre_jump_rates_}) v->resize(guards_.size());
 }
 
 void Engine::measure_current_point() {
   guards_.measure(
-      x_.data(), point_res_,
+      set_point(x_.data(), t_), point_res_,
       [&] {
         m_.flow(m_.context, t_, j_, x_.data(), xdot_pt_.data());
-        return xdot_pt_.data();
+        return set_rate(xdot_pt_.data());
       },
       [&]() -> const std::vector<double>* {
         if (!after_jump_) return nullptr;
         m_.flow(m_.context, t_, j_ - 1, pre_jump_x_.data(), xdot_.data());  // before the jump: j − 1
-        guards_.rates(pre_jump_x_.data(), xdot_.data(), pre_jump_rates_);
+        guards_.rates(set_point(pre_jump_x_.data(), t_, pre_jump_point_, j_ - 1), set_rate(xdot_.data()),
+                      pre_jump_rates_);
         return &pre_jump_rates_;
       });
 }
@@ -225,6 +227,11 @@ bool Engine::ended_in_accumulation() {
      << "the jump times converge to t = " << r_.zeno_time_estimate;
   end(TerminationCause::zeno_suspected, os.str());
   return true;
+}
+
+void Engine::event_values(const void* engine, double t, const double* x, double* r) {
+  const auto& e = *static_cast<const Engine*>(engine);
+  GuardBank::event_values(&e.guards_, t, e.set_point(x, t, e.root_point_, e.j_), r);
 }
 
 // Neither a jump nor a flow is possible from x_. The message names only
