@@ -82,6 +82,7 @@ class Engine {
   bool change_cannot_matter(int i, double s);
   void find_grazing(double s_prev, double s);
   double hermite_peak(int i, double s_prev, double s, double sign) const;
+  bool hermite_may_peak(int i, double sign) const;
   bool stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why);
   bool finish_step(const StepReport& rep, SegmentEnd& why);
   Bracket locate(int i, double lo, double hi, bool before);
@@ -145,7 +146,8 @@ class Engine {
   std::vector<double> xdot_, xdot_pt_;
   std::vector<double> rates_prev_, rates_, rates_pt_, relax_;
   bool have_start_rates_ = false;
-  double step_width_ = 0.0;  // of the step that holds the current checkpoint
+  double step_width_ = 0.0;        // of the step that holds the current checkpoint
+  double checkpoint_width_ = 0.0;  // s − s_prev of the current checkpoint
   // The current point's event-time resolution (0: no event made it) and,
   // right after a jump, the state before it and its atoms' rates.
   double point_res_ = 0.0;

@@ -129,6 +129,7 @@ bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* ro
   guards_.rates(set_point(xs, s), set_rate(xdot_.data()), rates_);
   changes_.clear();
   if (guards_.observe(set_point(xs, s)) > 0) collect_changes(s_prev, s, roots);
+  checkpoint_width_ = s - s_prev;
   find_grazing(s_prev, s);
   if (changes_.size() > 1) {
     // At equal times an atom of D first, so the event log names the guard
@@ -215,6 +216,7 @@ void Engine::find_grazing(double s_prev, double s) {
       };
       t_ext = locate_change(rate_at, s_prev, s, true).hi;
     } else {
+      if (!hermite_may_peak(i, sign)) continue;
       t_ext = hermite_peak(i, s_prev, s, sign);
       if (!(t_ext > s_prev && t_ext < s)) continue;
     }
@@ -228,6 +230,18 @@ void Engine::find_grazing(double s_prev, double s) {
     ++r_.stats.bracketed_events;
     ++r_.stats.grazing_events;
   }
+}
+
+// A cheap bound before hermite_peak: with Δ = u1 − u0, the Hermite cubic is
+// the chord plus σ(1 − σ)[(d0 − Δ)(1 − σ) − (d1 − Δ)σ], so it stays below
+// max(u0, u1) + max(|d0 − Δ|, |d1 − Δ|) / 4 (d = rate · width). Most
+// checkpoints of most atoms end here.
+bool Engine::hermite_may_peak(int i, double sign) const {
+  const double u0 = sign * (guards_.previous_value(i) - guards_.threshold(i));
+  const double u1 = sign * (guards_.value(i) - guards_.threshold(i));
+  const double w = checkpoint_width_, delta = u1 - u0;
+  const double d0 = sign * rates_prev_[i] * w, d1 = sign * rates_[i] * w;
+  return std::max(u0, u1) + 0.25 * std::max(std::abs(d0 - delta), std::abs(d1 - delta)) >= 0.0;
 }
 
 // Two extrema of u = sign (g − threshold) between the checkpoints leave its

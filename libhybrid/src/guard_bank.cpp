@@ -53,6 +53,7 @@ GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set, int dim
     if (same == forms_.end()) forms_.push_back(f);
   }
   form_values_.resize(forms_.size());
+  root_forms_.resize(forms_.size());
   // Groups: one per component (or product) bound, whatever its side and
   // sign (x_c ≥ b and x_c ≤ b have the same |g|), one per general atom.
   group_.assign(ng_, -1);
@@ -160,7 +161,8 @@ bool GuardBank::point_in_jump_set() {
 
 void GuardBank::event_values(const void* bank, double, const double* x, double* r) {
   const auto& b = *static_cast<const GuardBank*>(bank);
-  for (int i = 0; i < b.ng_; ++i) r[i] = b.atom_value(i, x) - b.threshold_[i];
+  b.evaluate_into(x, b.root_forms_.data(), r);
+  for (int i = 0; i < b.ng_; ++i) r[i] -= b.threshold_[i];
 }
 
 bool GuardBank::flow_set_holds(const double* x) {

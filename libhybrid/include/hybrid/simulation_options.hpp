@@ -57,18 +57,20 @@ struct SimulationOptions {
   // Internal steps allowed in one flow segment before it is a solver_failure
   // (CV_TOO_MUCH_WORK); CVODE's own default of 500 per call is too small.
   long max_internal_steps = 1'000'000;
-  // Evaluate every guard at k interior points of each accepted step (on the
-  // integrator's dense output) to catch a guard that crosses zero twice
-  // inside one step. 0: only step ends are checked, and such a pair of
-  // crossings is missed.
+  // Also compare every guard's truth at k interior points of each accepted
+  // step (on the dense output). Not needed for grazing contacts or two
+  // crossings inside one step, which the engine's grazing check finds from
+  // the guards' rates at checkpoints; it makes checkpoints denser where one
+  // guard has several extrema inside one step (docs/numerics.md).
   int interior_samples = 0;
   // Membership tolerance. Unset (the default): each atom g ≥ 0 gets its own
   // tolerance, scaled to the atom's terms and to its rate of change
   // (docs/numerics.md, "Membership tolerances"). A value ≥ 0: that absolute
   // tolerance for every atom (g(x) ≥ -set_tolerance), as in earlier versions.
   std::optional<double> set_tolerance{};
-  // Zeno suspicion: this many consecutive jumps whose flow time in between
-  // adds up to at most zeno_flow_time end the solution with zeno_suspected.
+  // Zeno suspicion: zeno_jumps consecutive jumps, each after at most
+  // zeno_flow_time of flow, end the solution with zeno_suspected (so does a
+  // flow impossible right after jumps whose gaps shrink: docs/numerics.md).
   long zeno_jumps = 1000;
   double zeno_flow_time = 1e-12;
   // A state with a component larger than this in magnitude is treated as an

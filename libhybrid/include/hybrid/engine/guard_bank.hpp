@@ -77,16 +77,19 @@ class GuardBank {
   }
   // g(x) of every atom into the current checkpoint's values; bounds inline
   // (the formula of StateSet::atom_value, so the values are the same doubles).
-  void evaluate(const double* x) {
+  void evaluate(const double* x) { evaluate_into(x, form_values_.data(), g_.data()); }
+  // The same into out[0 .. size()), with `forms` as scratch (one value per
+  // distinct bound): the root functions use it from inside the integrator.
+  void evaluate_into(const double* x, double* forms, double* out) const {
     const std::size_t nf = forms_.size();
     for (std::size_t u = 0; u < nf; ++u) {
       const StateSet::BoundForm& f = forms_[u];
       double y = x[f.component];
       if (f.factor >= 0) y = x[f.component] * x[f.factor];
       const double g = f.upper ? f.bound - y : y - f.bound;
-      form_values_[u] = f.negated ? -g : g;
+      forms[u] = f.negated ? -g : g;
     }
-    for (int i = 0; i < ng_; ++i) g_[i] = source_[i] >= 0 ? form_values_[source_[i]] : atom_value(i, x);
+    for (int i = 0; i < ng_; ++i) out[i] = source_[i] >= 0 ? forms[source_[i]] : atom_value(i, x);
   }
   double value(int i) const { return g_[i]; }
   double previous_value(int i) const { return g_prev_[i]; }
@@ -161,10 +164,11 @@ class GuardBank {
   std::vector<int> directions_;
   std::vector<double> pt_g_, pt_tol_;  // the last measured point
   std::vector<double> rates_at_point_;
-  std::vector<int> group_;             // atoms of one component bound share a group (their |g| is the same)
-  std::vector<double> carried_;        // per group: the tolerance an event gave it, while |g| stays within
-  mutable std::vector<double> probe_;  // general atoms' finite differences
-  std::vector<double> g_, g_prev_;     // atom values at this and at the previous checkpoint
+  std::vector<int> group_;                  // atoms of one component bound share a group (their |g| is the same)
+  std::vector<double> carried_;             // per group: the tolerance an event gave it, while |g| stays within
+  mutable std::vector<double> probe_;       // general atoms' finite differences
+  mutable std::vector<double> root_forms_;  // evaluate_into's scratch for event_values
+  std::vector<double> g_, g_prev_;          // atom values at this and at the previous checkpoint
   std::vector<char> truth_, new_truth_, scratch_truth_;
   std::vector<double> threshold_;
   std::vector<int> band_;  // atoms of C (not thin) that started this segment inside their band (threshold −tol)
