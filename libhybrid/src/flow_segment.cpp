@@ -126,9 +126,10 @@ bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* ro
     have_start_rates_ = true;
   }
   integ_.interpolate_derivative(s, xdot_.data());
-  guards_.rates(set_point(xs, s), set_rate(xdot_.data()), rates_);
+  const double* point = set_point(xs, s);  // one copy for both (rates() does not touch it)
+  guards_.rates(point, set_rate(xdot_.data()), rates_);
   changes_.clear();
-  if (guards_.observe(set_point(xs, s)) > 0) collect_changes(s_prev, s, roots);
+  if (guards_.observe(point) > 0) collect_changes(s_prev, s, roots);
   checkpoint_width_ = s - s_prev;
   find_grazing(s_prev, s);
   if (changes_.size() > 1) {

@@ -275,25 +275,21 @@ StepReport CvodeIntegrator::advance() {
   return r;
 }
 
-void CvodeIntegrator::interpolate(double t, double* x) {
+// Dense output of order k (0: x, 1: x') at t, valid on the last step only.
+void CvodeIntegrator::dky(double t, int k, double* out) {
   Impl& s = *impl_;
-  const int flag = CVodeGetDky(s.mem, t, 0, s.ytmp);
+  const int flag = CVodeGetDky(s.mem, t, k, s.ytmp);
   if (flag < 0) {
-    throw std::runtime_error(std::string("CVodeGetDky outside the last step: ") + flag_name(flag));
+    throw std::runtime_error(std::string("CVodeGetDky (order ") + std::to_string(k) +
+                             ") outside the last step: " + flag_name(flag));
   }
   const double* v = N_VGetArrayPointer(s.ytmp);
-  std::copy(v, v + s.dim, x);
+  std::copy(v, v + s.dim, out);
 }
 
-void CvodeIntegrator::interpolate_derivative(double t, double* dxdt) {
-  Impl& s = *impl_;
-  const int flag = CVodeGetDky(s.mem, t, 1, s.ytmp);
-  if (flag < 0) {
-    throw std::runtime_error(std::string("CVodeGetDky (derivative) outside the last step: ") + flag_name(flag));
-  }
-  const double* v = N_VGetArrayPointer(s.ytmp);
-  std::copy(v, v + s.dim, dxdt);
-}
+void CvodeIntegrator::interpolate(double t, double* x) { dky(t, 0, x); }
+
+void CvodeIntegrator::interpolate_derivative(double t, double* dxdt) { dky(t, 1, dxdt); }
 
 bool CvodeIntegrator::locates_events() const { return true; }
 

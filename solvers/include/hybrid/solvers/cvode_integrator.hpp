@@ -42,6 +42,7 @@ class CvodeIntegrator final : public FlowIntegrator {
   static std::string name_for(const SimulationOptions& options);
 
  private:
+  void dky(double t, int k, double* out);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
