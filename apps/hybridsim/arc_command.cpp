@@ -11,6 +11,7 @@
 #include "hybrid/verification/arc_distance.hpp"
 #include "hybridsim/atomic_output.hpp"
 #include "hybridsim/output_paths.hpp"
+#include "hybridsim/publish_record.hpp"
 
 namespace hybridsim {
 
@@ -38,7 +39,10 @@ void emit(const hybrid::HybridArc& arc, const std::string& path, std::ostream& o
 // read_csv checks the format; a solution file must also lie on a hybrid time
 // domain: finite, nondecreasing t and nondecreasing j (else stats and
 // closeness would be computed on nonsense, e.g. negative flow lengths).
+// A set of outputs that a killed run left half-published next to the file is
+// finished first (publish_record.hpp), so that the file read is whole.
 hybrid::HybridArc read_solution_csv(const std::string& path) {
+  recover_before_reading(path);
   auto arc = hybrid::HybridArc::read_csv(path);
   for (std::size_t k = 0; k < arc.size(); ++k) {
     const std::string where = path + ": sample " + std::to_string(k + 1) + ": ";

@@ -7,15 +7,18 @@
 #include <unistd.h>
 
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <streambuf>
 
 #include "hybrid/errors.hpp"
+#include "hybridsim/directory_lock.hpp"
+#include "hybridsim/posix_io.hpp"
+#include "hybridsim/publish_record.hpp"
 
 namespace hybridsim {
 
@@ -25,34 +28,6 @@ namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const std::string& target, int error) {
   throw hybrid::InvalidArgument("cannot write '" + target + "': " + std::strerror(error));
-}
-
-// A full write(2) of [data, data + n): retries partial writes and EINTR.
-// Returns 0 or the errno of the failure.
-int write_all(int fd, const char* data, std::size_t n) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, data, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return w < 0 ? errno : EIO;  // (0 bytes for a nonzero request: treat as an I/O error)
-    data += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return 0;
-}
-
-// A unique hidden name next to the target, keeping its extension:
-// DIR/.NAME.<pid>-<n>.tmp<ext>.
-std::string temporary_name(const fs::path& target) {
-  static std::atomic<unsigned long> counter{0};
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  return (dir / ("." + target.filename().string() + "." + std::to_string(getpid()) + "-" +
-                 std::to_string(counter.fetch_add(1)) + ".tmp" + target.extension().string()))
-      .string();
-}
-
-fs::path directory_of(const std::string& target) {
-  const fs::path p(target);
-  return p.has_parent_path() ? p.parent_path() : fs::path(".");
 }
 
 // A symbolic link is written through (the file it names is replaced), as
@@ -80,28 +55,6 @@ class TerminationSignalsBlocked {
 
  private:
   sigset_t previous_;
-};
-
-// flock on a directory: released when the descriptor is closed.
-class DirectoryLock {
- public:
-  explicit DirectoryLock(const fs::path& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
-    if (fd_ < 0) return;  // (unlocked: the renames themselves are still atomic)
-    while (flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
-    }
-  }
-  ~DirectoryLock() {
-    if (fd_ >= 0) ::close(fd_);  // unlocks
-  }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-  // The new names on disk too (best effort: the files are already in place).
-  void sync() const {
-    if (fd_ >= 0) ::fsync(fd_);
-  }
-
- private:
-  int fd_;
 };
 
 }  // namespace
@@ -147,21 +100,40 @@ PendingOutput::PendingOutput(std::string target, bool named) : target_(resolve_l
     } else {
       named = true;
     }
-    if (named) {
-      temp_path_ = temporary_name(target_);
-      fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-      if (fd_ < 0) temp_path_.clear();
-    }
+    if (named) open_named_temporary();
     // A replaced file keeps its permissions, as when it was overwritten.
     if (fd_ >= 0 && fs::is_regular_file(st)) ::fchmod(fd_, static_cast<mode_t>(st.permissions()) & 07777);
+    // The temporary's lock says "its writer is alive" to a recovering
+    // process (publish_record.hpp); a second descriptor keeps it after the
+    // data descriptor is closed, until the file is published or removed.
+    if (fd_ >= 0) {
+      flock(fd_, LOCK_EX | LOCK_NB);
+      lock_fd_ = ::fcntl(fd_, F_DUPFD_CLOEXEC, 0);
+    }
   }
   if (fd_ < 0) fail(target_, errno);
   sink_ = std::make_unique<Sink>(fd_);
 }
 
+// Under the directory's lock, so that no recovering process sees the new
+// name before its lock is taken.
+void PendingOutput::open_named_temporary() {
+  const DirectoryLock lock(directory_of(target_));
+  temp_path_ = temporary_for(target_).string();
+  fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    const int error = errno;
+    temp_path_.clear();
+    errno = error;
+    return;
+  }
+  flock(fd_, LOCK_EX | LOCK_NB);
+}
+
 PendingOutput::~PendingOutput() {
   if (fd_ >= 0) ::close(fd_);
   if (!published_ && !temp_path_.empty()) ::unlink(temp_path_.c_str());
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // (after the unlink: the name never looks abandoned while it exists)
 }
 
 std::ostream& PendingOutput::stream() { return sink_->stream; }
@@ -192,26 +164,41 @@ void PendingOutput::rename_into_place() {
   published_ = true;
 }
 
+void PendingOutput::give_name() {
+  if (in_place_ || !temp_path_.empty()) return;
+  const std::string name = temporary_for(target_).string();
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd_);
+  if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) != 0) fail(target_, errno);
+  temp_path_ = name;
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) fail(target_, errno);
+}
+
 void publish_together(const std::vector<PendingOutput*>& files) {
   if (files.empty()) return;
   for (PendingOutput* f : files) f->finish();
-  const DirectoryLock lock(directory_of(files.front()->target()));
+  std::vector<fs::path> dirs;
+  for (const PendingOutput* f : files) dirs.push_back(directory_of(f->target()));
+  const std::vector<DirectoryLock> locks = lock_directories(dirs);
   const TerminationSignalsBlocked blocked;
-  // First every unnamed temporary gets a hidden name (this can still fail,
-  // e.g. a full directory), then every rename: a failure leaves the
+  // A set that a killed run left half-renamed on these paths is finished
+  // first, so that it cannot land on top of this one later.
+  for (const fs::path& d : dirs) recover_interrupted_publishes(d);
+  // Every unnamed temporary gets a hidden name (this can still fail, e.g. a
+  // full directory) before anything is renamed: a failure leaves the
   // previous files in place.
+  std::vector<PublishEntry> renamed;
   for (PendingOutput* f : files) {
-    if (f->in_place_ || !f->temp_path_.empty()) continue;
-    const std::string name = temporary_name(f->target_);
-    const std::string proc = "/proc/self/fd/" + std::to_string(f->fd_);
-    if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) != 0) fail(f->target_, errno);
-    f->temp_path_ = name;
-    const int fd = f->fd_;
-    f->fd_ = -1;
-    if (::close(fd) != 0) fail(f->target_, errno);
+    f->give_name();
+    if (!f->in_place_) renamed.push_back({f->temp_path_, f->target_});
   }
+  // One rename is atomic by itself; two or more need the commit record.
+  std::optional<PublishRecord> record;
+  if (renamed.size() > 1) record.emplace(renamed);
   for (PendingOutput* f : files) f->rename_into_place();
-  lock.sync();
+  for (const DirectoryLock& lock : locks) lock.sync();
+  if (record) record->retire();
 }
 
 void write_file_atomically(const std::string& target, const std::function<void(std::ostream&)>& write) {

@@ -13,10 +13,12 @@
 //
 // Several files (a run's CSV and summary) are published together: every
 // one is written and checked first, then all are renamed while an advisory
-// lock (flock) is held on the first target's directory, with SIGINT,
-// SIGTERM, SIGHUP and SIGQUIT blocked, so that two runs on the same paths
-// end with one run's set, never a mix. (A directory lock rather than a lock
-// file: nothing is left next to the outputs.)
+// lock (flock) is held on every target's directory, with SIGINT, SIGTERM,
+// SIGHUP and SIGQUIT blocked, so that two runs on the same paths end with
+// one run's set, never a mix; a commit record (publish_record.hpp) makes
+// the set whole even when the process is killed (SIGKILL) between two
+// renames: the next hybridsim that publishes into or reads from the
+// directory finishes it.
 //
 // A target that exists and is not a regular file (/dev/null, /dev/full, a
 // FIFO) cannot be replaced: it is written in place, still checked.
@@ -52,11 +54,14 @@ class PendingOutput {
  private:
   friend void publish_together(const std::vector<PendingOutput*>& files);
   void rename_into_place();
+  void open_named_temporary();
+  void give_name();  // an unnamed temporary gets a hidden name (publish)
 
   struct Sink;
   std::string target_;     // after resolving a symbolic link to its file
   std::string temp_path_;  // named temporary, or "" (unnamed / in place)
   int fd_ = -1;
+  int lock_fd_ = -1;       // holds the temporary's flock until it is published
   bool in_place_ = false;  // not a regular file: written directly
   bool finished_ = false;
   bool published_ = false;

@@ -3,7 +3,10 @@
 # MB, REPS times: after each, the CSV and the summary are each the previous
 # complete file or the new complete one (compared byte for byte), or, after
 # SIGINT, the complete pair of the cancelled run (check_pair.py), never a
-# mix of old and new, and no temporary is left.
+# mix of old and new, and no temporary is left. A SIGKILL between the
+# renames of the pair leaves a commit record (publish_record.hpp): the files
+# are checked after the next hybridsim that reads the directory (arc stats)
+# has finished the pair; such reps are counted as "finished by a reader".
 # Usage: signals.sh HYBRIDSIM PYTHON [REPS]
 python="$2"
 checker="$(cd "$(dirname "$0")" && pwd)/check_pair.py"
@@ -30,6 +33,10 @@ for ((r = 0; r < reps; ++r)); do
   sleep "$(awk -v r="$RANDOM" -v d="$duration_ms" 'BEGIN { printf "%.4f", r / 32767 * d / 1000 }')"
   kill -"$sig" "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
+  if ! only_files d x.csv x.json; then
+    "$hybridsim" arc stats d/x.csv >/dev/null 2>&1
+    outcomes["SIG$sig left records or temporaries, finished by a reader"]=$((${outcomes["SIG$sig left records or temporaries, finished by a reader"]:-0} + 1))
+  fi
   csv=other json=other ok=0
   for v in old new; do
     cmp -s d/x.csv $v.csv && csv=$v
@@ -44,9 +51,9 @@ for ((r = 0; r < reps; ++r)); do
     fi
   fi
   only_files d x.csv x.json || ok=1
-  outcomes["$sig $csv"]=$((${outcomes["$sig $csv"]:-0} + 1))
+  outcomes["SIG$sig $csv"]=$((${outcomes["SIG$sig $csv"]:-0} + 1))
   record $ok "rep $r, SIG$sig: csv is $csv, summary is $json ($(cat why 2>/dev/null)), files: $(ls -A d | tr '\n' ' ')"
   rm -f why
 done
-for k in "${!outcomes[@]}"; do echo "  SIG$k: ${outcomes[$k]}"; done | sort
+for k in "${!outcomes[@]}"; do echo "  $k: ${outcomes[$k]}"; done | sort
 finish signals
