@@ -78,10 +78,12 @@ class Engine {
   bool step_failed(const StepReport& rep, double prev_t, SegmentEnd& why);
   bool scan_step(const StepReport& rep, double prev_t, SegmentEnd& why);
   bool checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why);
-  void collect_changes(double s_prev, double s, const int* roots);
+  void collect_changes(double s_prev, double s, const double* point, const int* roots);
   bool change_cannot_matter(int i, double s);
   void find_grazing(double s_prev, double s);
   double hermite_peak(int i, double s_prev, double s, double sign) const;
+  const char* moving_components();
+  bool monotone_rate_may_cross(int i, double sign) const;
   bool hermite_may_peak(int i, double sign) const;
   bool stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why);
   bool finish_step(const StepReport& rep, SegmentEnd& why);
@@ -144,6 +146,8 @@ class Engine {
   // ẋ at the checkpoint and at other points; the atoms' rates ġ at the
   // last and the current checkpoint and at a point of the grazing search.
   std::vector<double> xdot_, xdot_pt_;
+  std::vector<double> probe_x_;  // moving_components' Euler probes
+  std::vector<char> moving_;     // per component of the point: the flow moves it (select_watched)
   std::vector<double> rates_prev_, rates_, rates_pt_, relax_;
   bool have_start_rates_ = false;
   double step_width_ = 0.0;        // of the step that holds the current checkpoint

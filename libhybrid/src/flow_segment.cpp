@@ -32,8 +32,9 @@ Engine::SegmentEnd Engine::flow_segment() {
   p.j = j_;
   p.rhs_context = m_.context;
   p.rhs = m_.flow;
+  guards_.select_watched(moving_components());  // the atoms find_grazing checks
   if (integ_.locates_events()) {
-    p.event_count = guards_.size();
+    p.event_count = guards_.root_count();
     p.event_context = this;
     p.events = &Engine::event_values;
     p.event_directions = guards_.event_directions();
@@ -57,6 +58,41 @@ Engine::SegmentEnd Engine::flow_segment() {
     if (step_failed(rep, prev_t, why) || scan_step(rep, prev_t, why) || finish_step(rep, why)) return why;
     prev_t = rep.t;
   }
+}
+
+// Which components of the point (x, and t, j for sets that read them) the
+// flow moves, for the choice of root functions: ẋ_c ≠ 0 at the start or at
+// any of up to n short Euler probes along the flow from it, x_{k+1} = x_k +
+// τ f(x_k). One probe sees a component whose rate is zero only at the start
+// (a ball's height at its apex: ḣ = v = 0, v̇ = −g); k probes see a chain of
+// k integrators started at rest. A component none of them moves (a mode q
+// with q̇ ≡ 0, the jump counter j) keeps its value for the segment, unless
+// its rate depends on the state in a way no probe meets: then its atoms are
+// found at step ends and bracketed (guard_bank.hpp), not lost.
+const char* Engine::moving_components() {
+  const int n = n_;
+  const int np = m_.sets_read_hybrid_time ? n + 2 : n;
+  moving_.assign(np, 0);
+  if (m_.sets_read_hybrid_time) moving_[n] = 1;  // t (j stays)
+  std::copy(x_.begin(), x_.end(), probe_x_.begin());
+  int still = n;
+  for (int k = 0; k < n && still > 0; ++k) {
+    m_.flow(m_.context, t_, j_, probe_x_.data(), xdot_.data());
+    double xs = 0.0, fs = 0.0;
+    for (int c = 0; c < n; ++c) {
+      const bool moves = xdot_[c] != 0.0;  // (NaN counts as moving)
+      if (moves && !moving_[c]) {
+        moving_[c] = 1;
+        --still;
+      }
+      xs = std::max(xs, std::abs(probe_x_[c]));
+      fs = std::max(fs, std::abs(xdot_[c]));
+    }
+    if (!(fs > 0.0) || !std::isfinite(fs)) break;  // an equilibrium (or NaN: moving already)
+    const double tau = 1e-3 * (1.0 + xs) / fs;     // a probe that changes x in its leading digits
+    for (int c = 0; c < n; ++c) probe_x_[c] += tau * xdot_[c];
+  }
+  return moving_.data();
 }
 
 // The step is unusable: the integrator failed (by its failure kind: a
@@ -129,7 +165,7 @@ bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* ro
   const double* point = set_point(xs, s);  // one copy for both (rates() does not touch it)
   guards_.rates(point, set_rate(xdot_.data()), rates_);
   changes_.clear();
-  if (guards_.observe(point) > 0) collect_changes(s_prev, s, roots);
+  if (guards_.observe(point) > 0) collect_changes(s_prev, s, point, roots);
   checkpoint_width_ = s - s_prev;
   find_grazing(s_prev, s);
   if (changes_.size() > 1) {
@@ -148,7 +184,7 @@ bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* ro
 }
 
 // The relevant changes of the interval (s_prev, s], located.
-void Engine::collect_changes(double s_prev, double s, const int* roots) {
+void Engine::collect_changes(double s_prev, double s, const double* point, const int* roots) {
   int changed = 0, last_changed = -1;
   for (int i = 0; i < guards_.size(); ++i) {
     if (guards_.changed(i)) {
@@ -163,8 +199,13 @@ void Engine::collect_changes(double s_prev, double s, const int* roots) {
   const double res = time_resolution(s, step_width_);
   for (int i = 0; i < guards_.size(); ++i) {
     if (!guards_.changed(i) || !guards_.relevant_change(i)) continue;
-    if (roots && roots[i] != 0) {
-      // Located by the back end: s is the after-crossing end of its bracket.
+    // Located by the back end when its set's root was reported and the atom
+    // is at its boundary there (within the location's reach, res · |ġ|, and
+    // rounding): s is then the after-crossing end of its bracket. An atom
+    // that changed earlier in the interval, away from the root, is
+    // bracketed like any other.
+    const double reach = kRateSafety * res * std::abs(rates_[i]) + guards_.rounding_tolerance(i, point);
+    if (roots && guards_.root_reported(roots, i) && std::abs(guards_.value(i) - guards_.threshold(i)) <= reach) {
       const double lo = std::max(s_prev, s - res);
       changes_.push_back({i, lo, s, lo > s_prev});
     } else {
@@ -198,7 +239,11 @@ bool Engine::change_cannot_matter(int i, double s) {
 // the rate (a root of ġ on the dense output) and, when it lies across the
 // boundary, the first crossing before it is bracketed.
 void Engine::find_grazing(double s_prev, double s) {
-  for (int i = 0; i < guards_.size(); ++i) {
+  // One atom per watched bound: its copies (the same bound, threshold and
+  // direction) graze together; atoms of components the flow does not move
+  // keep their values (guard_bank.hpp, select_watched).
+  for (int k = 0; k < guards_.watched_count(); ++k) {
+    const int i = guards_.watched_atom(k);
     if (guards_.changed(i)) continue;
     const bool flow_atom = guards_.is_flow_atom(i);
     const bool watched = flow_atom ? guards_.truth(i) : !guards_.truth(i);
@@ -209,11 +254,11 @@ void Engine::find_grazing(double s_prev, double s) {
     const double towards = sign * rates_prev_[i], away = -sign * rates_[i];
     double t_ext;
     if (towards > 0.0 && away > 0.0) {
+      if (!monotone_rate_may_cross(i, sign)) continue;
       auto rate_at = [&](double t) {
         integ_.interpolate(t, xc_.data());
         integ_.interpolate_derivative(t, xdot_pt_.data());
-        guards_.rates(set_point(xc_.data(), t), set_rate(xdot_pt_.data()), rates_pt_);
-        return sign * rates_pt_[i];
+        return sign * guards_.rate(i, set_point(xc_.data(), t), set_rate(xdot_pt_.data()));
       };
       t_ext = locate_change(rate_at, s_prev, s, true).hi;
     } else {
@@ -227,10 +272,27 @@ void Engine::find_grazing(double s_prev, double s) {
     // Across the boundary: C's atom false there, D's true.
     if ((r_ext >= 0.0) == flow_atom) continue;
     const Bracket b = locate(i, s_prev, t_ext, guards_.truth(i));
-    changes_.push_back({i, b.lo, b.hi, b.lo_moved});
+    for (int a = 0; a < guards_.size(); ++a) {
+      if (guards_.watch_of(a) == k) changes_.push_back({a, b.lo, b.hi, b.lo_moved});
+    }
     ++r_.stats.bracketed_events;
     ++r_.stats.grazing_events;
   }
+}
+
+// A cheap bound before locating the extremum of an atom whose rate turns
+// from towards the boundary to away from it. Between two checkpoints the
+// rate u' is taken as monotone, falling from d0 > 0 to d1 < 0 (d = rate ·
+// width; the checkpoints are a step apart, short against the rate's own
+// variation, the assumption the one-root locator makes too): u then rises
+// no faster than at the start and falls no faster than at the end, so its
+// maximum is at most u0 + d0 and at most u1 − d1. Below 0 it cannot cross.
+bool Engine::monotone_rate_may_cross(int i, double sign) const {
+  const double u0 = sign * (guards_.previous_value(i) - guards_.threshold(i));
+  const double u1 = sign * (guards_.value(i) - guards_.threshold(i));
+  const double w = checkpoint_width_;
+  const double d0 = sign * rates_prev_[i] * w, d1 = sign * rates_[i] * w;
+  return std::min(u0 + d0, u1 - d1) >= 0.0;
 }
 
 // A cheap bound before hermite_peak: with Δ = u1 − u0, the Hermite cubic is

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hybrid::engine {
 
@@ -54,6 +55,25 @@ GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set, int dim
   }
   form_values_.resize(forms_.size());
   root_forms_.resize(forms_.size());
+  form_rates_.resize(forms_.size());
+  watch_of_.assign(ng_, -1);
+  fixed_.assign(ng_, 0);
+  still_.reserve(ng_);
+  flow_set.fold_margin(fixed_.data(), flow_margin_);  // (until select_watched: nothing folded)
+  jump_set.fold_margin(fixed_.data() + nc_, jump_margin_);
+  watched_atom_.reserve(ng_);
+  root_values_.resize(ng_);
+  // A root function per set that can change membership.
+  if (!flow_set.is_everything() && !flow_set.is_nothing()) {
+    flow_root_ = static_cast<int>(root_sets_.size());
+    root_sets_.push_back(&flow_set_);
+    root_directions_.push_back(-1);
+  }
+  if (!jump_set.is_everything() && !jump_set.is_nothing()) {
+    jump_root_ = static_cast<int>(root_sets_.size());
+    root_sets_.push_back(&jump_set_);
+    root_directions_.push_back(+1);
+  }
   // Groups: one per component (or product) bound, whatever its side and
   // sign (x_c ≥ b and x_c ≤ b have the same |g|), one per general atom.
   group_.assign(ng_, -1);
@@ -159,10 +179,49 @@ bool GuardBank::point_in_jump_set() {
   return jump_set_.contains_truths(scratch_truth_.data());
 }
 
+void GuardBank::select_watched(const char* moving) {
+  watched_atom_.clear();
+  still_.clear();
+  for (int i = 0; i < ng_; ++i) {
+    watch_of_[i] = -1;
+    fixed_[i] = 0;
+    const int u = source_[i];
+    if (u >= 0) {
+      const StateSet::BoundForm& f = forms_[u];
+      if (!moving[f.component] && (f.factor < 0 || !moving[f.factor])) {
+        still_.push_back(i);
+        fixed_[i] = truth_[i] ? 1 : -1;
+        continue;
+      }
+    }
+    // A band atom's threshold moves to 0 during the segment (accept()), a
+    // general atom has no bound to compare: each is its own.
+    const auto in_band = [this](int a) { return std::find(band_.begin(), band_.end(), a) != band_.end(); };
+    const bool alone = u < 0 || in_band(i);
+    int k = 0;
+    for (; k < watched_count() && !alone; ++k) {
+      const int a = watched_atom_[k];
+      if (source_[a] == u && threshold_[a] == threshold_[i] && directions_[a] == directions_[i] && !in_band(a)) break;
+    }
+    if (alone) k = watched_count();
+    if (k == watched_count()) watched_atom_.push_back(i);
+    watch_of_[i] = k;
+  }
+  flow_set_.fold_margin(fixed_.data(), flow_margin_);
+  jump_set_.fold_margin(fixed_.data() + nc_, jump_margin_);
+}
+
 void GuardBank::event_values(const void* bank, double, const double* x, double* r) {
   const auto& b = *static_cast<const GuardBank*>(bank);
-  b.evaluate_into(x, b.root_forms_.data(), r);
-  for (int i = 0; i < b.ng_; ++i) r[i] -= b.threshold_[i];
+  double* values = b.root_values_.data();
+  b.evaluate_into(x, b.root_forms_.data(), values);
+  for (int i = 0; i < b.ng_; ++i) values[i] -= b.threshold_[i];
+  // The atoms of components the flow does not move are folded away with
+  // their truths (select_watched): they cannot pin the margin at their own
+  // value (j ≤ 0 with j = 0 would hold min(t − 0.5, 0) at 0 for every
+  // t ≥ 0.5, a flat zero no root finder can place).
+  if (b.flow_root_ >= 0) r[b.flow_root_] = StateSet::run_margin(b.flow_margin_, values);
+  if (b.jump_root_ >= 0) r[b.jump_root_] = StateSet::run_margin(b.jump_margin_, values + b.nc_);
 }
 
 bool GuardBank::flow_set_holds(const double* x) {

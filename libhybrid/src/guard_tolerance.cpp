@@ -16,21 +16,29 @@ double GuardBank::rounding_tolerance(int i, const double* x) const {
   return kRoundingRelative * (std::abs(y) + std::abs(f.bound));
 }
 
+namespace {
+
+// g = ±(y − bound) with y = x_c or x_c x_f: ġ = ±ẏ.
+double form_rate(const StateSet::BoundForm& f, const double* x, const double* xdot) {
+  double ydot = xdot[f.component];
+  if (f.factor >= 0) ydot = xdot[f.component] * x[f.factor] + x[f.component] * xdot[f.factor];
+  const double sign = (f.upper ? -1.0 : 1.0) * (f.negated ? -1.0 : 1.0);
+  return sign * ydot;
+}
+
+}  // namespace
+
+double GuardBank::rate(int i, const double* x, const double* xdot) const {
+  const int u = source_[i];
+  return u < 0 ? general_rate(i, x, xdot) : form_rate(forms_[u], x, xdot);
+}
+
+// Once per distinct bound, then copied to its atoms.
 void GuardBank::rates(const double* x, const double* xdot, std::vector<double>& out) const {
   out.resize(ng_);
-  for (int i = 0; i < ng_; ++i) {
-    const int u = source_[i];
-    if (u < 0) {
-      out[i] = general_rate(i, x, xdot);
-      continue;
-    }
-    // g = ±(y − bound) with y = x_c or x_c x_f: ġ = ±ẏ.
-    const StateSet::BoundForm& f = forms_[u];
-    double ydot = xdot[f.component];
-    if (f.factor >= 0) ydot = xdot[f.component] * x[f.factor] + x[f.component] * xdot[f.factor];
-    const double sign = (f.upper ? -1.0 : 1.0) * (f.negated ? -1.0 : 1.0);
-    out[i] = sign * ydot;
-  }
+  const std::size_t nf = forms_.size();
+  for (std::size_t u = 0; u < nf; ++u) form_rates_[u] = form_rate(forms_[u], x, xdot);
+  for (int i = 0; i < ng_; ++i) out[i] = source_[i] >= 0 ? form_rates_[source_[i]] : general_rate(i, x, xdot);
 }
 
 // Central difference of g along ẋ: (g(x + δẋ) − g(x − δẋ)) / 2δ, with δ

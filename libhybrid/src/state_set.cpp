@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace hybrid {
@@ -194,6 +195,92 @@ bool StateSet::eval_truths(int node, const char* truth) const {
 }
 
 bool StateSet::contains_truths(const char* truth) const { return eval_truths(root_, truth); }
+
+double StateSet::eval_margin(int node, const double* r) const {
+  const Node& n = nodes_[node];
+  switch (n.kind) {
+    case Kind::all:
+      return std::numeric_limits<double>::max();
+    case Kind::none:
+      return -std::numeric_limits<double>::max();
+    case Kind::atom:
+      return r[n.atom];
+    case Kind::conjunction:
+      return std::min(eval_margin(n.lhs, r), eval_margin(n.rhs, r));
+    case Kind::disjunction:
+      return std::max(eval_margin(n.lhs, r), eval_margin(n.rhs, r));
+  }
+  return -std::numeric_limits<double>::max();
+}
+
+double StateSet::margin(const double* r) const { return eval_margin(root_, r); }
+
+// Emits node's postfix code into ops, or returns its constant truth (+1,
+// −1) with nothing emitted; 0 when code was emitted.
+int StateSet::fold(int node, const signed char* fixed, std::vector<MarginProgram::Op>& ops) const {
+  const Node& n = nodes_[node];
+  switch (n.kind) {
+    case Kind::all:
+      return 1;
+    case Kind::none:
+      return -1;
+    case Kind::atom:
+      if (fixed[n.atom] != 0) return fixed[n.atom];
+      ops.push_back({MarginProgram::atom, n.atom, 0.0});
+      return 0;
+    case Kind::conjunction:
+    case Kind::disjunction: {
+      const bool conj = n.kind == Kind::conjunction;
+      const int absorbing = conj ? -1 : 1;  // false ∧ a = false, true ∨ a = true
+      const std::size_t mark = ops.size();
+      const int a = fold(n.lhs, fixed, ops);
+      if (a == absorbing) return absorbing;
+      const int b = fold(n.rhs, fixed, ops);
+      if (b == absorbing) {
+        ops.resize(mark);
+        return absorbing;
+      }
+      if (a != 0 && b != 0) return a;  // both neutral
+      if (a != 0 || b != 0) return 0;  // the neutral side drops out
+      ops.push_back({conj ? MarginProgram::min : MarginProgram::max, -1, 0.0});
+      return 0;
+    }
+  }
+  return -1;
+}
+
+void StateSet::fold_margin(const signed char* fixed, MarginProgram& out) const {
+  out.ops.clear();
+  const int constant = fold(root_, fixed, out.ops);
+  if (constant != 0) {
+    const double big = std::numeric_limits<double>::max();
+    out.ops.push_back({MarginProgram::constant, -1, constant > 0 ? big : -big});
+  }
+  out.stack.resize(out.ops.size());
+}
+
+double StateSet::run_margin(const MarginProgram& program, const double* r) {
+  double* top = program.stack.data();  // one past the top
+  for (const MarginProgram::Op& op : program.ops) {
+    switch (op.code) {
+      case MarginProgram::atom:
+        *top++ = r[op.atom];
+        break;
+      case MarginProgram::constant:
+        *top++ = op.value;
+        break;
+      case MarginProgram::min:
+        --top;
+        top[-1] = std::min(top[-1], top[0]);
+        break;
+      case MarginProgram::max:
+        --top;
+        top[-1] = std::max(top[-1], top[0]);
+        break;
+    }
+  }
+  return top[-1];
+}
 
 bool StateSet::is_everything() const { return nodes_[root_].kind == Kind::all; }
 bool StateSet::is_nothing() const { return nodes_[root_].kind == Kind::none; }

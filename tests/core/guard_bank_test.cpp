@@ -261,21 +261,26 @@ TEST(GuardBankScaled, AStateLocatedPastACrossingIsWithinItsRateAllowance) {
   EXPECT_FALSE(in_c(-1e-12, 1e-14));
 }
 
-TEST(GuardBankScaled, EventFunctionsAreTheTruthsWithDirections) {
-  // r_i = g_i − threshold_i: r ≥ 0 is the truth; C's atoms are watched
-  // falling, D's rising.
+TEST(GuardBankScaled, EventFunctionsAreTheSetsMarginsWithDirections) {
+  // One root function per set: its margin over r_i = g_i − threshold_i (∧
+  // as min, ∨ as max), ≥ 0 exactly on the set; C watched falling, D rising.
+  // At (h, v) = (0.5, 1): C = {h ≥ 0} gives 0.5, D = {h ≤ 0, v ≤ 0} gives
+  // min(−0.5, −1) = −1.
   const BallSets s;
   GuardBank bank(s.c, s.d, 2, std::nullopt);
   const double x[2] = {0.5, 1.0};
   start_at(bank, x);
-  double r[3];
+  ASSERT_EQ(bank.root_count(), 2);
+  double r[2];
   GuardBank::event_values(&bank, 0.0, x, r);
   EXPECT_EQ(r[0], 0.5);
-  EXPECT_EQ(r[1], -0.5);
-  EXPECT_EQ(r[2], -1.0);
+  EXPECT_EQ(r[1], -1.0);
   EXPECT_EQ(bank.event_directions()[0], -1);
   EXPECT_EQ(bank.event_directions()[1], +1);
-  EXPECT_EQ(bank.event_directions()[2], +1);
+  // At the apex (h > 0, v = 0) D's margin stays −h: no root for v ≤ 0 alone.
+  const double apex[2] = {0.5, 0.0};
+  GuardBank::event_values(&bank, 0.0, apex, r);
+  EXPECT_EQ(r[1], -0.5);
 }
 
 TEST(GuardBankScaled, AnEventsToleranceStaysWhileTheStateStaysOnTheBoundary) {
@@ -299,6 +304,51 @@ TEST(GuardBankScaled, AnEventsToleranceStaysWhileTheStateStaysOnTheBoundary) {
   bank.measure(
       stuck, 0.0, [&] { return resting; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
   EXPECT_FALSE(bank.point_in_flow_set());
+}
+
+}  // namespace
+}  // namespace hybrid
+
+namespace hybrid {
+namespace {
+
+TEST(GuardBankWatched, OnePerDistinctBoundAndNoneForComponentsTheFlowDoesNotMove) {
+  // x = (q, v), a mode and a velocity: C = (q = 0 ∧ v ≥ 0) ∨ (q = 1 ∧ v ≥ 0),
+  // D = q = 0 ∧ v ≤ 0. The flow moves v only: C's two copies of v ≥ 0 (same
+  // bound, threshold and direction) are watched as one, D's v ≤ 0 on its
+  // own, and the four q atoms of C and two of D not at all: 2 of 9 atoms.
+  const StateSet c = (equal_to(0, 0.0) && at_least(1, 0.0)) || (equal_to(0, 1.0) && at_least(1, 0.0));
+  const StateSet d = equal_to(0, 0.0) && at_most(1, 0.0);
+  engine::GuardBank bank(c, d, 2, std::nullopt);
+  ASSERT_EQ(bank.size(), 9);
+  const double x[2] = {0.0, 0.5};
+  bank.measure(
+      x, 0.0, [] { return static_cast<const double*>(nullptr); },
+      [] { return static_cast<const std::vector<double>*>(nullptr); });
+  bank.start_segment(x);
+  const char moving[2] = {0, 1};
+  bank.select_watched(moving);
+  ASSERT_EQ(bank.watched_count(), 2);
+  EXPECT_EQ(bank.watch_of(2), bank.watch_of(5));  // C's two v ≥ 0 (atoms 2 and 5)
+  EXPECT_EQ(bank.watch_of(0), -1);                // C's q ≥ 0
+  // The q atoms fold out of the root functions with their truths at q = 0:
+  // C = (true ∧ v ≥ 0) ∨ (false ∧ …) is v ≥ 0, D = true ∧ v ≤ 0 is v ≤ 0.
+  double folded[2];
+  engine::GuardBank::event_values(&bank, 0.0, x, folded);
+  EXPECT_EQ(folded[0], 0.5);
+  EXPECT_EQ(folded[1], -0.5);
+  // Everything moving: every distinct (bound, threshold, direction) once.
+  const char all[2] = {1, 1};
+  bank.select_watched(all);
+  EXPECT_EQ(bank.watched_count(), 2 + 4 + 2);  // + C's q ≥ 0, q ≤ 0, q ≥ 1, q ≤ 1 and D's q ≥ 0, q ≤ 0
+  // The root functions are the margins: C's max(min(0, 0, 0.5), min(q ≥ 1:
+  // −1 + tol, …)) = 0 (q = 0 is an equality: its atoms are exactly 0
+  // here), D's min(0, 0, −0.5) = −0.5.
+  ASSERT_EQ(bank.root_count(), 2);
+  double r[2];
+  engine::GuardBank::event_values(&bank, 0.0, x, r);
+  EXPECT_EQ(r[0], 0.0);
+  EXPECT_EQ(r[1], -0.5);
 }
 
 }  // namespace

@@ -112,15 +112,16 @@ TEST(TwoExtremaInOneStep, TheCrossingBeforeTheMaximumIsFound) {
 
 TEST(CvodeRootfinding, LocatesEveryCrossingOfTheBouncingBall) {
   // Dropped from rest at 1 m with restitution 0.8, J = 5: the sixth impact
-  // ends the run (j_reached). CVODE reports each impact once (C's h ≥ 0
-  // falling and D's h ≤ 0 rising in one root return) and each apex (D's
-  // v ≤ 0 rising, which cannot matter there: h > 0); the first segment
-  // starts at an apex with v = 0, a root function zero at t0, which CVODE
-  // does not report. So 6 impacts + 5 apexes, none bracketed by the engine.
+  // ends the run (j_reached). The root functions are the sets' margins, C's
+  // h and D's min(−h, −v): CVODE reports each impact once (both cross 0
+  // there, in one root return) and no apex (D's margin stays −h < 0 when v
+  // turns negative; the engine sees v ≤ 0 change at the step's end and
+  // drops it, since it cannot matter with h > 0, without bracketing it).
+  // So 6 roots, none bracketed by the engine.
   const models::BouncingBall ball{.restitution = 0.8};
   const auto r = simulate(ball, Vec<2>{1.0, 0.0}, Horizon{.t = 100.0, .j = 5});
   ASSERT_EQ(r.cause, TerminationCause::j_reached) << r.message;
-  EXPECT_EQ(r.stats.integrator_roots, 11);
+  EXPECT_EQ(r.stats.integrator_roots, 6);
   EXPECT_EQ(r.stats.bracketed_events, 0);
   EXPECT_GT(r.stats.guard_evaluations, 0);
   // Impact k at t_k = t1 (1 + 2 Σ_{i<k} e^i), t1 = √(2/g): to 1e-7 (CVODE

@@ -34,9 +34,11 @@ struct FlowProblem {
   // Event functions for a back end that locates events (locates_events()):
   // events(event_context, t, x, r) writes r_0 … r_{event_count−1}; direction k
   // is +1 (report only rising crossings of r_k), −1 (only falling) or 0
-  // (both). The values must be continuous in x along the flow; the engine
-  // keeps the functions and directions fixed for a whole simulation, so a
-  // back end may register them once and keep them across restarts.
+  // (both). The values must be continuous in x along the flow. The engine
+  // keeps the functions and directions fixed for a whole simulation (one
+  // per set, guard_bank.hpp), so a back end may register them once and keep
+  // them across restarts; it re-registers when the count, the directions or
+  // the context change.
   int event_count = 0;
   const void* event_context = nullptr;
   void (*events)(const void* context, double t, const double* x, double* r) = nullptr;

@@ -99,6 +99,29 @@ class StateSet {
   // Membership from given atom truth values (truth[i] for atom i, as it
   // stands in the formula): the simulator decides with its tracked truths.
   bool contains_truths(const char* truth) const;
+  // The set's margin from atom values r_i (r_i ≥ 0: atom i holds): the
+  // formula with ∧ as min and ∨ as max, so margin ≥ 0 exactly when
+  // contains_truths(r ≥ 0) (the formula is monotone in its atoms), and the
+  // margin is continuous where the r_i are. "Everything" is +max, "nothing"
+  // −max (finite, for a root finder's arithmetic).
+  double margin(const double* r) const;
+  // The margin as a flat program, with the atoms whose truth is known for a
+  // while folded away (fixed[i]: +1 atom i holds, −1 it does not, 0 it may
+  // change): a ∧ false is false, a ∧ true is a, and so on. A root finder
+  // evaluates it at every step; the automata's mode atoms (q = 0, …) fold
+  // most of their formulas away.
+  struct MarginProgram {
+    enum Code { atom, min, max, constant };
+    struct Op {
+      Code code;
+      int atom;      // for `atom`
+      double value;  // for `constant`
+    };
+    std::vector<Op> ops;
+    mutable std::vector<double> stack;
+  };
+  void fold_margin(const signed char* fixed, MarginProgram& out) const;
+  static double run_margin(const MarginProgram& program, const double* r);
 
   int atom_count() const { return static_cast<int>(atoms_.size()); }
   // Value of atom i at x, with the atom's sign as it stands in the formula
@@ -234,6 +257,8 @@ class StateSet {
   int compile(int node, int if_true, int if_false);  // emits node's code, returns its entry
   void compile();                                    // rebuilds program_ from nodes_
   bool eval_truths(int node, const char* truth) const;
+  double eval_margin(int node, const double* r) const;
+  int fold(int node, const signed char* fixed, std::vector<MarginProgram::Op>& ops) const;
   std::string describe(int node, const std::vector<std::string>* components) const;
   int append(const StateSet& other);  // returns the root of `other` in *this
 

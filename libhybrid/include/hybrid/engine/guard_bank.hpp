@@ -82,14 +82,14 @@ class GuardBank {
   // distinct bound): the root functions use it from inside the integrator.
   void evaluate_into(const double* x, double* forms, double* out) const {
     const std::size_t nf = forms_.size();
-    for (std::size_t u = 0; u < nf; ++u) {
-      const StateSet::BoundForm& f = forms_[u];
-      double y = x[f.component];
-      if (f.factor >= 0) y = x[f.component] * x[f.factor];
-      const double g = f.upper ? f.bound - y : y - f.bound;
-      forms[u] = f.negated ? -g : g;
-    }
+    for (std::size_t u = 0; u < nf; ++u) forms[u] = form_value(forms_[u], x);
     for (int i = 0; i < ng_; ++i) out[i] = source_[i] >= 0 ? forms[source_[i]] : atom_value(i, x);
+  }
+  static double form_value(const StateSet::BoundForm& f, const double* x) {
+    double y = x[f.component];
+    if (f.factor >= 0) y = x[f.component] * x[f.factor];
+    const double g = f.upper ? f.bound - y : y - f.bound;
+    return f.negated ? -g : g;
   }
   double value(int i) const { return g_[i]; }
   double previous_value(int i) const { return g_prev_[i]; }
@@ -120,17 +120,44 @@ class GuardBank {
 
   // The rate ġ_i = ∇g_i(x) · ẋ of every atom into `out` (size()).
   void rates(const double* x, const double* xdot, std::vector<double>& out) const;
+  double rate(int i, const double* x, const double* xdot) const;  // one atom's
   double rounding_tolerance(int i, const double* x) const;
 
   // A flow segment starts at x, the point of the last measure(): evaluates
   // every atom there, sets the thresholds, and makes x both checkpoints.
   void start_segment(const double* x);
 
-  // The event functions for a back end that locates events: r_i = g_i −
-  // threshold(i), so r_i ≥ 0 is the atom's truth; an atom of C is watched
-  // falling (−1: turning false), an atom of D rising (+1: turning true).
+  // The event functions for a back end that locates events: one per set,
+  // the set's margin (StateSet::margin) over r_i = g_i − threshold(i), so
+  // that it crosses 0 exactly when membership changes: C's watched falling
+  // (−1: the flow leaves C), D's rising (+1: the flow reaches D). An atom
+  // that changes truth without changing membership (a ball's v ≤ 0 at its
+  // apex, in D = {h ≤ 0, v ≤ 0} with h > 0) costs the root finder nothing;
+  // the engine sees it at the step's end and drops it. A set that is
+  // everything or nothing has no root function.
+  int root_count() const { return static_cast<int>(root_sets_.size()); }
   static void event_values(const void* bank, double t, const double* x, double* r);
-  const int* event_directions() const { return directions_.data(); }
+  const int* event_directions() const { return root_directions_.data(); }
+  // Whether the back end's flags `roots` report the set of atom i.
+  bool root_reported(const int* roots, int i) const {
+    const int k = i < nc_ ? flow_root_ : jump_root_;
+    return k >= 0 && roots[k] != 0;
+  }
+
+  // The atoms watched for grazing, picked by select_watched(moving) after
+  // start_segment (moving[c] != 0: the flow moves component c of the point,
+  // see Engine::moving_components):
+  //  - one per distinct (bound, threshold, direction): the automata repeat
+  //    q = 0, v = 0, … in many parts of C and D, and the copies graze
+  //    together;
+  //  - none for a bound whose components the flow does not move (a mode q,
+  //    the jump counter j): such atoms keep their values.
+  // Every atom is still compared at every step end (observe), so a wrong
+  // "does not move" costs a bracketing, never an event.
+  void select_watched(const char* moving);
+  int watched_count() const { return static_cast<int>(watched_atom_.size()); }
+  int watched_atom(int k) const { return watched_atom_[k]; }
+  int watch_of(int i) const { return watch_of_[i]; }  // −1: not watched
   // The next checkpoint at x: evaluates, compares each atom's truth with the
   // last checkpoint's, and returns how many changed.
   int observe(const double* x);
@@ -161,13 +188,23 @@ class GuardBank {
   int nc_ = 0, ng_ = 0;
   int dim_ = 0;
   std::optional<double> absolute_;
-  std::vector<int> directions_;
-  std::vector<double> pt_g_, pt_tol_;  // the last measured point
+  std::vector<int> directions_;                        // per atom: −1 for C's, +1 for D's
+  std::vector<int> watched_atom_;                      // per watched bound: its atom (select_watched)
+  std::vector<int> still_;                             // atoms of components the flow does not move (select_watched)
+  std::vector<signed char> fixed_;                     // per atom: +1/−1 its truth while still, else 0
+  StateSet::MarginProgram flow_margin_, jump_margin_;  // the root functions, folded per segment
+  std::vector<int> watch_of_;                          // per atom: its watched bound, or −1
+  std::vector<const StateSet*> root_sets_;             // C and/or D: the sets with a root function
+  std::vector<int> root_directions_;                   // per root
+  int flow_root_ = -1, jump_root_ = -1;                // C's and D's root, or −1
+  mutable std::vector<double> root_values_;            // event_values' scratch: r_i of every atom
+  std::vector<double> pt_g_, pt_tol_;                  // the last measured point
   std::vector<double> rates_at_point_;
   std::vector<int> group_;                  // atoms of one component bound share a group (their |g| is the same)
   std::vector<double> carried_;             // per group: the tolerance an event gave it, while |g| stays within
   mutable std::vector<double> probe_;       // general atoms' finite differences
   mutable std::vector<double> root_forms_;  // evaluate_into's scratch for event_values
+  mutable std::vector<double> form_rates_;  // rates()' scratch: one per distinct bound
   std::vector<double> g_, g_prev_;          // atom values at this and at the previous checkpoint
   std::vector<char> truth_, new_truth_, scratch_truth_;
   std::vector<double> threshold_;
