@@ -11,6 +11,7 @@
 #include "hybrid/verification/arc_distance.hpp"
 #include "hybridsim/atomic_output.hpp"
 #include "hybridsim/output_paths.hpp"
+#include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
 
@@ -76,26 +77,26 @@ ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a) {
   arc->require_subcommand(1);
   ArcCommands c;
   c.resample = arc->add_subcommand("resample", "interpolate onto a uniform time grid");
-  c.resample->add_option("file", a.input, "solution CSV")->required();
-  c.resample->add_option("--dt", a.dt, "grid spacing")->required();
+  add_path_option(*c.resample, "file", a.input, "solution CSV")->required();
+  add_value_option(*c.resample, "--dt", a.dt, "grid spacing")->required();
   c.resample->add_option("--policy", a.policy, "value at a jump instant: before, after, both, mean, nan")
       ->check(CLI::IsMember({"before", "after", "both", "mean", "nan"}));
-  c.resample->add_option("--out", a.out, "output CSV (default: stdout)");
+  add_path_option(*c.resample, "--out", a.out, "output CSV (default: stdout)");
   c.restrict = arc->add_subcommand("restrict", "keep a t-range and/or a j-range");
-  c.restrict->add_option("file", a.input, "solution CSV")->required();
-  c.restrict->add_option("--t", a.t_range, "T0,T1")->delimiter(',')->expected(2);
-  c.restrict->add_option("--j", a.j_range, "J0,J1")->delimiter(',')->expected(2);
-  c.restrict->add_option("--out", a.out, "output CSV (default: stdout)");
+  add_path_option(*c.restrict, "file", a.input, "solution CSV")->required();
+  add_pair_option(*c.restrict, "--t", a.t_range, "T0,T1");
+  add_pair_option(*c.restrict, "--j", a.j_range, "J0,J1");
+  add_path_option(*c.restrict, "--out", a.out, "output CSV (default: stdout)");
   c.select = arc->add_subcommand("select", "keep some components");
-  c.select->add_option("file", a.input, "solution CSV")->required();
+  add_path_option(*c.select, "file", a.input, "solution CSV")->required();
   c.select->add_option("--components", a.components, "names, comma separated")->delimiter(',')->required();
-  c.select->add_option("--out", a.out, "output CSV (default: stdout)");
+  add_path_option(*c.select, "--out", a.out, "output CSV (default: stdout)");
   c.stats = arc->add_subcommand("stats", "jumps, flow lengths, total flow time, shortest flow interval (JSON)");
-  c.stats->add_option("file", a.input, "solution CSV")->required();
+  add_path_option(*c.stats, "file", a.input, "solution CSV")->required();
   c.closeness = arc->add_subcommand("closeness", "(tau, eps)-closeness and graph distance of two solutions (JSON)");
-  c.closeness->add_option("file", a.input, "first solution CSV")->required();
-  c.closeness->add_option("other", a.other, "second solution CSV")->required();
-  c.closeness->add_option("--tau", a.tau, "hybrid-time window t + j <= tau (default: everything)");
+  add_path_option(*c.closeness, "file", a.input, "first solution CSV")->required();
+  add_path_option(*c.closeness, "other", a.other, "second solution CSV")->required();
+  add_value_option(*c.closeness, "--tau", a.tau, "hybrid-time window t + j <= tau (default: everything)");
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include "hybrid/models/registry.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
 #include "hybrid/verification/state_samplers.hpp"
+#include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
 
@@ -154,10 +155,10 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
           },
           "CERTIFICATE"));
   c->add_option("--param", a.params, "NAME=VALUE (repeatable)");
-  c->add_option("--samples", a.samples, "samples per set (default 1e5)");
-  c->add_option("--seed", a.seed, "sampler seed");
-  c->add_option("--rate", a.rate, "c in <grad V, f> <= -c v^2 (default 2 (kp kd - ki); 0: non-increase)");
-  c->add_option("--tolerance", a.tolerance, "relative tolerance of the verdict (default 1e-9)");
+  add_value_option(*c, "--samples", a.samples, "samples per set (default 1e5)");
+  add_value_option(*c, "--seed", a.seed, "sampler seed");
+  add_value_option(*c, "--rate", a.rate, "c in <grad V, f> <= -c v^2 (default 2 (kp kd - ki); 0: non-increase)");
+  add_value_option(*c, "--tolerance", a.tolerance, "relative tolerance of the verdict (default 1e-9)");
   return c;
 }
 
@@ -174,11 +175,7 @@ int run_check(const CheckArguments& a, std::ostream& out) {
     throw InvalidArgument("--lyapunov " + a.lyapunov + " is stated for " + known + ", not for " + a.model);
   }
   auto model = models::make_model(model_name);
-  for (const auto& p : a.params) {
-    const auto eq = p.find('=');
-    if (eq == std::string::npos || eq == 0) throw InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
-    model->set_parameter_text(p.substr(0, eq), p.substr(eq + 1));
-  }
+  model->set_parameters(parameter_assignments(a.params, "--param"));  // all, then one validation
   const Certificate V = bound_certificate(*e, *model, model_name);
   const Sampling s = sampling_of(a, *e, *model, V);
   const FlowCheckOptions fo{.tolerance = a.tolerance, .rate = s.rate, .relative = true};

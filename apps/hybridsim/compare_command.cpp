@@ -12,6 +12,7 @@
 #include "hybrid/verification/representation_check.hpp"
 #include "hybridsim/cli_values.hpp"
 #include "hybridsim/run_option_schema.hpp"
+#include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
 
@@ -42,37 +43,39 @@ CLI::App* add_compare_command(CLI::App& app, CompareArguments& a) {
   c->add_option("--x0", a.x0, "initial state in the inclusion's components")->required();
   c->add_option("--tspan", a.tspan, "T0,T1 (default 0,20)");
   c->add_option("--param", a.params, "NAME=VALUE for both models (where the parameter exists)");
-  c->add_option("--dt", a.dt, "Moreau step");
+  add_value_option(*c, "--dt", a.dt, "Moreau step");
   // The same choices as run's --moreau-variant (run_option_schema.hpp).
   c->add_option("--moreau-variant", a.moreau_variant, "algorithm1, prox or theta")
       ->check(CLI::IsMember(declared_choices("--moreau-variant")));
-  c->add_option("--theta", a.theta, "theta variant: implicitness in [0.5, 1]");
-  c->add_option("--tau", a.tau, "hybrid-time window of the (tau, eps)-closeness (default: all)");
-  c->add_option("--rtol", a.rtol, "automaton rtol (default 1e-10)");
-  c->add_option("--atol", a.atol, "automaton atol (default 1e-12)");
+  add_value_option(*c, "--theta", a.theta, "theta variant: implicitness in [0.5, 1]");
+  add_value_option(*c, "--tau", a.tau, "hybrid-time window of the (tau, eps)-closeness (default: all)");
+  add_value_option(*c, "--rtol", a.rtol, "automaton rtol (default 1e-10)");
+  add_value_option(*c, "--atol", a.atol, "automaton atol (default 1e-12)");
   return c;
 }
 
 namespace {
 
-// --param NAME=VALUE on both models, where the parameter exists (on one at least).
+// --param NAME=VALUE on both models, where the parameter exists (on one at
+// least): each model gets its share at once, validated once.
 void apply_parameters(const std::vector<std::string>& params, hybrid::RunnableModel& inclusion,
                       hybrid::RunnableModel& automaton) {
-  for (const auto& p : params) {
-    const auto eq = p.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
-    const std::string name = p.substr(0, eq), text = p.substr(eq + 1);
+  const auto assignments = parameter_assignments(params, "--param");
+  for (const auto& [name, text] : assignments) {
     bool used = false;
     for (auto* m : {&inclusion, &automaton}) {
-      for (const auto& info : m->parameters()) {
-        if (info.name == name) {
-          m->set_parameter_text(name, text);
-          used = true;
-        }
-      }
+      for (const auto& info : m->parameters()) used = used || info.name == name;
     }
     if (!used) throw hybrid::InvalidArgument("--param: neither model has a parameter '" + name + "'");
+  }
+  for (auto* m : {&inclusion, &automaton}) {
+    std::vector<std::pair<std::string, std::string>> own;
+    for (const auto& [name, text] : assignments) {
+      for (const auto& info : m->parameters()) {
+        if (info.name == name) own.emplace_back(name, text);
+      }
+    }
+    m->set_parameters(own);
   }
 }
 

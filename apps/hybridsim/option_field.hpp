@@ -62,6 +62,7 @@ struct OwnMember {
   T& operator()(RunArguments& a) const { return a.*member; }
   const T& operator()(const RunArguments& a) const { return a.*member; }
   static void validate(const RunArguments&) {}
+  static constexpr bool checked_by_library = false;
 };
 
 // A field of the library's options struct S held by RunArguments: S's own
@@ -73,6 +74,7 @@ struct LibraryMember {
   T& operator()(RunArguments& a) const { return (a.*options).*member; }
   const T& operator()(const RunArguments& a) const { return (a.*options).*member; }
   void validate(const RunArguments& a) const { (a.*options).validate(); }
+  static constexpr bool checked_by_library = true;  // a NaN meets S::validate(), which names the field
 };
 
 template <class T, class At>
@@ -90,6 +92,7 @@ struct OptionField {
   const T& of(const RunArguments& a) const { return at(a); }
   // The library's check of the struct the field belongs to (SimulationOptions::validate(), ...).
   void validate(const RunArguments& a) const { at.validate(a); }
+  static constexpr bool checked_by_library = At::checked_by_library;
 
   bool is_choice() const { return !choices.empty(); }
   std::vector<std::string> choice_texts() const {

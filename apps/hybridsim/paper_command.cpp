@@ -16,6 +16,7 @@
 // with the shared state in paper_run.hpp (PaperRun) and the bookkeeping in
 // paper_report.hpp.
 #include "hybridsim/paper_command.hpp"
+#include "hybridsim/strict_options.hpp"
 
 #include "hybridsim/paper_coulomb.hpp"
 #include "hybridsim/paper_discrepancies.hpp"
@@ -54,8 +55,8 @@ void introduction(PaperRun& run) {
 
 CLI::App* add_paper_command(CLI::App& app, PaperArguments& a) {
   auto* c = app.add_subcommand("paper", "reproduce the paper's figures and numbers into a folder");
-  c->add_option("--out", a.out, "output folder (created)")->required();
-  c->add_flag("--quick", a.quick, "shorter horizons, coarser steps, fewer samples (for tests)");
+  add_path_option(*c, "--out", a.out, "output folder (created)")->required();
+  add_boolean_flag(*c, "--quick", a.quick, "shorter horizons, coarser steps, fewer samples (for tests)");
   return c;
 }
 

@@ -6,17 +6,23 @@
 #include "hybridsim/arc_command.hpp"
 #include "hybridsim/output_paths.hpp"
 #include "hybridsim/plot_script.hpp"
+#include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
 
 CLI::App* add_plot_command(CLI::App& app, PlotArguments& a) {
   auto* c = app.add_subcommand("plot", "HyEQ-style plots of solution CSV files (matplotlib)");
-  c->add_option("files", a.files, "solution CSV files")->required();
+  c->add_option("files", a.files, "solution CSV files")->required()->each([](const std::string& file) {
+    option_path(file, "plot: files");
+  });
   c->add_option("--kind", a.kind, "t, j, 3d, phase or logdist")
       ->check(CLI::IsMember({"t", "j", "3d", "phase", "logdist"}));
-  c->add_option("--out", a.out, "figure file (.png or .svg)")->required();
-  c->add_option("--components", a.components, "components, comma separated (phase: two)");
-  c->add_option("--title", a.title, "figure title");
+  add_path_option(*c, "--out", a.out, "figure file (.png or .svg)")->required();
+  add_value_option(*c, "--components", a.components, "components, comma separated (phase: two)")
+      ->check(CLI::Validator(
+          [](std::string& text) { return text.empty() ? std::string("an empty list of components") : std::string(); },
+          ""));
+  add_value_option(*c, "--title", a.title, "figure title");
   return c;
 }
 

@@ -179,6 +179,12 @@ class Schema {
     if (n.kind != Kind::string) wrong_type(n, key, "a string");
     return n.text;
   }
+  // A file or folder name, as the command line's path options: not empty.
+  std::string path(const ConfigNode& n, const std::string& key) const {
+    const std::string p = string(n, key);
+    if (p.empty()) fail(n.pos, key + ": an empty file name");
+    return p;
+  }
   bool boolean(const ConfigNode& n, const std::string& key) const {
     if (n.kind != Kind::boolean) wrong_type(n, key, "true or false");
     return n.boolean;
@@ -216,26 +222,50 @@ class Schema {
     if (!m) fail(root.pos, "missing key 'model' (the model to run; see 'hybridsim list')");
     a.model = string(*m, "model");
     check(*m, "model", [&] { model_ = hybrid::models::make_model(a.model); });
-    if (const auto* p = root.find("parameters")) {
-      for (const auto& entry : table(*p, "parameters").entries) {
-        // (Not a structured binding: clang 14 cannot capture one in the lambda below.)
-        const std::string& name = entry.key;
-        const ConfigNode& value = entry.value;
-        const std::string key = "parameters." + name;
-        std::string text;
-        if (value.kind == Kind::string) {
-          text = value.text;
-          if (text == "nan" || text == "NaN" || text == "NAN") fail(value.pos, key + ": NaN is not allowed");
-        } else if (value.kind == Kind::integer || value.kind == Kind::floating) {
-          text = exact_text(number(value, key));
-        } else {
-          wrong_type(value, key, "a number or a string");
-        }
-        check(value, key, [&] { model_->set_parameter_text(name, text); });
-        a.params.push_back(name + "=" + text);
-      }
-    }
+    if (const auto* p = root.find("parameters")) read_parameters(table(*p, "parameters"), a);
     if (const auto* x = root.find("x0")) read_x0(*x, a);
+  }
+
+  // Every parameter's text first, then the model's validation of the whole
+  // set once (RunnableModel::set_parameters): the verdict does not depend on
+  // the keys' order, and it is the command line's for the same values.
+  void read_parameters(const ConfigNode& table, RunArguments& a) {
+    std::vector<std::pair<std::string, std::string>> assignments;
+    for (const auto& [name, value] : table.entries) {
+      const std::string key = "parameters." + name;
+      std::string text;
+      if (value.kind == Kind::string) {
+        text = value.text;
+        if (text == "nan" || text == "NaN" || text == "NAN") fail(value.pos, key + ": NaN is not allowed");
+      } else if (value.kind == Kind::integer || value.kind == Kind::floating) {
+        text = exact_text(number(value, key));
+      } else {
+        wrong_type(value, key, "a number or a string");
+      }
+      assignments.emplace_back(name, text);
+      a.params.push_back(name + "=" + text);
+    }
+    try {
+      model_->set_parameters(assignments);
+    } catch (const hybrid::InvalidArgument& e) {
+      // At the first key the message names (a bad value, an unknown name, a
+      // condition on several); at the table when it names none.
+      const std::string m = e.what();
+      for (const auto& [name, value] : table.entries) {
+        if (names_word(m, name)) fail(value.pos, "parameters." + name + ": " + m);
+      }
+      fail(table.pos, "parameters: " + m);
+    }
+  }
+  static bool names_word(const std::string& message, const std::string& word) {
+    if (word.empty()) return false;
+    auto is_name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    for (auto at = message.find(word); at != std::string::npos; at = message.find(word, at + 1)) {
+      const std::size_t after = at + word.size();
+      if ((at == 0 || !is_name_char(message[at - 1])) && (after == message.size() || !is_name_char(message[after])))
+        return true;
+    }
+    return false;
   }
 
   // x0 = [v1, v2, ...] or {name = v, ...}: one state; a list of those:
@@ -369,9 +399,9 @@ class Schema {
     const ConfigNode* dir = o.find("dir");
     const ConfigNode* csv = o.find("csv");
     const ConfigNode* summary = o.find("summary");
-    if (dir) a.out_dir = string(*dir, "output.dir");
-    if (csv) a.out_csv = string(*csv, "output.csv");
-    if (summary) a.summary = string(*summary, "output.summary");
+    if (dir) a.out_dir = path(*dir, "output.dir");
+    if (csv) a.out_csv = path(*csv, "output.csv");
+    if (summary) a.summary = path(*summary, "output.summary");
     if (dir) {
       // The folder is created just before the run; here only what can
       // already be known to fail.

@@ -1,19 +1,23 @@
 #include "hybridsim/run_options.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
 
 #include "hybrid/errors.hpp"
 #include "hybridsim/run_option_schema.hpp"
+#include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
 
 namespace {
 
-// One CLI11 option per declaration with a flag (run_option_schema.hpp).
-// CLI11 writes a variable only when its option is given, which is what
-// makes the override rule work (merge_command_line below).
+// One CLI11 option per declaration with a flag (run_option_schema.hpp),
+// each value read by the one parser (strict_options.hpp), given at most
+// once (--param and --x0 are lists). CLI11 writes a variable only when its
+// option is given, which is what makes the override rule work
+// (merge_command_line below).
 struct CliBinder {
   CLI::App& run;
   RunArguments& a;
@@ -30,35 +34,59 @@ struct CliBinder {
              o.flag, [&value, field](const std::string& text) { value = *field.value_of(text); }, o.help)
           ->check(CLI::IsMember(field.choice_texts()));
     } else if constexpr (std::is_same_v<T, bool>) {
-      run.add_flag(o.flag, value, o.help);
+      add_boolean_flag(run, o.flag, value, o.help);
     } else if constexpr (std::is_same_v<T, ProgressMode>) {
-      run.add_flag_function(
-          o.flag,
-          [&value](std::int64_t n) { value = n > 0   ? ProgressMode::always
-                                             : n < 0 ? ProgressMode::never
-                                                     : value; },
-          o.help);
+      add_progress_flag(o, value);
     } else if constexpr (is_optional_number_v<T>) {
       // Given: that value; not given: left unset (its own rule).
-      run.add_option_function<double>(
-          o.flag, [&value](double v) { value = v; }, o.help);
+      run.add_option_function<std::string>(
+             o.flag, [&value, flag = o.flag](const std::string& text) { value = option_number(text, flag, true); },
+             o.help)
+          ->type_name("FLOAT")
+          ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
     } else if constexpr (std::is_enum_v<typename F::choice_type>) {
       throw std::logic_error("the option " + o.flag + " holds an enum: declare its choices");
-    } else {
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+      if (o.flag == "--param") {
+        // NAME=VALUE with each name once, refused as soon as the words are read.
+        run.add_option_function<std::vector<std::string>>(
+               o.flag,
+               [&value, flag = o.flag](const std::vector<std::string>& texts) {
+                 parameter_assignments(texts, flag);
+                 value = texts;
+               },
+               o.help)
+            ->type_name("TEXT");
+        return;
+      }
       CLI::Option* opt = run.add_option(o.flag, value, o.help);
       // One value per flag: `--x0 1,0 MODEL` still reads MODEL as the model.
       if (o.one_value) opt->allow_extra_args(false);
-      if constexpr (std::is_same_v<T, std::uint64_t>) opt->check(non_negative());
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      // Texts: the model, the spans (parsed later, with the model) and the
+      // paths, whose empty name is refused here.
+      if (o.flag == "model" || o.flag == "--tspan" || o.flag == "--jspan") {
+        add_value_option(run, o.flag, value, o.help);
+      } else {
+        add_path_option(run, o.flag, value, o.help);
+      }
+    } else {
+      add_value_option(run, o.flag, value, o.help, F::checked_by_library);
     }
   }
 
-  static CLI::Validator non_negative() {
-    return CLI::Validator(
-        [](std::string& text) {
-          // CLI11 would wrap "-1" around to 2^64 - 1.
-          return text.find('-') == std::string::npos ? std::string() : "must be an integer >= 0, got '" + text + "'";
-        },
-        "UINT");
+  // --progress / --no-progress: one flag of two names (CLI11 sums their
+  // counts: +1, −1). No value (`--progress=abc` would reach std::stoll)
+  // and no repetition: `--progress --no-progress` has no meaning.
+  void add_progress_flag(const OptionInfo& o, ProgressMode& value) {
+    run.add_flag_function(
+           o.flag,
+           [&value](std::int64_t n) { value = n > 0   ? ProgressMode::always
+                                              : n < 0 ? ProgressMode::never
+                                                      : value; },
+           o.help)
+        ->disable_flag_override()
+        ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
   }
 };
 
@@ -85,7 +113,15 @@ RunArguments merge_command_line(RunArguments from_file, const std::vector<std::s
   std::vector<std::string> reversed(run_args.rbegin(), run_args.rend());
   again.parse(reversed);
   if (again.get_option("--param")->count() > 0) {
-    from_file.params.insert(from_file.params.begin(), file_params.begin(), file_params.end());
+    // The file's parameters that the command line does not name, then the
+    // command line's: every name once (configured_model refuses a repeat).
+    std::vector<std::string> kept;
+    const auto named = parameter_assignments(from_file.params, "--param");
+    for (const auto& [name, text] : parameter_assignments(file_params, "--param")) {
+      const bool overridden = std::any_of(named.begin(), named.end(), [&](const auto& n) { return n.first == name; });
+      if (!overridden) kept.push_back(name + "=" + text);
+    }
+    from_file.params.insert(from_file.params.begin(), kept.begin(), kept.end());
   }
   return from_file;
 }

@@ -30,7 +30,7 @@ enum class ProgressMode { automatic, always, never };
 struct RunArguments {
   std::string config;  // --config FILE (empty: none)
   std::string model;
-  std::vector<std::string> params;  // NAME=VALUE, applied in order (the last one of a name wins)
+  std::vector<std::string> params;  // NAME=VALUE, each name once, all applied before the model validates them
   std::vector<std::string> x0;      // one text per solution; empty: the model's default state
   std::string tspan = "0,10";
   std::string jspan = "0,1000";

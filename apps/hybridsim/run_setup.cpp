@@ -19,16 +19,16 @@ namespace hybridsim {
 
 std::unique_ptr<hybrid::RunnableModel> configured_model(const RunArguments& a) {
   auto model = hybrid::models::make_model(a.model);
-  for (const auto& p : a.params) {
-    const auto eq = p.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw hybrid::InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
-    const std::string name = p.substr(0, eq), text = p.substr(eq + 1);
-    if (text == "nan" || text == "NaN" || text == "NAN")
-      throw hybrid::InvalidArgument("--param " + name + ": NaN is not allowed");
-    model->set_parameter_text(name, text);
-  }
+  // All of them, then the model's validation once (the verdict does not
+  // depend on their order).
+  model->set_parameters(parameter_assignments(a.params, "--param"));
   return model;
+}
+
+void validate_simulator_options(const RunArguments& a) {
+  a.simulation.validate();
+  a.moreau.validate();
+  a.explore_limits.validate();
 }
 
 std::vector<std::vector<double>> initial_states(const RunArguments& a, const hybrid::RunnableModel& model) {

@@ -18,8 +18,15 @@
 
 namespace hybridsim {
 
-// make_model(a.model) with a.params applied in order.
+// make_model(a.model) with a.params, all applied before the model's
+// validation sees them (RunnableModel::set_parameters); a name given twice
+// is refused.
 std::unique_ptr<hybrid::RunnableModel> configured_model(const RunArguments& a);
+
+// Every simulator's options, also those the chosen back end does not use
+// (--dt with cvode): a run file's reader checks every key it is given, and
+// the same value gets the same verdict on the command line.
+void validate_simulator_options(const RunArguments& a);
 
 // One state per --x0 (the model's default state when there is none).
 std::vector<std::vector<double>> initial_states(const RunArguments& a, const hybrid::RunnableModel& model);

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string>
@@ -29,12 +30,50 @@ namespace hybrid::detail {
 // for a prompt cancel (4096 steps are well under a millisecond).
 inline constexpr long kProgressEvery = 4096;
 
+// The steps of a run on TSPAN [t0, T] with step h: N = ⌈(T − t0)/h⌉, at
+// least 1, the first N − 1 of length h and the last one ending at T
+// exactly (t_N = T, not t0 + N h): shortened when h does not divide the
+// span. A quotient within 1e-9 of an integer counts as that integer (0.3 /
+// 0.1 is 2.9999999999999996: three steps of h, the last one ending at 0.3
+// itself). N must fit the step counter (long): a larger one is refused with
+// the numbers, never wrapped around to one step.
+struct MoreauSteps {
+  long count = 1;
+  bool last_shortened = false;
+  double last_h = 0.0;  // the last step's length when shortened
+};
+
+inline MoreauSteps moreau_steps(const Horizon& horizon, double h) {
+  const double quotient = (horizon.t - horizon.t0) / h;
+  // 2^63 as a double: the first count a long cannot hold (NaN and ∞ fail too).
+  constexpr double kLimit = 9223372036854775808.0;
+  if (!(std::ceil(quotient - 1e-9) < kLimit)) {
+    std::ostringstream os;
+    os << "tspan [" << horizon.t0 << ", " << horizon.t << "] with h = " << h << " needs (T - t0)/h = " << quotient
+       << " steps, more than the step counter holds (" << std::numeric_limits<long>::max()
+       << "): give a larger h or a shorter tspan";
+    throw InvalidArgument(os.str());
+  }
+  MoreauSteps s;
+  s.count = std::max(1L, static_cast<long>(std::ceil(quotient - 1e-9)));
+  // The same expression as MoreauRun::time_of, so the same double.
+  const double last = horizon.t - (horizon.t0 + static_cast<double>(s.count - 1) * h);
+  if (last < h * (1.0 - 1e-9) && last > 0.0) {
+    s.last_shortened = true;
+    s.last_h = last;
+  } else if (!(last > 0.0) && s.count > 1) {
+    // Only by rounding, for counts beyond ~1e6: t_{N−1} already is T.
+    --s.count;
+  }
+  return s;
+}
+
 inline SimulationProgress moreau_progress(const Horizon& horizon, double t, long j) {
   SimulationProgress p;
   p.t = t;
   p.j = j;
-  // The last step may end up to one h past horizon.t (N = ⌈span / h⌉ steps):
-  // clamp, so the fraction stays in [0, 1].
+  // The last step ends at horizon.t exactly; the clamp keeps rounding of
+  // t0 + k h out of [0, 1].
   p.t_fraction = std::clamp((t - horizon.t0) / (horizon.t - horizon.t0), 0.0, 1.0);
   if (horizon.j != std::numeric_limits<long>::max() && horizon.j > horizon.j0) {
     p.j_fraction = static_cast<double>(j - horizon.j0) / static_cast<double>(horizon.j - horizon.j0);
@@ -62,11 +101,17 @@ class MoreauRun {
         in_D_(model.jump_set, options.set_tolerance),
         in_C_(model.flow_set, options.set_tolerance),
         x0_(x0),
+        steps_(moreau_steps(horizon, options.h)),
         j_(horizon.j0) {
-    // N steps of exactly h; t_k = t0 + k h is computed, never accumulated.
-    steps_ = static_cast<long>(std::ceil((horizon.t - horizon.t0) / options.h - 1e-9));
-    if (steps_ < 1) steps_ = 1;
-    const double reserve = std::min<double>(static_cast<double>(steps_ / options.sample_every) + 16.0, 5e7);
+    // Steps of exactly h, t_k = t0 + k h computed, never accumulated; a
+    // shortened last step has a stepper of its own (its h is in the
+    // stepper's constants), which takes over the running state of the first.
+    if (steps_.last_shortened) {
+      last_options_ = options;
+      last_options_.h = steps_.last_h;
+      last_stepper_.emplace(model, last_options_);
+    }
+    const double reserve = std::min<double>(static_cast<double>(steps_.count / options.sample_every) + 16.0, 5e7);
     r_.arc = HybridArc(n_, model.component_names);
     r_.arc.reserve(static_cast<std::size_t>(reserve));
     out_.multiplier.reserve(static_cast<std::size_t>(reserve));
@@ -83,7 +128,8 @@ class MoreauRun {
     VecN buf_a = Eigen::Map<const VecN>(x0_.data(), n()), buf_b(n());
     double* x = buf_a.data();
     double* xn = buf_b.data();
-    const long steps = steps_;
+    const long steps = steps_.count;
+    const long full_steps = steps_.last_shortened ? steps - 1 : steps;
     const bool has_progress = static_cast<bool>(options_.progress);
     // Countdowns instead of k % every: no integer division per step.
     long until_sample = options_.sample_every;
@@ -102,12 +148,17 @@ class MoreauRun {
         t = res.t;
         if (res.ended) break;
       }
-      if (k >= steps) {
-        t = time_of(k);
-        break;
+      if (k >= full_steps) {
+        if (k >= steps) {
+          t = time_of(k);
+          break;
+        }
+        if (!in_C.contains(x)) ++out_.steps_outside_C;
+        last_lambda = shortened_step(k, x, xn);
+      } else {
+        if (!in_C.contains(x)) ++out_.steps_outside_C;
+        last_lambda = stepper_.step(x, xn, out_.fixed_point_iterations);
       }
-      if (!in_C.contains(x)) ++out_.steps_outside_C;
-      last_lambda = stepper_.step(x, xn, out_.fixed_point_iterations);
       ++r_.stats.steps;
       if (!finite(xn)) {
         t = time_of(k);
@@ -147,8 +198,19 @@ class MoreauRun {
   // loops over components unroll.
   int n() const { return N == Eigen::Dynamic ? n_ : N; }
   // t_k = t0 + k h is formed only where it is used (jumps, the end, a
-  // sample): the same expression, so the same double.
-  double time_of(long k) const { return horizon_.t0 + static_cast<double>(k) * options_.h; }
+  // sample): the same expression, so the same double; t_N is T itself.
+  double time_of(long k) const {
+    return k >= steps_.count ? horizon_.t : horizon_.t0 + static_cast<double>(k) * options_.h;
+  }
+  // The last step, shortened to end at T (cold: once per run).
+  [[gnu::noinline]] double shortened_step(long k, const double* x, double* xn) {
+    if (k == 0) {
+      last_stepper_->start();  // the only step: Algorithm 1's first-step rule
+    } else {
+      last_stepper_->continue_run();
+    }
+    return last_stepper_->step(x, xn, out_.fixed_point_iterations);
+  }
   // x·0 is ±0 for a finite x and NaN for ±∞ or NaN, and NaN survives the
   // sum: one branch per step instead of one per component.
   bool finite(const double* x) const {
@@ -236,7 +298,9 @@ class MoreauRun {
   std::vector<double> successors_;
   MoreauResult out_;
   SimulationResult& r_ = out_.simulation;
-  long steps_ = 0;
+  const MoreauSteps steps_;
+  MoreauOptions last_options_{};                    // options_ with the shortened step's h
+  std::optional<MoreauStepper<N>> last_stepper_{};  // set when the last step is shortened
   long j_;
 };
 

@@ -123,6 +123,9 @@ class MoreauStepper {
   // advances x_c by Δt (s_0 − r) before the first velocity update; later
   // steps carry the running sum in φ. Call once, at the initial state.
   void start() { first_step_ = true; }
+  // Takes over a run after its first step (the shortened last step's
+  // stepper, moreau_loop.hpp): the running sum is then in the state's φ.
+  void continue_run() { first_step_ = false; }
 
  private:
   int n() const {

@@ -130,6 +130,72 @@ std::vector<BadInput> engine_option_cases() {
   };
 }
 
+// Issue 17, item 2 (strict input): one parser for every flag and key (the
+// classes of tests/apps/strict_input_test.cpp, one example each), every
+// option validated whether or not the back end uses it, duplicates and
+// empty paths refused, Moreau step counts that overflow refused.
+std::vector<BadInput> strict_input_cases() {
+  return {
+      {"ProgressFlagWithAValue",
+       {"run", "bouncing_ball", "--progress=abc"},
+       "progress was given a disallowed flag override"},
+      {"BooleanFlagNotTrueOrFalse",
+       {"run", "bouncing_ball", "--explore=yes"},
+       "--explore = yes is invalid: must be true or false"},
+      {"FlagGivenTwice", {"run", "bouncing_ball", "--explore", "--explore"}, "--explore"},
+      {"UnsignedOptionBeyond64Bits",
+       {"run", "bouncing_ball", "--seed", "18446744073709551616"},
+       "--seed = 18446744073709551616 is out of range: must be an integer from 0 to 9223372036854775807"},
+      {"IntegerOptionBeyondItsType",
+       {"run", "bouncing_ball", "--interior-samples", "2147483648"},
+       "--interior-samples = 2147483648 is out of range: must be an integer from -2147483648 to 2147483647"},
+      {"IntegerOptionGivenAFloat",
+       {"run", "bouncing_ball", "--threads", "1e400"},
+       "--threads = 1e400 is not an integer"},
+      {"IntegerOptionEmpty", {"run", "bouncing_ball", "--threads", ""}, "--threads: empty value, expected an integer"},
+      {"NumberOptionBeyondTheLargestDouble",
+       {"run", "bouncing_ball", "--max-step", "1e400"},
+       "--max-step = 1e400 is out of range (beyond the largest double; inf is written inf)"},
+      {"NumberOptionEmpty", {"run", "bouncing_ball", "--rtol", ""}, "--rtol: empty value, expected a number"},
+      {"TspanEndBeyondTheLargestDouble",
+       {"run", "bouncing_ball", "--tspan", "0,1e400"},
+       "--tspan end: '1e400' is out of range"},
+      {"ParameterGivenTwice",
+       {"run", "bouncing_ball", "--param", "gravity=9", "--param", "gravity=8"},
+       "--param: gravity is given twice (gravity=9, then gravity=8)"},
+      {"MoreauOptionWithCvode",
+       {"run", "bouncing_ball", "--theta", "0.2"},
+       "theta = 0.2 is invalid: must be in [0.5, 1]"},
+      {"MoreauStepCountOverflows",
+       {"run", "pid-coulomb", "--solver", "moreau", "--dt", "1e-9", "--tspan", "0,1e10"},
+       "needs (T - t0)/h = 1e+19 steps, more than the step counter holds (9223372036854775807)"},
+      {"ConfigEmptyPath", {"run", "--config", ""}, "--config: an empty file name"},
+      {"ConfigKeyEmptyCsvPath",
+       {"run", "--config", "bad_cfg_empty_csv.toml"},
+       "bad_cfg_empty_csv.toml:3:1: output.csv: an empty file name"},
+      {"ConfigKeyEmptyDirPath",
+       {"run", "--config", "bad_cfg_empty_dir.json"},
+       "bad_cfg_empty_dir.json:1:39: output.dir: an empty file name"},
+      {"ArcEmptyInputPath", {"arc", "stats", ""}, "file: an empty file name"},
+      {"PlotEmptyComponents",
+       {"plot", "bad_input_ok.csv", "--out", "bad_input_ok.png", "--components", ""},
+       "an empty list of components"},
+      {"CheckSamplesBeyond64Bits",
+       {"check", "hdelta-coulomb", "--lyapunov", "Vbar27", "--samples", "18446744073709551616"},
+       "--samples = 18446744073709551616 is out of range"},
+      {"CheckRateNaN",
+       {"check", "hdelta-coulomb", "--lyapunov", "Vbar27", "--rate", "nan"},
+       "--rate: NaN is not allowed"},
+      {"CompareTauBeyondTheLargestDouble",
+       {"compare", "--inclusion", "pid-coulomb", "--automaton", "hdelta-coulomb", "--x0", "2,0,0", "--tau", "1e400"},
+       "--tau = 1e400 is out of range"},
+      {"ArcRestrictNaN", {"arc", "restrict", "bad_input_ok.csv", "--j", "nan,1"}, "--j: NaN is not allowed"},
+      {"PaperFlagWithAValue",
+       {"paper", "--out", "bad_input_paper", "--quick=yes"},
+       "--quick = yes is invalid: must be true or false"},
+  };
+}
+
 std::vector<BadInput> general_cases() {
   return {
       // --- commands and options (CLI11) ---
@@ -326,6 +392,8 @@ const std::vector<BadInput>& catalogue() {
     std::vector<BadInput> all = general_cases();
     const std::vector<BadInput> more = engine_option_cases();
     all.insert(all.end(), more.begin(), more.end());
+    const std::vector<BadInput> strict = strict_input_cases();
+    all.insert(all.end(), strict.begin(), strict.end());
     return all;
   }();
   return cases;
@@ -354,6 +422,8 @@ class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {
     write_file("bad_cfg_output_step.json", "{\"model\": \"bouncing_ball\", \"solver\": {\"output_step\": \"0.1\"}}\n");
     write_file("bad_cfg_zeno.toml", "model = \"bouncing_ball\"\n[solver]\nzeno_jumps = 0\n");
     write_file("bad_cfg_after_last_jump.toml", "model = \"bouncing_ball\"\n[solver]\nafter_last_jump = \"never\"\n");
+    write_file("bad_cfg_empty_csv.toml", "model = \"bouncing_ball\"\n[output]\ncsv = \"\"\n");
+    write_file("bad_cfg_empty_dir.json", "{\"model\": \"bouncing_ball\", \"output\": {\"dir\": \"\"}}\n");
     write_file("bad_cfg_writes_itself.toml",
                "model = \"bouncing_ball\"\n[output]\ncsv = \"bad_cfg_writes_itself.toml\"\n");
   }

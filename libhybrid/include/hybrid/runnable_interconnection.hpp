@@ -2,6 +2,7 @@
 // An interconnection in the catalogue: parameters by name, rebuilt by a
 // builder whenever a parameter changes (interconnections hold closures, so
 // "set a data member" does not apply).
+#include <algorithm>
 #include <functional>
 #include <map>
 
@@ -34,25 +35,12 @@ class RunnableInterconnection final : public RunnableModel {
   int dim() const override { return net_.dim(); }
   std::vector<std::string> component_names() const override { return erased_.component_names; }
   std::vector<ParameterInfo> parameters() const override { return params_; }
-  void set_parameter(const std::string& pname, double value) override {
-    for (auto& p : params_) {
-      if (p.name != pname) continue;
-      if (!std::isfinite(value))
-        throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
-      const double old = p.value;
-      p.value = value;
-      try {
-        rebuild();
-      } catch (...) {
-        p.value = old;
-        rebuild();
-        throw;
-      }
-      return;
-    }
-    std::string known;
-    for (const auto& p : params_) known += (known.empty() ? "" : ", ") + p.name;
-    throw InvalidArgument("model " + name_ + " has no parameter '" + pname + "' (known: " + known + ")");
+  void set_parameter(const std::string& pname, double value) override { set_parameters_to({{pname, value}}); }
+  // All values first, then one rebuild (the builder's checks see the whole set).
+  void set_parameters(const std::vector<std::pair<std::string, std::string>>& assignments) override {
+    std::vector<std::pair<std::string, double>> values;
+    for (const auto& [pname, text] : assignments) values.emplace_back(pname, parameter_value(pname, text));
+    set_parameters_to(values);
   }
   std::vector<double> default_initial_state() const override {
     std::vector<double> x = x0_;
@@ -70,6 +58,30 @@ class RunnableInterconnection final : public RunnableModel {
   ErasedModel erased() const override { return erased_; }
 
  private:
+  void set_parameters_to(const std::vector<std::pair<std::string, double>>& values) {
+    const std::vector<ParameterInfo> old = params_;
+    for (const auto& [pname, value] : values) {
+      auto p = std::find_if(params_.begin(), params_.end(), [&](const ParameterInfo& q) { return q.name == pname; });
+      if (p == params_.end()) {
+        params_ = old;
+        std::string known;
+        for (const auto& q : params_) known += (known.empty() ? "" : ", ") + q.name;
+        throw InvalidArgument("model " + name_ + " has no parameter '" + pname + "' (known: " + known + ")");
+      }
+      if (!std::isfinite(value)) {
+        params_ = old;
+        throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not finite");
+      }
+      p->value = value;
+    }
+    try {
+      rebuild();
+    } catch (...) {
+      params_ = old;
+      rebuild();
+      throw;
+    }
+  }
   void rebuild() {
     std::map<std::string, double> values;
     for (const auto& p : params_) values[p.name] = p.value;

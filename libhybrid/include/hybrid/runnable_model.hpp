@@ -11,6 +11,7 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <functional>
@@ -55,10 +56,25 @@ class RunnableModel {
   // The command-line form NAME=TEXT: a number, or one of a choice
   // parameter's names. Errors name the parameter and the accepted values.
   virtual void set_parameter_text(const std::string& name, const std::string& text) {
+    set_parameter(name, parameter_value(name, text));
+  }
+  // Several NAME=TEXT at once: every value is read and assigned first, then
+  // the model's own validation sees the whole set once, so the verdict does
+  // not depend on the order (kp = 0.5 with ki = 1 is valid whichever is
+  // named first; one at a time, kp = 0.5 meets the default ki). A refused
+  // set leaves the model unchanged. The default, for a model without a
+  // whole-set check, assigns one at a time, in order.
+  virtual void set_parameters(const std::vector<std::pair<std::string, std::string>>& assignments) {
+    for (const auto& [name, text] : assignments) set_parameter_text(name, text);
+  }
+  // TEXT as the value of parameter NAME (a number, or a choice's index);
+  // throws InvalidArgument naming the parameter. NAME need not exist (the
+  // assignment then says so).
+  double parameter_value(const std::string& name, const std::string& text) const {
     for (const auto& p : parameters()) {
       if (p.name != name || p.choices.empty()) continue;
       for (std::size_t i = 0; i < p.choices.size(); ++i) {
-        if (p.choices[i] == text) return set_parameter(name, static_cast<double>(i));
+        if (p.choices[i] == text) return static_cast<double>(i);
       }
       std::string known;
       for (const auto& c : p.choices) known += (known.empty() ? "" : "|") + c;
@@ -69,7 +85,7 @@ class RunnableModel {
     if (text.empty() || end != text.c_str() + text.size()) {
       throw InvalidArgument("parameter " + name + ": '" + text + "' is not a number");
     }
-    set_parameter(name, v);
+    return v;
   }
   virtual std::vector<double> default_initial_state() const = 0;
   virtual SimulationResult simulate(std::span<const double> x0, const Horizon& horizon,
@@ -117,9 +133,11 @@ std::vector<ParameterInfo> parameter_infos(const std::vector<ParamSpec<M>>& para
   return out;
 }
 
+// Assigns one parameter of `model` without the model's validation (the
+// caller validates: one value, or a whole set at once).
 template <class M>
-void set_model_parameter(const std::vector<ParamSpec<M>>& params, M& model, const std::string& model_name,
-                         const std::string& pname, double value) {
+void assign_model_parameter(const std::vector<ParamSpec<M>>& params, M& model, const std::string& model_name,
+                            const std::string& pname, double value) {
   for (const auto& p : params) {
     if (pname != p.name) continue;
     if (!std::isfinite(value)) {
@@ -129,16 +147,22 @@ void set_model_parameter(const std::vector<ParamSpec<M>>& params, M& model, cons
         (value < 0 || value >= static_cast<double>(p.choices.size()) || value != std::floor(value))) {
       throw InvalidArgument("parameter " + pname + " = " + std::to_string(value) + " is not a valid choice index");
     }
-    M candidate = model;
-    p.ref(candidate) = value;
-    if constexpr (SelfValidating<M>) candidate.validate();
-    model = candidate;
+    p.ref(model) = value;
     return;
   }
   std::string known;
   for (const auto& p : params) known += (known.empty() ? "" : ", ") + std::string(p.name);
   throw InvalidArgument("model " + model_name + " has no parameter '" + pname + "'" +
                         (known.empty() ? " (it has none)" : " (known: " + known + ")"));
+}
+
+template <class M>
+void set_model_parameter(const std::vector<ParamSpec<M>>& params, M& model, const std::string& model_name,
+                         const std::string& pname, double value) {
+  M candidate = model;
+  assign_model_parameter(params, candidate, model_name, pname, value);
+  if constexpr (SelfValidating<M>) candidate.validate();
+  model = candidate;
 }
 
 // A model whose C or D reads a component past its state would read out of
@@ -171,6 +195,14 @@ class CatalogueModel : public RunnableModel {
   std::vector<ParameterInfo> parameters() const override { return parameter_infos(params_, model_); }
   void set_parameter(const std::string& pname, double value) override {
     set_model_parameter(params_, model_, name_, pname, value);
+  }
+  void set_parameters(const std::vector<std::pair<std::string, std::string>>& assignments) override {
+    M candidate = model_;
+    for (const auto& [pname, text] : assignments) {
+      assign_model_parameter(params_, candidate, name_, pname, this->parameter_value(pname, text));
+    }
+    if constexpr (SelfValidating<M>) candidate.validate();
+    model_ = candidate;
   }
   std::vector<double> default_initial_state() const override { return x0_; }
   const M& model() const { return model_; }

@@ -47,7 +47,8 @@ namespace hybrid::plugin {
 // leading_components and sampling; CertificateFunctions' generalized gradient).
 // 3: RunnableModelT and RunnableRelayModelT share the base CatalogueModel.
 // 4: ErasedModel's flow and jump (and ErasedRelayModel's jump) take (t, j).
-inline constexpr int kPluginAbiVersion = 4;
+// 5: RunnableModel::set_parameters (a whole set, validated once).
+inline constexpr int kPluginAbiVersion = 5;
 
 struct ModelEntry {
   std::string name;
