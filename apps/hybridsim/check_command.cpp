@@ -19,7 +19,8 @@ using namespace hybrid::verification;
 nlohmann::json vec(const std::vector<double>& v) { return v; }
 
 // Samples C and D in the box, checks the flow and jump conditions of V and
-// prints the verdict as JSON; exit status 0 when V passes, 1 when not.
+// prints the verdict as JSON; exit status 0 when V passes, 1 when not (also
+// when the model's or the certificate's code threw: verdict model_error).
 int sample_check_report(const CheckArguments& a, const RunnableModel& model, const Certificate& V,
                         const FlowCheckOptions& fo, const Box& box, const Projector& proj, const nlohmann::json& rate,
                         std::ostream& out) {
@@ -59,7 +60,11 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   j["jump_samples"] = has_jumps ? jump.samples : 0;
   if (has_jumps) j["jump"] = describe(jump);
   j["samples"] = flow.samples + (has_jumps ? jump.samples : 0);
-  j["verdict"] = holds ? "holds" : "fails";
+  // A certificate or model that threw at a sample: no verdict on V, the
+  // message and the sample (flow_counterexample / jump_counterexample).
+  const std::string& fault = !flow.model_error.empty() ? flow.model_error : jump.model_error;
+  if (!fault.empty()) j["model_error"] = fault;
+  j["verdict"] = !fault.empty() ? "model_error" : holds ? "holds" : "fails";
   out << j.dump(2) << "\n";
   return holds ? 0 : 1;
 }

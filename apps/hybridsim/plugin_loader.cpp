@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/model_error.hpp"
 #include "hybrid/models/registry.hpp"
 
 namespace hybridsim {
@@ -34,8 +35,8 @@ void load_one(const std::string& path) {
   hybrid::plugin::Registrar r;
   try {
     reg(r);
-  } catch (const std::exception& e) {
-    throw hybrid::InvalidArgument("--plugin " + path + ": registration failed: " + e.what());
+  } catch (...) {
+    throw hybrid::InvalidArgument("--plugin " + path + ": registration failed: " + hybrid::current_exception_message());
   }
   if (r.models.empty() && r.certificates.empty()) {
     throw hybrid::InvalidArgument("--plugin " + path + ": registers no model");

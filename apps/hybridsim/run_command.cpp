@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/model_error.hpp"
 #include "hybridsim/arc_command.hpp"
 #include "hybridsim/command_table.hpp"
 #include "hybridsim/output_paths.hpp"
@@ -68,6 +69,11 @@ int hybridsim_main(const std::vector<std::string>& raw_args, std::ostream& out, 
     return kBadInput;
   } catch (const std::exception& e) {
     err << "hybridsim: internal error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    // Not from a solution (the engine contains those: model_error), e.g. a
+    // plugin's parameter code: one line, never std::terminate.
+    err << "hybridsim: internal error: " << hybrid::current_exception_message() << "\n";
     return 1;
   }
 }

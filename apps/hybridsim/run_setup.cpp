@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -55,6 +56,32 @@ void check_output_grid(double output_step, const hybrid::Horizon& h) {
   os << "output_step = " << output_step << " is invalid: TSPAN [" << h.t0 << ", " << h.t << "] would hold " << samples
      << " grid samples (at most 1e7: give a larger step)";
   throw hybrid::InvalidArgument(os.str());
+}
+
+// The model's sets at x0 before the run, f(): whatever their code throws
+// (even an InvalidArgument: a set has no way to refuse x0) it throws again
+// in the run, which ends that solution with model_error
+// (hybrid/model_error.hpp): nullopt, and no warning is due.
+template <class F>
+std::optional<bool> unless_the_model_throws(F&& f) {
+  try {
+    return f();
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+// The model's own check of x0: InvalidArgument is its refusal (bad input,
+// exit 2); anything else is a fault the run reports (false).
+bool initial_check_ran(const hybrid::ErasedModel& erased, const std::vector<double>& x0) {
+  try {
+    erased.check_initial(erased.context, x0.data());
+    return true;
+  } catch (const hybrid::InvalidArgument&) {
+    throw;
+  } catch (...) {
+    return false;
+  }
 }
 
 }  // namespace
@@ -117,8 +144,9 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
   if (hybrid::solver_backend(a.solver).kind == hybrid::SolverKind::time_stepping) {
     if (const auto relay = model.relay()) {
       const double tol = hybrid::MoreauOptions{}.set_tolerance;  // Moreau's membership: one absolute tolerance
-      const bool inside = relay->flow_set.contains(x0.data(), tol) || relay->jump_set.contains(x0.data(), tol);
-      warn_outside_C_and_D(inside, model.component_names(), x0, label, err);
+      const auto inside = unless_the_model_throws(
+          [&] { return relay->flow_set.contains(x0.data(), tol) || relay->jump_set.contains(x0.data(), tol); });
+      if (inside) warn_outside_C_and_D(*inside, model.component_names(), x0, label, err);
     }
     return;
   }
@@ -126,10 +154,13 @@ void check_initial_state(const hybrid::RunnableModel& model, const RunArguments&
   const hybrid::ErasedModel erased = model.erased();
   // The model's own refusal comes first: an error, not a warning; so does
   // a bad option (the warning reads set_tolerance: a NaN would warn first).
-  if (erased.check_initial) erased.check_initial(erased.context, x0.data());
+  if (erased.check_initial && !initial_check_ran(erased, x0)) return;
   a.simulation.validate();
-  warn_outside_C_and_D(in_c_or_d(erased.flow_set, erased.jump_set, a.simulation.set_tolerance, x0, run_horizon(a)),
-                       model.component_names(), x0, label, err);
+  const hybrid::Horizon horizon = run_horizon(a);
+  const auto inside = unless_the_model_throws(
+      [&] { return in_c_or_d(erased.flow_set, erased.jump_set, a.simulation.set_tolerance, x0, horizon); });
+  if (!inside) return;
+  warn_outside_C_and_D(*inside, model.component_names(), x0, label, err);
 }
 
 std::optional<hybrid::ErasedRelayModel> require_relay(const hybrid::RunnableModel& model, const RunArguments& a) {

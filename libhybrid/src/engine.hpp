@@ -50,6 +50,8 @@ class Engine {
   };
 
   // hybrid_loop.cpp
+  void decide_and_advance();
+  void end_by_model_error();
   bool jump_from_here(bool flow_blocked, long& zeno_run, double& last_jump_t);
   void end_without_flow(bool in_c, bool flow_blocked);
   bool ended_in_accumulation();
@@ -170,6 +172,7 @@ class Engine {
   int stop_guard_ = -1;
   double stop_lo_ = 0.0, stop_hi_ = 0.0;
   std::string failure_;
+  bool segment_open_ = false;  // inside flow_segment(): its statistics are not yet added
 };
 
 }  // namespace hybrid::engine

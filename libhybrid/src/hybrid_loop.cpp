@@ -1,8 +1,10 @@
 // The hybrid loop (simulate_with.hpp states it): at every point decide
 // between a jump and a flow, and end the solution with its termination cause.
+#include <optional>
 #include <sstream>
 
 #include "engine.hpp"
+#include "hybrid/model_error.hpp"
 
 namespace hybrid {
 
@@ -104,6 +106,28 @@ SimulationResult Engine::run(std::span<const double> x0) {
 
   point_res_ = 0.0;  // x0 was given, not located: only rounding tolerances
   after_jump_ = false;
+  // Faults contained (model_error.hpp): whatever user code throws, from
+  // here or through the integrator, ends this solution only, with the
+  // samples stored so far. Zero-cost: the try block costs nothing per step.
+  try {
+    decide_and_advance();
+  } catch (...) {
+    end_by_model_error();
+  }
+  return std::move(r_);
+}
+
+// The user code threw: model_error with its message. A flow segment that
+// was running still counts in the statistics (its steps were taken).
+void Engine::end_by_model_error() {
+  end(TerminationCause::model_error, current_exception_message());
+  if (segment_open_) add_segment_stats();
+  segment_open_ = false;
+}
+
+// The loop of simulate_with.hpp from the current point until the solution
+// ends (r_.cause says why).
+void Engine::decide_and_advance() {
   bool flow_blocked = false;  // the last segment stopped: flow from here is not possible or not wanted
   long zeno_run = 0;
   double last_jump_t = -std::numeric_limits<double>::infinity();
@@ -130,13 +154,14 @@ SimulationResult Engine::run(std::span<const double> x0) {
       end(TerminationCause::t_reached, "reached the end of TSPAN");
       break;
     }
+    segment_open_ = true;
     const SegmentEnd seg = flow_segment();
+    segment_open_ = false;
     add_segment_stats();
     if (ended_by(seg)) break;
     flow_blocked = true;  // stopped or no_flow: decide at the top
     after_jump_ = false;  // x_ is the located point (stop_at set point_res_)
   }
-  return std::move(r_);
 }
 
 // x_ ∈ D and a jump is due: x_ ← G(x_), j_ ← j_ + 1, logged. False when the
@@ -287,6 +312,35 @@ void Engine::add_segment_stats() {
 
 }  // namespace engine
 
+namespace {
+
+// The model's check of x0: InvalidArgument is its refusal (bad input, for
+// the caller); any other exception is a fault of the check itself, whose
+// message this returns. nullopt: x0 accepted.
+std::optional<std::string> initial_check_fault(const ErasedModel& model, std::span<const double> x0) {
+  try {
+    model.check_initial(model.context, x0.data());
+    return std::nullopt;
+  } catch (const InvalidArgument&) {
+    throw;
+  } catch (...) {
+    return current_exception_message();
+  }
+}
+
+// The solution of a model whose initial-state check threw: x0 alone.
+SimulationResult x0_alone_by_fault(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
+                                   std::string message) {
+  SimulationResult r;
+  r.arc = HybridArc(model.dim, model.component_names);
+  r.arc.push_back(horizon.t0, horizon.j0, x0.data());
+  r.cause = TerminationCause::model_error;
+  r.message = std::move(message);
+  return r;
+}
+
+}  // namespace
+
 SimulationResult simulate_erased(const ErasedModel& model, std::span<const double> x0, const Horizon& horizon,
                                  const SimulationOptions& options, FlowIntegrator& integrator) {
   return detail::simulate_planned(model, x0, horizon, options, integrator, nullptr);
@@ -307,7 +361,9 @@ SimulationResult detail::simulate_planned(const ErasedModel& model, std::span<co
                             " is not finite");
     }
   }
-  if (model.check_initial) model.check_initial(model.context, x0.data());
+  if (model.check_initial) {
+    if (auto fault = initial_check_fault(model, x0)) return x0_alone_by_fault(model, x0, horizon, std::move(*fault));
+  }
   engine::Engine engine(model, horizon, options, integrator, plan);
   return engine.run(x0);
 }

@@ -75,7 +75,7 @@ constexpr EnumName<TerminationCause> kTerminationCauses[] = {
     {TerminationCause::t_reached, "t_reached"},           {TerminationCause::j_reached, "j_reached"},
     {TerminationCause::left_C_and_D, "left_C_and_D"},     {TerminationCause::state_not_finite, "state_not_finite"},
     {TerminationCause::solver_failure, "solver_failure"}, {TerminationCause::zeno_suspected, "zeno_suspected"},
-    {TerminationCause::cancelled, "cancelled"},
+    {TerminationCause::cancelled, "cancelled"},           {TerminationCause::model_error, "model_error"},
 };
 
 }  // namespace

@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "hybrid/solvers/sundials_compat.hpp"
@@ -117,9 +119,18 @@ struct CvodeIntegrator::Impl {
     roots_for = nullptr;
   }
 
+  // An exception from the model, caught in a callback (CVODE is C: nothing
+  // may unwind through it) and rethrown by advance() once CVode() returned.
+  std::exception_ptr fault;
+
   static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user) {
     auto* self = static_cast<Impl*>(user);
-    self->problem.rhs(self->problem.rhs_context, t, self->problem.j, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
+    try {
+      self->problem.rhs(self->problem.rhs_context, t, self->problem.j, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
+    } catch (...) {
+      self->fault = std::current_exception();
+      return -1;  // unrecoverable: CVode() returns at once
+    }
     for (int i = 0; i < self->dim; ++i) {
       if (!std::isfinite(N_VGetArrayPointer(dxdt)[i])) {
         self->nonfinite_rhs = true;  // remembered: CVODE's final flag may be a convergence failure
@@ -131,7 +142,12 @@ struct CvodeIntegrator::Impl {
   // CVODE's root function: the problem's event functions at y.
   static int root_values(sunrealtype t, N_Vector x, sunrealtype* r, void* user) {
     auto* self = static_cast<Impl*>(user);
-    self->problem.events(self->problem.event_context, t, N_VGetArrayPointer(x), r);
+    try {
+      self->problem.events(self->problem.event_context, t, N_VGetArrayPointer(x), r);
+    } catch (...) {  // a set's atom threw: as in rhs()
+      self->fault = std::current_exception();
+      return -1;
+    }
     return 0;
   }
 
@@ -247,6 +263,7 @@ StepReport CvodeIntegrator::advance() {
   const double tout = std::isfinite(s.t_stop) ? s.t_stop : s.t_start + 1e6 * (1.0 + std::abs(s.t_start));
   sunrealtype tret = 0.0;
   const int flag = CVode(s.mem, tout, s.y, &tret, CV_ONE_STEP);
+  if (s.fault) std::rethrow_exception(std::exchange(s.fault, nullptr));  // the engine ends the solution: model_error
   r.t = tret;
   r.x = N_VGetArrayPointer(s.y);
   sunrealtype hu = 0.0;

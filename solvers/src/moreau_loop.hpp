@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "hybrid/model_error.hpp"
 #include "moreau_stepper.hpp"
 #include "set_membership.hpp"
 
@@ -74,6 +75,15 @@ class MoreauRun {
   }
   MoreauRun(const MoreauRun&) = delete;
   MoreauRun& operator=(const MoreauRun&) = delete;
+
+  // run() was left by an exception from the model (model_error.hpp): the
+  // samples kept until then, model_error and the exception's message.
+  // Call inside the catch block.
+  MoreauResult ended_by_model_error() {
+    end(TerminationCause::model_error, current_exception_message());
+    r_.stats.segments = static_cast<long>(r_.events.size()) + 1;
+    return std::move(out_);
+  }
 
   MoreauResult run() {
     const SetMembership in_D = in_D_, in_C = in_C_;
@@ -244,7 +254,15 @@ template <int N>
 MoreauResult run_moreau(const ErasedRelayModel& model, std::span<const double> x0, const Horizon& horizon,
                         const MoreauOptions& options) {
   MoreauRun<N> run(model, x0, horizon, options);
-  return run.run();
+  // Outside run(): its hot loop keeps its state in registers, and a fault
+  // ends only this solution (an ensemble's others go on).
+  try {
+    return run.run();
+  } catch (const FixedPointNotConverged&) {
+    throw;  // the solver's own failure for these options: bad input
+  } catch (...) {
+    return run.ended_by_model_error();
+  }
 }
 
 }  // namespace hybrid::detail

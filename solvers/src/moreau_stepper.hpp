@@ -40,6 +40,13 @@ inline int unit_component(const std::vector<double>& c) {
   return idx;
 }
 
+// Algorithm 1's fixed point did not converge: the solver's own failure for
+// the options given (bad input, as ever), not a fault of the model, which
+// run_moreau (moreau_loop.hpp) tells apart from what the model throws.
+struct FixedPointNotConverged : InvalidArgument {
+  using InvalidArgument::InvalidArgument;
+};
+
 template <int N>
 class MoreauStepper {
  public:
@@ -235,8 +242,8 @@ class MoreauStepper {
   }
 
   [[noreturn, gnu::cold, gnu::noinline]] static void not_converged(long iterations) {
-    throw InvalidArgument("Algorithm 1 fixed point did not converge in max_fixed_point_iterations = " +
-                          std::to_string(iterations) + " (reduce mu)");
+    throw FixedPointNotConverged("Algorithm 1 fixed point did not converge in max_fixed_point_iterations = " +
+                                 std::to_string(iterations) + " (reduce mu)");
   }
 
   // The constants of step_physical, each formed as the formula writes it.

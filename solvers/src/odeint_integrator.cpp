@@ -200,7 +200,9 @@ StepReport OdeintIntegrator::advance() {
                                                      " of a step from t = " + number(t));
   } catch (const odeint::step_adjustment_error& e) {
     return s.failure(FlowFailure::error_test, std::string("ODEINT_STEP_ADJUSTMENT_ERROR: ") + e.what());
-  } catch (const std::exception& e) {
+  } catch (const odeint::odeint_error& e) {
+    // Odeint's own errors only: what the model throws reaches the engine,
+    // which ends the solution with model_error (model_error.hpp).
     return s.failure(FlowFailure::other, std::string("ODEINT_EXCEPTION: ") + e.what());
   }
   ++s.steps;

@@ -42,9 +42,9 @@ TEST(Options, HorizonErrors) {
 }
 
 TEST(Options, TerminationCauseNamesRoundTrip) {
-  for (auto c :
-       {TerminationCause::t_reached, TerminationCause::j_reached, TerminationCause::left_C_and_D,
-        TerminationCause::state_not_finite, TerminationCause::solver_failure, TerminationCause::zeno_suspected}) {
+  for (auto c : {TerminationCause::t_reached, TerminationCause::j_reached, TerminationCause::left_C_and_D,
+                 TerminationCause::state_not_finite, TerminationCause::solver_failure, TerminationCause::zeno_suspected,
+                 TerminationCause::cancelled, TerminationCause::model_error}) {
     EXPECT_EQ(termination_cause_from_string(to_string(c)), c);
   }
   EXPECT_THROW(termination_cause_from_string("done"), InvalidArgument);

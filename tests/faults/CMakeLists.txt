@@ -1,8 +1,8 @@
 # Fault injection on hybridsim's outputs (label `faults`): a full disk at
 # every byte count (an LD_PRELOAD shim that fails write/fsync with ENOSPC),
 # read-only targets, signals at random points of a write, two concurrent
-# writers, outputs that would overwrite inputs. Each prints "tried N,
-# handled M"; each takes seconds to a minute.
+# writers, outputs that would overwrite inputs, plugins whose models throw.
+# Each prints "tried N, handled M"; each takes seconds to a minute.
 add_library(hybrid_enospc_shim MODULE enospc_shim.cpp)
 target_link_libraries(hybrid_enospc_shim PRIVATE ${CMAKE_DL_LIBS})
 find_package(Python3 COMPONENTS Interpreter)
@@ -15,8 +15,11 @@ set_tests_properties(faults.readonly_targets_refused_before_the_run PROPERTIES S
 add_test(NAME faults.concurrent_runs_leave_one_pair COMMAND bash ${fault_dir}/concurrent.sh $<TARGET_FILE:hybridsim>)
 add_test(NAME faults.overwriting_an_input_refused
          COMMAND bash ${fault_dir}/overwrite_input.sh $<TARGET_FILE:hybridsim> $<TARGET_FILE:test_counter_plugin>)
+add_test(NAME faults.throwing_plugin_ends_only_its_solution
+         COMMAND bash ${fault_dir}/throwing_plugin.sh $<TARGET_FILE:hybridsim> $<TARGET_FILE:test_faulty_model_plugin>)
 set(fault_tests faults.full_disk_leaves_previous_files faults.readonly_targets_refused_before_the_run
-                faults.concurrent_runs_leave_one_pair faults.overwriting_an_input_refused)
+                faults.concurrent_runs_leave_one_pair faults.overwriting_an_input_refused
+                faults.throwing_plugin_ends_only_its_solution)
 if(Python3_Interpreter_FOUND)
   add_test(NAME faults.signals_leave_old_or_new_files
            COMMAND bash ${fault_dir}/signals.sh $<TARGET_FILE:hybridsim> ${Python3_EXECUTABLE} 150)

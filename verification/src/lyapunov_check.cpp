@@ -4,12 +4,25 @@
 #include <sstream>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/model_error.hpp"
 
 namespace hybrid::verification {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// User code (the model's maps and sets, V, its gradient, W): whatever it
+// throws becomes a ModelError, which the checks tell apart from their own
+// InvalidArgument (hybrid/model_error.hpp).
+template <class F>
+decltype(auto) user_code(F&& f) {
+  try {
+    return f();
+  } catch (...) {
+    throw ModelError(current_exception_message());
+  }
+}
 
 // Running sup / inf of a violation, with NaN counted as +∞ (never passes).
 struct Tally {
@@ -23,9 +36,15 @@ struct Tally {
     }
     r.least = std::min(r.least, violation);
   }
+  // User code threw at sample x: no verdict but a failing one, at x.
+  void fault(const ModelError& e, std::span<const double> x) {
+    r.model_error = e.what();
+    r.worst = kInf;
+    r.counterexample.assign(x.begin(), x.end());
+  }
   CheckReport finish(double tolerance, const std::string& what) {
     r.tolerance = tolerance;
-    r.holds = r.worst <= tolerance;
+    r.holds = r.worst <= tolerance && r.model_error.empty();
     r.what = what;
     return std::move(r);
   }
@@ -48,7 +67,7 @@ void require_samples(const StateSamples& s, int dim, const char* check) {
 
 void require_member(const StateSet& set, std::span<const double> x, double tol, std::size_t k, const char* check,
                     const char* set_name) {
-  if (tol < 0.0 || set.contains(x.data(), tol)) return;
+  if (tol < 0.0 || user_code([&] { return set.contains(x.data(), tol); })) return;
   std::ostringstream os;
   os.precision(17);
   os << check << ": sample " << k << " (";
@@ -66,7 +85,7 @@ class GradientSource {
   const std::vector<double>& at(std::span<const double> x) {
     v_.clear();
     if (c_.generalized_gradient) {
-      c_.generalized_gradient(x, v_);
+      user_code([&] { c_.generalized_gradient(x, v_); });
       if (v_.empty() || v_.size() % static_cast<std::size_t>(dim_) != 0) {
         throw InvalidArgument("certificate '" + c_.name + "': generalized_gradient gave " + std::to_string(v_.size()) +
                               " values (need a positive multiple of " + std::to_string(dim_) + ")");
@@ -75,16 +94,16 @@ class GradientSource {
     }
     v_.assign(static_cast<std::size_t>(dim_), 0.0);
     if (c_.gradient) {
-      c_.gradient(x, std::span<double>(v_));
+      user_code([&] { c_.gradient(x, std::span<double>(v_)); });
       return v_;
     }
     xp_.assign(x.begin(), x.end());
     for (int i = 0; i < dim_; ++i) {
       const double h = 1e-6 * (1.0 + std::abs(x[i]));
       xp_[i] = x[i] + h;
-      const double up = c_.V(xp_);
+      const double up = user_code([&] { return c_.V(xp_); });
       xp_[i] = x[i] - h;
-      const double down = c_.V(xp_);
+      const double down = user_code([&] { return c_.V(xp_); });
       xp_[i] = x[i];
       v_[i] = (up - down) / (2.0 * h);
     }
@@ -116,6 +135,49 @@ struct FlowData {
   void (*timed_flow)(const void*, double, long, const double*, double*) = nullptr;
 };
 
+// sup over ζ ∈ ∂V(x) and s ∈ Sign(cᵀx) of ⟨ζ, f⟩ − F⟨ζ, B⟩s + W at one
+// sample; `on_surface` counts the samples on the switching surface.
+double flow_violation(const FlowData& m, GradientSource& grad, std::span<const double> x, std::vector<double>& f,
+                      const FlowCheckOptions& o, long& on_surface) {
+  user_code([&] {
+    if (m.flow) {
+      m.flow(m.context, x.data(), f.data());
+    } else {
+      m.timed_flow(m.context, 0.0, 0, x.data(), f.data());
+    }
+  });
+  double s_fixed = 0.0;
+  bool set_valued = false;
+  if (m.B) {
+    double cx = 0.0;
+    for (int i = 0; i < m.dim; ++i) cx += m.c[i] * x[i];
+    if (std::abs(cx) <= o.relay_zero_tolerance) {
+      set_valued = true;
+      ++on_surface;
+    } else {
+      s_fixed = cx > 0.0 ? 1.0 : -1.0;
+    }
+  }
+  const double W = o.rate ? user_code([&] { return o.rate(x); }) : 0.0;
+  const auto& Z = grad.at(x);
+  double best = -kInf;
+  for (std::size_t z = 0; z < Z.size(); z += static_cast<std::size_t>(m.dim)) {
+    double a = 0.0, mag = 0.0, zB = 0.0;
+    for (int i = 0; i < m.dim; ++i) {
+      a += Z[z + i] * f[i];
+      mag += std::abs(Z[z + i] * f[i]);
+      if (m.B) zB += Z[z + i] * m.B[i];
+    }
+    // sup over s ∈ Sign(cᵀx) of a − F (ζ·B) s.
+    const double relay = m.B ? (set_valued ? m.F * std::abs(zB) : -m.F * zB * s_fixed) : 0.0;
+    double value = a + relay + W;
+    if (o.relative) value /= 1.0 + mag + m.F * std::abs(zB) + std::abs(W);
+    if (std::isnan(value)) value = kInf;
+    best = std::max(best, value);
+  }
+  return best;
+}
+
 CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSamples& samples,
                        const FlowCheckOptions& o, const char* kind) {
   require_samples(samples, m.dim, "check_flow");
@@ -125,42 +187,13 @@ CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSa
   long on_surface = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const auto x = samples[k];
-    require_member(*m.C, x, o.membership_tolerance, k, "check_flow", "C");
-    if (m.flow) {
-      m.flow(m.context, x.data(), f.data());
-    } else {
-      m.timed_flow(m.context, 0.0, 0, x.data(), f.data());
+    try {
+      require_member(*m.C, x, o.membership_tolerance, k, "check_flow", "C");
+      tally.add(flow_violation(m, grad, x, f, o, on_surface), x);
+    } catch (const ModelError& e) {
+      tally.fault(e, x);  // the samples after it are not checked
+      break;
     }
-    double s_fixed = 0.0;
-    bool set_valued = false;
-    if (m.B) {
-      double cx = 0.0;
-      for (int i = 0; i < m.dim; ++i) cx += m.c[i] * x[i];
-      if (std::abs(cx) <= o.relay_zero_tolerance) {
-        set_valued = true;
-        ++on_surface;
-      } else {
-        s_fixed = cx > 0.0 ? 1.0 : -1.0;
-      }
-    }
-    const double W = o.rate ? o.rate(x) : 0.0;
-    const auto& Z = grad.at(x);
-    double best = -kInf;
-    for (std::size_t z = 0; z < Z.size(); z += static_cast<std::size_t>(m.dim)) {
-      double a = 0.0, mag = 0.0, zB = 0.0;
-      for (int i = 0; i < m.dim; ++i) {
-        a += Z[z + i] * f[i];
-        mag += std::abs(Z[z + i] * f[i]);
-        if (m.B) zB += Z[z + i] * m.B[i];
-      }
-      // sup over s ∈ Sign(cᵀx) of a − F (ζ·B) s.
-      const double relay = m.B ? (set_valued ? m.F * std::abs(zB) : -m.F * zB * s_fixed) : 0.0;
-      double value = a + relay + W;
-      if (o.relative) value /= 1.0 + mag + m.F * std::abs(zB) + std::abs(W);
-      if (std::isnan(value)) value = kInf;
-      best = std::max(best, value);
-    }
-    tally.add(best, x);
   }
   std::ostringstream what;
   what << "flow condition sup <dV, f> + W <= " << number(o.tolerance) << (o.relative ? " (relative)" : "") << " of '"
@@ -185,23 +218,28 @@ CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSa
   const auto n = static_cast<std::size_t>(m.dim);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const auto x = samples[k];
-    require_member(*m.D, x, o.membership_tolerance, k, "check_jump", "D");
-    succ.clear();
-    m.jump(x.data(), succ);
-    if (succ.empty()) {
-      ++without;
-      continue;
+    try {
+      require_member(*m.D, x, o.membership_tolerance, k, "check_jump", "D");
+      succ.clear();
+      user_code([&] { m.jump(x.data(), succ); });
+      if (succ.empty()) {
+        ++without;
+        continue;
+      }
+      const double Vx = user_code([&] { return cert.V(x); });
+      double best = -kInf;
+      for (std::size_t s = 0; s + n <= succ.size(); s += n) {
+        ++successors;
+        double value = user_code([&] { return cert.V(std::span<const double>(succ.data() + s, n)); }) - Vx;
+        if (o.relative) value /= 1.0 + std::abs(Vx);
+        if (std::isnan(value)) value = kInf;
+        best = std::max(best, value);
+      }
+      tally.add(best, x);
+    } catch (const ModelError& e) {
+      tally.fault(e, x);  // the samples after it are not checked
+      break;
     }
-    const double Vx = cert.V(x);
-    double best = -kInf;
-    for (std::size_t s = 0; s + n <= succ.size(); s += n) {
-      ++successors;
-      double value = cert.V(std::span<const double>(succ.data() + s, n)) - Vx;
-      if (o.relative) value /= 1.0 + std::abs(Vx);
-      if (std::isnan(value)) value = kInf;
-      best = std::max(best, value);
-    }
-    tally.add(best, x);
   }
   std::ostringstream what;
   what << "jump condition sup V(g) - V(x) <= " << number(o.tolerance) << (o.relative ? " (relative)" : "") << " of '"
@@ -361,6 +399,7 @@ std::string describe(const CheckReport& r) {
   for (std::size_t i = 0; i < r.counterexample.size(); ++i) os << (i ? ", " : "") << r.counterexample[i];
   os.precision(6);
   os << "), samples " << r.samples << ", tolerance " << r.tolerance << ", " << (r.holds ? "holds" : "FAILS");
+  if (!r.model_error.empty()) os << " (model_error at that sample: " << r.model_error << ")";
   return os.str();
 }
 

@@ -19,6 +19,10 @@ enum class TerminationCause {
   solver_failure,    // the flow integrator failed; the message names its flag
   zeno_suspected,    // many jumps with (almost) no flow time between them
   cancelled,         // the progress callback asked to stop
+  // User code (a flow or jump map, a set's atom, an initial-state check)
+  // threw: the message is the exception's (model_error.hpp); the arc holds
+  // every sample stored before the throw.
+  model_error,
 };
 
 std::string_view to_string(TerminationCause cause);

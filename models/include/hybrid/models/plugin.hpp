@@ -47,7 +47,9 @@ namespace hybrid::plugin {
 // leading_components and sampling; CertificateFunctions' generalized gradient).
 // 3: RunnableModelT and RunnableRelayModelT share the base CatalogueModel.
 // 4: ErasedModel's flow and jump (and ErasedRelayModel's jump) take (t, j).
-inline constexpr int kPluginAbiVersion = 4;
+// 5: TerminationCause::model_error. A plugin's models run in the plugin's
+// own copy of the engine, which must contain their faults (model_error.hpp).
+inline constexpr int kPluginAbiVersion = 5;
 
 struct ModelEntry {
   std::string name;

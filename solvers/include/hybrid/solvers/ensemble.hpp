@@ -35,10 +35,12 @@ namespace hybrid {
 //
 // Throws InvalidArgument, before any run starts, for threads < 0, invalid
 // options or horizon, or an initial state of the wrong dimension or with a
-// non-finite component (the message names its index). An exception thrown
-// by a run (e.g. Algorithm 1's fixed point not converging) is rethrown
-// after all workers have stopped; when several runs fail, the one with the
-// smallest index wins, so the error too does not depend on the thread count.
+// non-finite component (the message names its index). A model that throws
+// ends its own run only, with TerminationCause::model_error
+// (hybrid/model_error.hpp); the other runs go on. Any other exception thrown
+// by a run is rethrown after all workers have stopped; when several runs
+// fail, the one with the smallest index wins, so the error too does not
+// depend on the thread count.
 std::vector<MoreauResult> simulate_moreau_ensemble(const ErasedRelayModel& model,
                                                    const std::vector<std::vector<double>>& initial_states,
                                                    const Horizon& horizon, const MoreauOptions& options,

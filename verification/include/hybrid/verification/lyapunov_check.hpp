@@ -80,6 +80,10 @@ struct CheckReport {
   double tolerance = 0.0;
   bool holds = false;  // worst ≤ tolerance
   std::string what{};  // the condition, the set, the gradient used, the counts
+  // Not empty: user code (the model's maps or sets, V, its gradient, the
+  // rate) threw at `counterexample`, with this message (model_error.hpp);
+  // worst is +∞, holds false, and the samples after it were not checked.
+  std::string model_error{};
 };
 
 struct FlowCheckOptions {
