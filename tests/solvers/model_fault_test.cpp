@@ -21,7 +21,9 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "hybrid/explore.hpp"
 #include "hybrid/simulate.hpp"
 #include "hybrid/solvers/ensemble.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
@@ -243,6 +245,38 @@ TEST(ModelFault, TheIntegratorRunsTheNextSolutionAfterAFault) {
     // x(10) = 10; 1e-9: rounding over ~100 steps.
     EXPECT_NEAR(next.arc.x(next.arc.size() - 1)[0], 10.0, 1e-9) << b.name;
   }
+}
+
+// x' = 1, C = {x <= 1}, D = {x >= 1}, G(x) = {0, 0.5}: two solutions from
+// x0 = 0 with JSPAN [0, 1]. After the jump at t = 1 the flow throws on the
+// branch that took 0.5 (x − (t − 1) = 0.5 > 0.25 there), not on the other.
+struct ThrowingBranch {
+  static constexpr int dim = 1;
+  static constexpr std::array<std::string_view, dim> components{"x"};
+  Vec<1> flow(const Vec<1>& x, double t, long j) const {
+    if (j == 1 && x[0] - (t - 1.0) > 0.25) throw std::runtime_error("branch 1 has no flow");
+    return Vec<1>{1.0};
+  }
+  std::vector<Vec<1>> jump(const Vec<1>&) const { return {Vec<1>{0.0}, Vec<1>{0.5}}; }
+  Set<1> flow_set() const { return at_most(0, 1.0); }
+  Set<1> jump_set() const { return at_least(0, 1.0); }
+};
+
+TEST(ModelFault, ExploreEndsOnlyTheThrowingBranch) {
+  CvodeIntegrator cvode;
+  const auto ex = explore_with(ThrowingBranch{}, Vec<1>{0.0}, Horizon{.t0 = 0.0, .t = 1.5, .j = 1}, {}, cvode);
+  ASSERT_EQ(ex.solutions.size(), 2u);
+  const SimulationResult& flows = ex.solutions[0].result;
+  const SimulationResult& throws = ex.solutions[1].result;
+  EXPECT_EQ(flows.cause, TerminationCause::t_reached) << flows.message;
+  EXPECT_EQ(throws.cause, TerminationCause::model_error);
+  EXPECT_EQ(throws.message, "branch 1 has no flow");
+  // It ends at the point after its jump: (t, j) = (1, 1), x = 0.5 (1e-9:
+  // the located jump time, to the integrator's resolution).
+  const std::size_t n = throws.arc.size();
+  EXPECT_EQ(throws.arc.j(n - 1), 1);
+  EXPECT_NEAR(throws.arc.t(n - 1), 1.0, 1e-9);
+  EXPECT_EQ(throws.arc.x(n - 1)[0], 0.5);
 }
 
 // Moreau: τ' = 1, v' = −v − F Sign(v) (B = c = e_v), with f(x) throwing
