@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -38,8 +39,11 @@ void emit(const hybrid::HybridArc& arc, const std::string& path, std::ostream& o
 // read_csv checks the format; a solution file must also lie on a hybrid time
 // domain: finite, nondecreasing t and nondecreasing j (else stats and
 // closeness would be computed on nonsense, e.g. negative flow lengths).
-hybrid::HybridArc read_solution_csv(const std::string& path) {
-  auto arc = hybrid::HybridArc::read_csv(path);
+hybrid::HybridArc read_solution_csv(const std::string& path, const InputLimits& limits) {
+  check_input_file(path, limits);
+  std::ifstream in(path);
+  if (!in) throw hybrid::InvalidArgument("cannot open '" + path + "' for reading");  // (read_csv(path)'s message)
+  auto arc = hybrid::HybridArc::read_csv(in, path, csv_read_limits(limits));
   for (std::size_t k = 0; k < arc.size(); ++k) {
     const std::string where = path + ": sample " + std::to_string(k + 1) + ": ";
     if (!std::isfinite(arc.t(k))) throw hybrid::InvalidArgument(where + "t is not finite");
@@ -59,6 +63,25 @@ hybrid::HybridArc read_solution_csv(const std::string& path) {
 namespace {
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// The grid t0 + k·dt (k = 0..n) and the arc on it, checked against the
+// memory budget before either is allocated: the grid's n + 1 times, and n + 1
+// samples plus two per jump (the policy `both`) in the resampled arc.
+hybrid::HybridArc resampled(const ArcArguments& a) {
+  const auto arc = read_solution_csv(a.input, a.limits);
+  if (!(a.dt > 0.0)) throw hybrid::InvalidArgument("--dt must be > 0");
+  const double t0 = arc.t(0), t1 = arc.end_time().t;
+  const double intervals = std::floor((t1 - t0) / a.dt * (1.0 + 1e-12));
+  std::ostringstream what;
+  what << "arc resample --dt " << a.dt << " on [" << t0 << ", " << t1 << "]";
+  const double samples = intervals + 1.0 + 2.0 * static_cast<double>(arc.jump_count());
+  check_memory_budget(what.str(), samples, arc_sample_bytes(arc.dim()) + 8.0, a.memory_budget);
+  const long n = static_cast<long>(intervals);
+  std::vector<double> grid;
+  grid.reserve(static_cast<std::size_t>(n) + 1);
+  for (long k = 0; k <= n; ++k) grid.push_back(std::min(t0 + k * a.dt, t1));
+  return hybrid::interpolate_on_grid(arc, grid, policy_from(a.policy));
+}
 
 }  // namespace
 
@@ -81,6 +104,7 @@ ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a) {
   c.resample->add_option("--policy", a.policy, "value at a jump instant: before, after, both, mean, nan")
       ->check(CLI::IsMember({"before", "after", "both", "mean", "nan"}));
   c.resample->add_option("--out", a.out, "output CSV (default: stdout)");
+  add_memory_budget_option(*c.resample, a.memory_budget);
   c.restrict = arc->add_subcommand("restrict", "keep a t-range and/or a j-range");
   c.restrict->add_option("file", a.input, "solution CSV")->required();
   c.restrict->add_option("--t", a.t_range, "T0,T1")->delimiter(',')->expected(2);
@@ -96,6 +120,9 @@ ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a) {
   c.closeness->add_option("file", a.input, "first solution CSV")->required();
   c.closeness->add_option("other", a.other, "second solution CSV")->required();
   c.closeness->add_option("--tau", a.tau, "hybrid-time window t + j <= tau (default: everything)");
+  for (CLI::App* command : {c.resample, c.restrict, c.select, c.stats, c.closeness}) {
+    add_input_limit_options(*command, a.limits);
+  }
   return c;
 }
 
@@ -103,17 +130,11 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
   if (!c.resample) return false;
   refuse_overwriting_inputs({{"--out", a.out}}, {a.input});  // (the CSV is read before it is written, still: a typo)
   if (c.resample->parsed()) {
-    const auto arc = read_solution_csv(a.input);
-    if (!(a.dt > 0.0)) throw hybrid::InvalidArgument("--dt must be > 0");
-    std::vector<double> grid;
-    const double t0 = arc.t(0), t1 = arc.end_time().t;
-    const long n = static_cast<long>(std::floor((t1 - t0) / a.dt * (1.0 + 1e-12)));
-    for (long k = 0; k <= n; ++k) grid.push_back(std::min(t0 + k * a.dt, t1));
-    emit(hybrid::interpolate_on_grid(arc, grid, policy_from(a.policy)), a.out, out);
+    emit(resampled(a), a.out, out);
     return true;
   }
   if (c.restrict->parsed()) {
-    auto arc = read_solution_csv(a.input);
+    auto arc = read_solution_csv(a.input, a.limits);
     if (!a.t_range.empty()) arc = hybrid::restrict_t(arc, a.t_range[0], a.t_range[1]);
     if (!a.j_range.empty()) {
       arc = hybrid::restrict_j(arc, static_cast<long>(a.j_range[0]), static_cast<long>(a.j_range[1]));
@@ -122,12 +143,12 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     return true;
   }
   if (c.select->parsed()) {
-    const auto arc = read_solution_csv(a.input);
+    const auto arc = read_solution_csv(a.input, a.limits);
     emit(hybrid::select_components(arc, a.components), a.out, out);
     return true;
   }
   if (c.stats->parsed()) {
-    const auto arc = read_solution_csv(a.input);
+    const auto arc = read_solution_csv(a.input, a.limits);
     nlohmann::json j;
     j["samples"] = arc.size();
     j["jumps"] = arc.jump_count();
@@ -144,8 +165,8 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     return true;
   }
   if (c.closeness->parsed()) {
-    const auto a1 = read_solution_csv(a.input);
-    const auto a2 = read_solution_csv(a.other);
+    const auto a1 = read_solution_csv(a.input, a.limits);
+    const auto a2 = read_solution_csv(a.other, a.limits);
     const auto rep = hybrid::verification::tau_epsilon_closeness(a1, a2, a.tau);
     nlohmann::json j;
     j["tau"] = a.tau;

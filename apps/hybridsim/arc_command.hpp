@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "hybrid/hybrid_arc.hpp"
+#include "hybridsim/input_limits.hpp"
+#include "hybridsim/memory_budget.hpp"
 
 namespace hybridsim {
 
@@ -17,6 +19,8 @@ struct ArcArguments {
   std::vector<double> t_range, j_range;
   std::vector<std::string> components;
   double tau = 1e300;
+  InputLimits limits;
+  std::uint64_t memory_budget = kDefaultMemoryBudget;
 };
 
 struct ArcCommands {
@@ -32,9 +36,10 @@ ArcCommands add_arc_commands(CLI::App& app, ArcArguments& a);
 // command (CLI11's own is less clear), or "" when the words may be parsed.
 std::string arc_word_problem(const std::vector<std::string>& args);
 
-// A solution CSV as every command reads it: read_csv's format, then a
-// hybrid time domain (finite t, j >= 0, neither going back).
-hybrid::HybridArc read_solution_csv(const std::string& path);
+// A solution CSV as every command reads it: a regular file within the input
+// limits (input_limits.hpp), read_csv's format, then a hybrid time domain
+// (finite t, j >= 0, neither going back).
+hybrid::HybridArc read_solution_csv(const std::string& path, const InputLimits& limits = {});
 
 // Runs the parsed arc subcommand; returns false when none was parsed.
 bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& out);

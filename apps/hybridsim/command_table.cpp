@@ -52,19 +52,20 @@ Command add_run(CLI::App& program, const CommandContext& c) {
   auto a = std::make_shared<RunArguments>();
   auto* run = program.add_subcommand("run", "simulate one model, from one or several initial states");
   add_run_options(*run, *a);
-  return {
-      run, [a, run, &c] {
-        if (a->config.empty()) {
-          // (An empty MODEL is given, and then an unknown model.)
-          if (run->get_option("model")->count() == 0) {
-            throw hybrid::InvalidArgument("run needs a model: hybridsim run MODEL [options] (or --config FILE)");
-          }
-          return run_model(*a, c.out, c.err);
-        }
-        // The file's run, then the command line's options on top of it.
-        const auto run_word = std::find(c.args.begin(), c.args.end(), "run");
-        return run_model(merge_command_line(load_run_config(a->config), {run_word + 1, c.args.end()}), c.out, c.err);
-      }};
+  return {run, [a, run, &c] {
+            if (a->config.empty()) {
+              // (An empty MODEL is given, and then an unknown model.)
+              if (run->get_option("model")->count() == 0) {
+                throw hybrid::InvalidArgument("run needs a model: hybridsim run MODEL [options] (or --config FILE)");
+              }
+              return run_model(*a, c.out, c.err);
+            }
+            // The file's run, then the command line's options on top of it.
+            const auto run_word = std::find(c.args.begin(), c.args.end(), "run");
+            return run_model(
+                merge_command_line(load_run_config(a->config, a->max_input_bytes), {run_word + 1, c.args.end()}), c.out,
+                c.err);
+          }};
 }
 
 // A command whose arguments struct is bound by its own add_X_command.

@@ -87,6 +87,17 @@ struct Ensemble {
     names = model.component_names();
   }
 
+  // Without --out a solution's arc is not written: it keeps only what is
+  // reported (summary_json.hpp), watched through its own model.
+  template <class Options>
+  Options recording_for(Options o, const hybrid::RunnableModel& m) const {
+    if (a.out_csv.empty()) {
+      o.recording = hybrid::ArcRecording::flow_interval_ends;
+      o.recording_watch = settling_watch(m, a.settle_threshold);
+    }
+    return o;
+  }
+
   // Solution k, on a worker thread: its own model and its own integrator,
   // as the single run from the same x0 has.
   Finished solve(std::size_t k) const {
@@ -94,12 +105,12 @@ struct Ensemble {
     hybrid::SimulationResult result;
     std::optional<long> steps_outside_C;
     if (moreau) {
-      auto r = hybrid::simulate_moreau(*m.relay(), states[k], horizon, *moreau);
+      auto r = hybrid::simulate_moreau(*m.relay(), states[k], horizon, recording_for(*moreau, m));
       steps_outside_C = r.steps_outside_C;
       result = std::move(r.simulation);
     } else {
       const std::unique_ptr<hybrid::FlowIntegrator> integrator = backend.make_integrator();
-      result = m.simulate(states[k], horizon, options, *integrator);
+      result = m.simulate(states[k], horizon, recording_for(options, m), *integrator);
     }
     nlohmann::json e = summary_json(m, result, a.settle_threshold);
     // Said once for the whole ensemble, at the top of the summary.

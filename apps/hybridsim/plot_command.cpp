@@ -17,6 +17,7 @@ CLI::App* add_plot_command(CLI::App& app, PlotArguments& a) {
   c->add_option("--out", a.out, "figure file (.png or .svg)")->required();
   c->add_option("--components", a.components, "components, comma separated (phase: two)");
   c->add_option("--title", a.title, "figure title");
+  add_input_limit_options(*c, a.limits);
   return c;
 }
 
@@ -26,7 +27,7 @@ int run_plot(const PlotArguments& a, std::ostream& out) {
   // the script starts; the figure must not replace one of them.
   for (const auto& f : a.files) {
     if (!std::filesystem::exists(f)) throw hybrid::InvalidArgument("plot: no such file '" + f + "'");
-    read_solution_csv(f);
+    read_solution_csv(f, a.limits);
   }
   refuse_overwriting_inputs({{"--out", a.out}}, a.files);
   std::vector<std::string> args{"--kind", a.kind};

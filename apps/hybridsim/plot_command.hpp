@@ -7,11 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "hybridsim/input_limits.hpp"
+
 namespace hybridsim {
 
 struct PlotArguments {
   std::vector<std::string> files;
   std::string kind = "t", out, components, title;
+  InputLimits limits;  // of each CSV, checked before the script reads it
 };
 
 CLI::App* add_plot_command(CLI::App& app, PlotArguments& a);

@@ -15,6 +15,7 @@
 #include "hybrid/errors.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybridsim/config_document.hpp"
+#include "hybridsim/input_limits.hpp"
 #include "hybridsim/output_paths.hpp"
 #include "hybridsim/run_option_schema.hpp"
 
@@ -413,10 +414,11 @@ RunArguments parse_run_config(std::string_view text, ConfigFormat format, const 
   return Schema(file).read(root);
 }
 
-RunArguments load_run_config(const std::string& path) {
+RunArguments load_run_config(const std::string& path, std::uint64_t max_bytes) {
   const ConfigFormat format = config_format_of(path);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw hybrid::InvalidArgument("--config: '" + path + "' is a directory");
+  check_input_file(path, InputLimits{.max_bytes = max_bytes}, "--config: ");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw hybrid::InvalidArgument("--config: cannot open '" + path + "' for reading");
   const std::string text{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};

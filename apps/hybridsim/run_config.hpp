@@ -10,6 +10,7 @@
 // Horizon, ExploreLimits, the model's parameters and Ξ̄, output paths) —
 // also keys the chosen solver does not use. The first problem throws
 // hybrid::InvalidArgument with one line "FILE:LINE:COLUMN: KEY ...".
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -26,6 +27,8 @@ ConfigFormat config_format_of(const std::string& path);
 RunArguments parse_run_config(std::string_view text, ConfigFormat format, const std::string& file);
 
 // Reads `path` and parses it (format by extension).
-RunArguments load_run_config(const std::string& path);
+// A file past max_bytes, or not a regular file, is refused before it is read
+// (input_limits.hpp; `run --max-input-bytes` raises the limit).
+RunArguments load_run_config(const std::string& path, std::uint64_t max_bytes = std::uint64_t{1} << 30);
 
 }  // namespace hybridsim

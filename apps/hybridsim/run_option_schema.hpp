@@ -370,6 +370,13 @@ void visit_output_options(V& v) {
                .type = "number > 0",
                .by_hand = true},
     own(&A::settle_threshold));
+  // Bounded resources (command line only: the file is read under the limit).
+  v(OptionInfo{.flag = "--memory-budget",
+               .help = "refuse a run whose kept arcs would exceed this many bytes (default 4 GiB)"},
+    own(&A::memory_budget));
+  v(OptionInfo{.flag = "--max-input-bytes",
+               .help = "refuse a --config file larger than this many bytes (default 1 GiB)"},
+    own(&A::max_input_bytes));
 }
 
 // Every option, in the run file's order (the order of its key lists, of

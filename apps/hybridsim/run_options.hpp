@@ -20,6 +20,8 @@
 #include "hybrid/simulation_options.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/solver_registry.hpp"
+#include "hybridsim/input_limits.hpp"
+#include "hybridsim/memory_budget.hpp"
 
 namespace hybridsim {
 
@@ -50,6 +52,10 @@ struct RunArguments {
   ProgressMode progress = ProgressMode::automatic;
   int threads = 0;  // several x0: worker threads, 0 = std::thread::hardware_concurrency()
   double settle_threshold = 1e-3;
+  // Bounded resources: the arcs kept (memory_budget.hpp), the --config file
+  // (input_limits.hpp).
+  std::uint64_t memory_budget = kDefaultMemoryBudget;
+  std::uint64_t max_input_bytes = InputLimits{}.max_bytes;
 };
 
 // Declares the options of `run` (run_option_schema.hpp) on `run`, stored

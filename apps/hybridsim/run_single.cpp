@@ -16,6 +16,7 @@
 #include "hybrid/solvers/solver_registry.hpp"
 #include "hybridsim/atomic_output.hpp"
 #include "hybridsim/ensemble_run.hpp"
+#include "hybridsim/memory_budget.hpp"
 #include "hybridsim/output_paths.hpp"
 #include "hybridsim/parallel_runs.hpp"
 #include "hybridsim/run_setup.hpp"
@@ -132,7 +133,11 @@ int run_moreau(const hybrid::RunnableModel& model, const std::vector<double>& x0
                std::ostream& out, std::ostream& err) {
   const auto relay = require_relay(model, a);
   hybrid::MoreauOptions mo = a.moreau;
-  mo.progress = progress;  // SIGINT cancels through it (every 4096 steps)
+  mo.progress = progress;   // SIGINT cancels through it (every 4096 steps)
+  if (a.out_csv.empty()) {  // no arc written: keep only what is reported (summary_json.hpp)
+    mo.recording = hybrid::ArcRecording::flow_interval_ends;
+    mo.recording_watch = settling_watch(model, a.settle_threshold);
+  }
   SigintScope sigint;
   const auto r = hybrid::simulate_moreau(*relay, x0, horizon, mo);
   nlohmann::json summary = summary_json(model, r.simulation, a.settle_threshold);
@@ -200,11 +205,12 @@ int run_model(RunArguments a, std::ostream& out, std::ostream& err) {
     throw hybrid::InvalidArgument("--settle-threshold = " + std::to_string(a.settle_threshold) +
                                   " is invalid: must be a finite number > 0");
   }
-  worker_threads(a.threads, states.size());  // refuses --threads < 0 also for one run
+  const int workers = worker_threads(a.threads, states.size());  // refuses --threads < 0 also for one run
   apply_output_dir(a.out_dir, a.out_csv, a.summary);
   check_writable("--out", a.out_csv);
   check_writable("--summary", a.summary);
   refuse_overwriting_inputs(output_files(a, states.size()), {a.config});
+  check_run_memory(a, static_cast<int>(model->component_names().size()), horizon, static_cast<std::size_t>(workers));
   if (states.size() > 1) return run_ensemble(a, states, out, err);
 
   // One initial state: the run as it has always been.
@@ -213,6 +219,10 @@ int run_model(RunArguments a, std::ostream& out, std::ostream& err) {
   ProgressLine progress(a.progress != ProgressMode::never);
   // SIGINT (Ctrl-C) cancels the run through the progress callback.
   options.progress = [&progress](const hybrid::SimulationProgress& p) { return !interrupted() && progress(p); };
+  if (a.out_csv.empty() && !a.explore) {  // no arc written: keep only what is reported (summary_json.hpp)
+    options.recording = hybrid::ArcRecording::flow_interval_ends;
+    options.recording_watch = settling_watch(*model, a.settle_threshold);
+  }
 
   check_initial_state(*model, a, x0, "x0", err);
   const hybrid::SolverBackend& backend = hybrid::solver_backend(a.solver);

@@ -44,7 +44,7 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
     j["settling_threshold"] = settle_threshold;
     j["settling_time"] = std::isfinite(t_settle) ? nlohmann::json(t_settle) : nlohmann::json(nullptr);
   }
-  j["samples"] = r.arc.size();
+  j["samples"] = r.arc.recorded_samples();
   j["stats"] = {{"steps", r.stats.steps},
                 {"rhs_evaluations", r.stats.rhs_evaluations},
                 {"guard_evaluations", r.stats.guard_evaluations},
@@ -53,6 +53,14 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
                 {"located_events", r.stats.located_events},
                 {"integrator_roots", r.stats.integrator_roots}};
   return j;
+}
+
+hybrid::ArcWatch settling_watch(const hybrid::RunnableModel& model, double settle_threshold) {
+  if (!model.distance_to_attractor(model.default_initial_state())) return {};  // no attractor: no settling time
+  // settling_time's test, negated: NaN counts as not settled.
+  return [&model, settle_threshold](std::span<const double> x) {
+    return !(*model.distance_to_attractor(x) <= settle_threshold);
+  };
 }
 
 }  // namespace hybridsim

@@ -12,4 +12,10 @@ namespace hybridsim {
 nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::SimulationResult& result,
                             double settle_threshold = 1e-3);
 
+// What a run without --out records (it writes no arc): the ends of each flow
+// interval, and the samples where |x|_A crosses settle_threshold, so the
+// summary and stdout are those of the full arc ("samples" counts every
+// sample recorded) in memory that grows with the jumps, not the horizon.
+hybrid::ArcWatch settling_watch(const hybrid::RunnableModel& model, double settle_threshold);
+
 }  // namespace hybridsim

@@ -32,7 +32,32 @@ void HybridArc::reserve(std::size_t samples) {
   x_.reserve(samples * static_cast<std::size_t>(dim_));
 }
 
+void HybridArc::set_recording(ArcRecording recording, ArcWatch watch) {
+  recording_ = recording;
+  watch_ = std::move(watch);
+}
+
 void HybridArc::push_back(double t, long j, const double* x) {
+  ++recorded_;
+  if (recording_ == ArcRecording::flow_interval_ends) {
+    const bool watched = watch_ && watch_({x, static_cast<std::size_t>(dim_)});
+    const bool changed = watched != watched_;
+    watched_ = watched;
+    // The latest sample of a flow interval replaces the previous latest,
+    // unless that one is fixed: the interval's first, a jump's pre-jump
+    // sample, either side of a change of the watch.
+    if (!empty() && j == j_.back() && !changed && size() > fixed_) {
+      t_.back() = t;
+      std::copy(x, x + dim_, x_.end() - dim_);
+      return;
+    }
+    const bool fix = empty() || j != j_.back() || changed;
+    t_.push_back(t);
+    j_.push_back(j);
+    x_.insert(x_.end(), x, x + dim_);
+    if (fix) fixed_ = size();
+    return;
+  }
   t_.push_back(t);
   j_.push_back(j);
   x_.insert(x_.end(), x, x + dim_);
@@ -163,11 +188,37 @@ void HybridArc::write_csv(const std::string& path) const {
   }
 }
 
-HybridArc HybridArc::read_csv(std::istream& is, const std::string& source) {
+namespace {
+
+// std::getline, but refusing a line past `max` bytes before reading it all
+// (/dev/zero or a sparse file has no line end: getline would grow without
+// bound). False at the end of the input with nothing read, as getline.
+bool bounded_getline(std::istream& is, std::string& line, std::size_t max, const std::string& source, long row) {
+  line.clear();
+  std::streambuf* buf = is.rdbuf();
+  for (;;) {
+    const int c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      is.setstate(std::ios::eofbit);
+      return !line.empty();
+    }
+    if (c == '\n') return true;
+    if (line.size() >= max) {
+      throw InvalidArgument(source + ":" + std::to_string(row) + ": a line longer than " + std::to_string(max) +
+                            " bytes (not a solution CSV?)");
+    }
+    line.push_back(static_cast<char>(c));
+  }
+}
+
+}  // namespace
+
+HybridArc HybridArc::read_csv(std::istream& is, const std::string& source, const CsvReadLimits& limits) {
   std::string line;
+  long line_number = 0;
   // Windows line endings too: a line's trailing '\r' is not part of its last cell.
-  auto next_line = [&is, &line] {
-    if (!std::getline(is, line)) return false;
+  auto next_line = [&] {
+    if (!bounded_getline(is, line, limits.max_line_bytes, source, ++line_number)) return false;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
   };
@@ -201,6 +252,11 @@ HybridArc HybridArc::read_csv(std::istream& is, const std::string& source) {
       }
       return v;
     };
+    if (arc.size() >= limits.max_rows) {
+      throw InvalidArgument(source + ":" + std::to_string(row) + ": more than " + std::to_string(limits.max_rows) +
+                            " samples (the row limit" +
+                            (limits.how_to_raise.empty() ? "" : "; " + limits.how_to_raise) + ")");
+    }
     const double t = number(cells[0], 0);
     const double j = number(cells[1], 1);
     for (int i = 0; i < arc.dim(); ++i) x[i] = number(cells[i + 2], i + 2);

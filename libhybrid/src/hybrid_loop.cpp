@@ -90,6 +90,7 @@ void Engine::measure_current_point() {
 
 SimulationResult Engine::run(std::span<const double> x0) {
   r_.arc = HybridArc(n_, m_.component_names);
+  r_.arc.set_recording(o_.recording, o_.recording_watch);
   r_.guard_names = guards_.names(m_.component_names);
   t_ = h_.t0;
   j_ = h_.j0;

@@ -66,8 +66,13 @@ class MoreauRun {
     // N steps of exactly h; t_k = t0 + k h is computed, never accumulated.
     steps_ = static_cast<long>(std::ceil((horizon.t - horizon.t0) / options.h - 1e-9));
     if (steps_ < 1) steps_ = 1;
-    const double reserve = std::min<double>(static_cast<double>(steps_ / options.sample_every) + 16.0, 5e7);
+    // (Only the flow intervals' ends are kept with flow_interval_ends: the
+    // vectors grow with the jumps, not with the steps.)
+    const bool every = options.recording == ArcRecording::every_sample;
+    const double reserve =
+        every ? std::min<double>(static_cast<double>(steps_ / options.sample_every) + 16.0, 5e7) : 16.0;
     r_.arc = HybridArc(n_, model.component_names);
+    r_.arc.set_recording(options.recording, options.recording_watch);
     r_.arc.reserve(static_cast<std::size_t>(reserve));
     out_.multiplier.reserve(static_cast<std::size_t>(reserve));
     successors_.reserve(4 * static_cast<std::size_t>(n_));
@@ -157,8 +162,13 @@ class MoreauRun {
     return poison == poison;
   }
   void keep(double t, const double* x, double lambda) {
+    const std::size_t before = r_.arc.size();
     r_.arc.push_back(t, j_, x);
-    out_.multiplier.push_back(lambda);
+    if (r_.arc.size() > before) {
+      out_.multiplier.push_back(lambda);
+    } else {
+      out_.multiplier.back() = lambda;  // the arc replaced its latest sample (flow_interval_ends)
+    }
   }
   void end(TerminationCause cause, std::string message) {
     r_.cause = cause;

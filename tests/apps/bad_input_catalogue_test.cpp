@@ -6,9 +6,12 @@
 // the arc so far is kept and written.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -321,11 +324,56 @@ std::vector<BadInput> general_cases() {
   };
 }
 
+// Issue 17, item 4, bounded resources: inputs that never end or are too
+// large (refused before they are read: input_limits.hpp), outputs too large
+// for the memory budget (refused before they are allocated:
+// memory_budget.hpp). Each used to hang or grow to gigabytes.
+std::vector<BadInput> bounded_resource_cases() {
+  return {
+      {"ArcStatsDevZero", {"arc", "stats", "/dev/zero"}, "'/dev/zero' is a character device, not a regular file"},
+      {"ArcStatsFifo", {"arc", "stats", "bad_input_fifo.csv"}, "'bad_input_fifo.csv' is a FIFO"},
+      {"ArcStatsDirectory", {"arc", "stats", "."}, "'.' is a directory, not a regular file"},
+      {"ArcStatsSparsePastTheByteLimit",
+       {"arc", "stats", "bad_input_sparse.csv"},
+       "'bad_input_sparse.csv' has 2147483648 bytes, more than the limit 1073741824 (--max-input-bytes raises it)"},
+      {"ArcStatsPastARaisedByteLimit",
+       {"arc", "stats", "bad_input_ok.csv", "--max-input-bytes", "10"},
+       "more than the limit 10"},
+      {"ArcStatsZerosWithoutLineEnd",
+       {"arc", "stats", "bad_input_zeros.csv"},
+       "bad_input_zeros.csv:1: a line longer than 1048576 bytes"},
+      {"ArcStatsPastTheRowLimit",
+       {"arc", "stats", "bad_input_ok.csv", "--max-rows", "3"},
+       "bad_input_ok.csv:5: more than 3 samples (the row limit; --max-rows raises it)"},
+      {"ArcClosenessSecondIsAFifo", {"arc", "closeness", "bad_input_ok.csv", "bad_input_fifo.csv"}, "is a FIFO"},
+      {"PlotDevZero", {"plot", "/dev/zero", "--out", "bad_input_zero.png"}, "'/dev/zero' is a character device"},
+      {"ConfigFifo", {"run", "--config", "bad_cfg_fifo.toml"}, "--config: 'bad_cfg_fifo.toml' is a FIFO"},
+      {"ConfigPastARaisedByteLimit",
+       {"run", "--config", "bad_cfg_key.toml", "--max-input-bytes", "10"},
+       "--config: 'bad_cfg_key.toml' has 46 bytes, more than the limit 10"},
+      // 2·10⁹ grid points of 32 bytes: 64 GB.
+      {"ArcResampleGridOverTheBudget",
+       {"arc", "resample", "bad_input_ok.csv", "--dt", "1e-9"},
+       "would hold about 2e+09 samples of 32 bytes (6.4e+10 bytes), more than the memory budget of 4294967296 bytes"},
+      {"RunOutputGridOverTheBudget",
+       {"run", "bouncing_ball", "--tspan", "0,10", "--output-step", "1e-5", "--memory-budget", "1000000", "--out",
+        "bad_input_never.csv"},
+       "--output-step 1e-05 would hold about 1e+06 samples of 32 bytes (3.2e+07 bytes), more than the memory budget"},
+      // 10¹² steps of h = 10⁻³ with --out (without, the run keeps only its ends).
+      {"MoreauToLargeTOverTheBudget",
+       {"run", "pid-coulomb", "--solver", "moreau", "--tspan", "0,1e9", "--out", "bad_input_never.csv"},
+       "--dt 0.001 would hold about 1e+12 samples of 48 bytes"},
+      {"MemoryBudgetZero", {"run", "bouncing_ball", "--memory-budget", "0"}, "--memory-budget"},
+      {"MaxRowsNegative", {"arc", "stats", "bad_input_ok.csv", "--max-rows", "-1"}, "--max-rows"},
+  };
+}
+
 const std::vector<BadInput>& catalogue() {
   static const std::vector<BadInput> cases = [] {
     std::vector<BadInput> all = general_cases();
-    const std::vector<BadInput> more = engine_option_cases();
-    all.insert(all.end(), more.begin(), more.end());
+    for (const auto& more : {engine_option_cases(), bounded_resource_cases()}) {
+      all.insert(all.end(), more.begin(), more.end());
+    }
     return all;
   }();
   return cases;
@@ -356,6 +404,20 @@ class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {
     write_file("bad_cfg_after_last_jump.toml", "model = \"bouncing_ball\"\n[solver]\nafter_last_jump = \"never\"\n");
     write_file("bad_cfg_writes_itself.toml",
                "model = \"bouncing_ball\"\n[output]\ncsv = \"bad_cfg_writes_itself.toml\"\n");
+    // Bounded resources: FIFOs (never opened: nothing writes to them), a
+    // sparse file past the 1 GiB limit and 2 MiB of zeros (no disk blocks).
+    for (const char* fifo : {"bad_input_fifo.csv", "bad_cfg_fifo.toml"}) {
+      if (::mkfifo(fifo, 0600) != 0 && errno != EEXIST) ADD_FAILURE() << "mkfifo " << fifo;
+    }
+    sized_file("bad_input_sparse.csv", std::uintmax_t{2} << 30);
+    sized_file("bad_input_zeros.csv", std::uintmax_t{2} << 20);
+  }
+  // A file of `bytes` zeros, sparse (resize_file writes none of them).
+  static void sized_file(const std::string& path, std::uintmax_t bytes) {
+    const std::string tmp = path + ".tmp." + std::to_string(getpid());
+    std::ofstream{tmp}.close();
+    std::filesystem::resize_file(tmp, bytes);
+    std::filesystem::rename(tmp, path);
   }
 };
 

@@ -40,8 +40,9 @@ TEST(OptionSchema, FlagsAndKeysAreUnique) {
   });
   // What add_run_options declared by hand before the schema (29 flags, 30
   // keys), and issue 14's five: --set-tolerance, --zeno-jumps,
-  // --zeno-flow-time, --output-step, --after-last-jump.
-  EXPECT_EQ(flags.size(), 34u);
+  // --zeno-flow-time, --output-step, --after-last-jump; issue 17's
+  // --memory-budget and --max-input-bytes (command line only: no key).
+  EXPECT_EQ(flags.size(), 36u);
   EXPECT_EQ(keys.size(), 35u);  // the rows of docs/config.md's key table
 }
 

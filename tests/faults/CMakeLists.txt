@@ -15,8 +15,12 @@ set_tests_properties(faults.readonly_targets_refused_before_the_run PROPERTIES S
 add_test(NAME faults.concurrent_runs_leave_one_pair COMMAND bash ${fault_dir}/concurrent.sh $<TARGET_FILE:hybridsim>)
 add_test(NAME faults.overwriting_an_input_refused
          COMMAND bash ${fault_dir}/overwrite_input.sh $<TARGET_FILE:hybridsim> $<TARGET_FILE:test_counter_plugin>)
+# Bounded resources: /dev/zero, FIFOs, sparse files, grids over the memory
+# budget refused at once; Moreau to t = 1e9 without --out runs flat.
+add_test(NAME faults.bounded_inputs_and_memory COMMAND bash ${fault_dir}/bounded_inputs.sh $<TARGET_FILE:hybridsim>)
 set(fault_tests faults.full_disk_leaves_previous_files faults.readonly_targets_refused_before_the_run
-                faults.concurrent_runs_leave_one_pair faults.overwriting_an_input_refused)
+                faults.concurrent_runs_leave_one_pair faults.overwriting_an_input_refused
+                faults.bounded_inputs_and_memory)
 if(Python3_Interpreter_FOUND)
   add_test(NAME faults.signals_leave_old_or_new_files
            COMMAND bash ${fault_dir}/signals.sh $<TARGET_FILE:hybridsim> ${Python3_EXECUTABLE} 150)

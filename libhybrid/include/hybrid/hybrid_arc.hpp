@@ -5,17 +5,30 @@
 // j increases by one): a jump is two samples with the same t. The arc stores
 // states contiguously (sample k is x[k*dim .. k*dim+dim)) so appending a
 // sample never allocates once capacity is reserved.
+#include <cstddef>
 #include <functional>
 #include <iosfwd>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "hybrid/arc_recording.hpp"
 #include "hybrid/hybrid_time.hpp"
 
 namespace hybrid {
+
+// Limits of read_csv, so that a reader of an untrusted file stops early: a
+// line longer than max_line_bytes (e.g. /dev/zero, a sparse file: no line
+// ends) or more than max_rows samples is refused with the source and the
+// limit. The defaults are no limit.
+struct CsvReadLimits {
+  std::size_t max_line_bytes = std::numeric_limits<std::size_t>::max();
+  std::size_t max_rows = std::numeric_limits<std::size_t>::max();
+  std::string how_to_raise = {};  // appended to the row refusal: "--max-rows raises it"
+};
 
 class HybridArc {
  public:
@@ -27,6 +40,13 @@ class HybridArc {
   std::size_t size() const { return t_.size(); }
   bool empty() const { return t_.empty(); }
   void reserve(std::size_t samples);
+  // arc_recording.hpp; set before the first push_back. With
+  // flow_interval_ends every function below is exact except those that read
+  // between the ends of a flow interval (at(), evaluate(), write_csv() see
+  // only the kept samples); size() is the kept samples.
+  void set_recording(ArcRecording recording, ArcWatch watch = {});
+  // How many samples were pushed (size() with every_sample).
+  std::size_t recorded_samples() const { return recorded_; }
 
   void push_back(double t, long j, const double* x);
   template <class Derived>
@@ -78,7 +98,7 @@ class HybridArc {
   void write_csv(const std::string& path) const;
   // The inverse of write_csv (LF or CRLF line endings); errors name the
   // source, line and column.
-  static HybridArc read_csv(std::istream& is, const std::string& source = "csv");
+  static HybridArc read_csv(std::istream& is, const std::string& source = "csv", const CsvReadLimits& limits = {});
   static HybridArc read_csv(const std::string& path);
 
  private:
@@ -87,6 +107,11 @@ class HybridArc {
   std::vector<double> t_;
   std::vector<long> j_;
   std::vector<double> x_;
+  ArcRecording recording_ = ArcRecording::every_sample;
+  ArcWatch watch_;
+  bool watched_ = false;   // watch_ of the last sample
+  std::size_t fixed_ = 0;  // flow_interval_ends: samples [0, fixed_) are never overwritten
+  std::size_t recorded_ = 0;
 };
 
 }  // namespace hybrid

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "hybrid/arc_recording.hpp"
+
 namespace hybrid {
 
 // Rule on C ∩ D. `jump`: jump whenever x ∈ D (HyEQ rule = 1).
@@ -79,6 +81,11 @@ struct SimulationOptions {
   // Store every accepted integrator step as a sample (true), or only the
   // segment ends and events (false).
   bool store_steps = true;
+  // What the arc keeps of the samples above (arc_recording.hpp): all, or for
+  // a caller that reports only the end, the ends of each flow interval and
+  // the samples where recording_watch changes (O(jumps) memory).
+  ArcRecording recording = ArcRecording::every_sample;
+  ArcWatch recording_watch{};
   // Extra samples at these times (nondecreasing), from the integrator's
   // dense output, in addition to the steps (or instead of them with
   // store_steps = false): a solution on a caller's grid, e.g. to compare it

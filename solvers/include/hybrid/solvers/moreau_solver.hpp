@@ -71,6 +71,11 @@ struct MoreauOptions {
   // (not per step: it would cost more than a step), with t_fraction in
   // [0, 1], nondecreasing. Empty: no callback.
   std::function<bool(const SimulationProgress&)> progress{};
+  // What the arc (and `multiplier`) keep: every sample kept above, or the
+  // ends of each flow interval (arc_recording.hpp): O(jumps) memory for a
+  // caller that reports only the end of the solution.
+  ArcRecording recording = ArcRecording::every_sample;
+  ArcWatch recording_watch{};
 
   void validate() const;
 };
