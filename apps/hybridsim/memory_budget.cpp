@@ -36,6 +36,7 @@ void check_run_memory(const RunArguments& a, int dim, const hybrid::Horizon& hor
   os.precision(6);
   os << "run: TSPAN [" << horizon.t0 << ", " << horizon.t << "] with ";
   if (hybrid::solver_backend(a.solver).kind == hybrid::SolverKind::time_stepping) {
+    if (!(a.moreau.h > 0.0) || a.moreau.sample_every <= 0) return;  // MoreauOptions::validate() says why
     // N = ⌈span / h⌉ steps (moreau_loop.hpp's expression), every
     // sample_every-th kept and the first, each with its multiplier λ.
     samples = std::ceil(span / a.moreau.h - 1e-9) / static_cast<double>(a.moreau.sample_every) + 1.0;

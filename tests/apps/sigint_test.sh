@@ -42,4 +42,8 @@ interrupt() {
 # Event-driven (CVODE): restitution close to 1, huge spans.
 interrupt cvode "t,j,height,velocity" run bouncing_ball --param restitution=0.999999 --tspan 0,1e9 --jspan 0,1000000000
 # Moreau time-stepping: 1e13 steps (cancelled through MoreauOptions::progress).
-interrupt moreau "t,j,sigma,phi,v" run pid-coulomb --solver moreau --dt 1e-4 --tspan 0,1e9 --sample-every 1000
+# Its 1e10 kept samples (480 GB) would be refused before the run by the
+# 4 GiB memory budget (memory_budget.hpp): raised, for a run that is never
+# meant to end.
+interrupt moreau "t,j,sigma,phi,v" run pid-coulomb --solver moreau --dt 1e-4 --tspan 0,1e9 --sample-every 1000 \
+  --memory-budget 1000000000000000
