@@ -23,6 +23,7 @@ CLI::App* add_plot_command(CLI::App& app, PlotArguments& a) {
           [](std::string& text) { return text.empty() ? std::string("an empty list of components") : std::string(); },
           ""));
   add_value_option(*c, "--title", a.title, "figure title");
+  add_input_limit_options(*c, a.limits);
   return c;
 }
 
@@ -32,7 +33,7 @@ int run_plot(const PlotArguments& a, std::ostream& out) {
   // the script starts; the figure must not replace one of them.
   for (const auto& f : a.files) {
     if (!std::filesystem::exists(f)) throw hybrid::InvalidArgument("plot: no such file '" + f + "'");
-    read_solution_csv(f);
+    read_solution_csv(f, a.limits);
   }
   refuse_overwriting_inputs({{"--out", a.out}}, a.files);
   std::vector<std::string> args{"--kind", a.kind};

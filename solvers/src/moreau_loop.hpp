@@ -112,8 +112,13 @@ class MoreauRun {
       last_options_.h = steps_.last_h;
       last_stepper_.emplace(model, last_options_);
     }
-    const double reserve = std::min<double>(static_cast<double>(steps_.count / options.sample_every) + 16.0, 5e7);
+    // (Only the flow intervals' ends are kept with flow_interval_ends: the
+    // vectors grow with the jumps, not with the steps.)
+    const bool every = options.recording == ArcRecording::every_sample;
+    const double reserve =
+        every ? std::min<double>(static_cast<double>(steps_.count / options.sample_every) + 16.0, 5e7) : 16.0;
     r_.arc = HybridArc(n_, model.component_names);
+    r_.arc.set_recording(options.recording, options.recording_watch);
     r_.arc.reserve(static_cast<std::size_t>(reserve));
     out_.multiplier.reserve(static_cast<std::size_t>(reserve));
     successors_.reserve(4 * static_cast<std::size_t>(n_));
@@ -229,8 +234,13 @@ class MoreauRun {
     return poison == poison;
   }
   void keep(double t, const double* x, double lambda) {
+    const std::size_t before = r_.arc.size();
     r_.arc.push_back(t, j_, x);
-    out_.multiplier.push_back(lambda);
+    if (r_.arc.size() > before) {
+      out_.multiplier.push_back(lambda);
+    } else {
+      out_.multiplier.back() = lambda;  // the arc replaced its latest sample (flow_interval_ends)
+    }
   }
   void end(TerminationCause cause, std::string message) {
     r_.cause = cause;
