@@ -12,7 +12,7 @@ endif()
 option(HYBRID_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HYBRID_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(HYBRID_BUILD_APPS "Build the hybridsim program" ON)
-option(HYBRID_BUILD_FUZZ "Build the libFuzzer target of hybridsim's command line (clang only; fuzz/)" OFF)
+option(HYBRID_BUILD_FUZZ "Build the libFuzzer targets of hybridsim's command line and config parser (clang only; fuzz/)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -46,7 +46,9 @@ if(HYBRID_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(docs/examples)
 endif()
-if(HYBRID_BUILD_FUZZ AND HYBRID_BUILD_APPS)
+if(HYBRID_BUILD_APPS)
+  # The fuzz regression corpus is replayed in every build with tests; the
+  # libFuzzer targets need HYBRID_BUILD_FUZZ=ON and clang.
   add_subdirectory(fuzz)
 endif()
 

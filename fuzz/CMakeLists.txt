@@ -1,58 +1,49 @@
-# libFuzzer targets of hybridsim's command-line parser and of its config
-# file parser (run --config) (HYBRID_BUILD_FUZZ=ON, clang only). Use a build directory of its own: the libraries are compiled
-# with coverage instrumentation and ASan/UBSan there.
-#
-#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-#         -DHYBRID_BUILD_FUZZ=ON -DHYBRID_BUILD_BENCH=OFF
-#   cmake --build build/fuzz -j2 --target hybridsim_cli_fuzz hybridsim_config_fuzz
-#   (cd build/fuzz && ctest -L fuzz --output-on-failure)   # 60 s each
-if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(WARNING "HYBRID_BUILD_FUZZ needs clang (libFuzzer); the compiler is ${CMAKE_CXX_COMPILER_ID}: "
-                  "no fuzz target (configure with -DCMAKE_CXX_COMPILER=clang++)")
-  return()
-endif()
-
-set(hybrid_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
-# Coverage feedback from the code under test, not only from the harness.
-foreach(t hybrid_core hybrid_solvers hybrid_models hybrid_verification hybridsim_cli)
-  target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link ${hybrid_fuzz_sanitizers} -fno-omit-frame-pointer)
-  target_link_options(${t} INTERFACE ${hybrid_fuzz_sanitizers})
-endforeach()
-
-add_executable(hybridsim_cli_fuzz hybridsim_cli_fuzz.cpp)
-target_compile_options(hybridsim_cli_fuzz PRIVATE -fsanitize=fuzzer ${hybrid_fuzz_sanitizers} -fno-omit-frame-pointer)
-target_link_options(hybridsim_cli_fuzz PRIVATE -fsanitize=fuzzer ${hybrid_fuzz_sanitizers})
-target_link_libraries(hybridsim_cli_fuzz PRIVATE hybridsim_cli)
-
-add_executable(hybridsim_config_fuzz hybridsim_config_fuzz.cpp)
-target_compile_options(hybridsim_config_fuzz PRIVATE -fsanitize=fuzzer ${hybrid_fuzz_sanitizers} -fno-omit-frame-pointer)
-target_link_options(hybridsim_config_fuzz PRIVATE -fsanitize=fuzzer ${hybrid_fuzz_sanitizers})
-target_link_libraries(hybridsim_config_fuzz PRIVATE hybridsim_cli)
+# Fuzzing of hybridsim's command line and config parser (docs/user_guide.md,
+# "Developer checks"). Two parts:
+#  - in every build with tests, the regression corpus fuzz/regressions/{cli,config}
+#    is replayed through the fuzz harnesses by a plain main (replay_main.cpp),
+#    one CTest test per file (fuzz.replay.<harness>.<file>, label fuzz_replay):
+#    an input that once crashed fails the normal suite if it crashes again;
+#  - with HYBRID_BUILD_FUZZ=ON and clang, the libFuzzer targets themselves
+#    (libfuzzer_targets.cmake).
+# fuzz/regressions/pending/ holds inputs that still fail on this branch:
+# they are not replayed (and not seeded) until the fix is merged.
 
 if(HYBRID_BUILD_TESTS)
-  # 60 s of fuzzing; only in builds with HYBRID_BUILD_FUZZ=ON, label `fuzz`
-  # (ctest -L fuzz; ctest -LE fuzz leaves it out). New inputs go to the
-  # build tree's corpus; fuzz/corpus holds the seeds, fuzz/hybridsim.dict
-  # the option names.
-  set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
-  file(MAKE_DIRECTORY ${work}/corpus)
-  add_test(NAME fuzz.hybridsim_cli
-           COMMAND hybridsim_cli_fuzz -max_total_time=60 -timeout=30 -rss_limit_mb=2048 -max_len=512
-                   -dict=${CMAKE_CURRENT_SOURCE_DIR}/hybridsim.dict -print_final_stats=1
-                   ${work}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
-           WORKING_DIRECTORY ${work})
-  set_tests_properties(fuzz.hybridsim_cli PROPERTIES LABELS fuzz TIMEOUT 240)
+  foreach(harness cli config)
+    add_executable(hybridsim_${harness}_replay hybridsim_${harness}_fuzz.cpp replay_main.cpp)
+    target_link_libraries(hybridsim_${harness}_replay PRIVATE hybridsim_cli)
+
+    file(GLOB inputs LIST_DIRECTORIES false CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${harness}/*)
+    if(NOT inputs)
+      message(FATAL_ERROR "fuzz/regressions/${harness}/ is empty: the replay would test nothing")
+    endif()
+    foreach(input ${inputs})
+      get_filename_component(name ${input} NAME)
+      # The name becomes a test name (tests/repo/test_names_are_readable.sh):
+      # rename libFuzzer's crash-<sha1> after what the input does.
+      if(NOT name MATCHES "^[a-z0-9_]+$")
+        message(FATAL_ERROR "fuzz/regressions/${harness}/${name}: name regression inputs with [a-z0-9_] only")
+      endif()
+      # A folder of its own: the cli harness may write --out files into it.
+      set(work ${CMAKE_CURRENT_BINARY_DIR}/replay/${harness}/${name})
+      file(MAKE_DIRECTORY ${work})
+      add_test(NAME fuzz.replay.${harness}.${name} COMMAND hybridsim_${harness}_replay ${input}
+               WORKING_DIRECTORY ${work})
+      set_tests_properties(fuzz.replay.${harness}.${name} PROPERTIES LABELS fuzz_replay TIMEOUT 120)
+    endforeach()
+  endforeach()
+
+  # The driver itself: an input the harness skips (`paper` is never run)
+  # must fail the replay, else a corpus entry could pass without testing anything.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/replay/selftest/skipped_input "paper\n")
+  add_test(NAME fuzz.replay.selftest.skipped_input_fails
+           COMMAND hybridsim_cli_replay ${CMAKE_CURRENT_BINARY_DIR}/replay/selftest/skipped_input
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/replay/selftest)
+  set_tests_properties(fuzz.replay.selftest.skipped_input_fails
+                       PROPERTIES LABELS fuzz_replay PASS_REGULAR_EXPRESSION "FAILED: .*: skipped by the harness")
 endif()
 
-if(HYBRID_BUILD_TESTS)
-  # The config parser: the first input byte picks the format ('J' JSON,
-  # else TOML); fuzz/config_corpus holds the seeds, fuzz/config.dict the keys.
-  set(config_work ${CMAKE_CURRENT_BINARY_DIR}/config_work)
-  file(MAKE_DIRECTORY ${config_work}/corpus)
-  add_test(NAME fuzz.hybridsim_config
-           COMMAND hybridsim_config_fuzz -max_total_time=60 -timeout=30 -rss_limit_mb=2048 -max_len=2048
-                   -dict=${CMAKE_CURRENT_SOURCE_DIR}/config.dict -print_final_stats=1
-                   ${config_work}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/config_corpus
-           WORKING_DIRECTORY ${config_work})
-  set_tests_properties(fuzz.hybridsim_config PROPERTIES LABELS fuzz TIMEOUT 240)
+if(HYBRID_BUILD_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/libfuzzer_targets.cmake)
 endif()

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "harness_outcome.hpp"
 #include "hybridsim/run_command.hpp"
 
 namespace {
@@ -119,6 +120,7 @@ bool affordable(const std::vector<std::string>& w) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  hybrid_fuzz::last_input_exercised = false;
   if (size > 1024) return 0;
   const std::vector<std::string> words = split_words(data, size);
   if (words.size() > 48) return 0;
@@ -126,6 +128,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (word.find('/') != std::string::npos) return 0;
   }
   if (!affordable(words)) return 0;
+  hybrid_fuzz::last_input_exercised = true;
   std::ostringstream out, err;
   const int status = hybridsim::hybridsim_main(words, out, err);
   if (status == 1 && err.str().find("internal error") != std::string::npos) {

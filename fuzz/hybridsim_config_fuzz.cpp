@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include "harness_outcome.hpp"
 #include "hybrid/errors.hpp"
 #include "hybridsim/run_config.hpp"
 #include "hybridsim/run_setup.hpp"
@@ -33,7 +34,12 @@ namespace {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size == 0 || size > 4096) return 0;
+  hybrid_fuzz::last_input_exercised = false;
+  // The fuzz run caps inputs itself (-max_len); this bound lets a replayed
+  // regression input be large (deep nesting, long arrays) yet keeps a stray
+  // huge seed from stalling the fuzzer.
+  if (size == 0 || size > (std::size_t{1} << 20)) return 0;
+  hybrid_fuzz::last_input_exercised = true;
   const bool json = data[0] == 'J';
   const std::string file = json ? "fuzz.json" : "fuzz.toml";
   const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
