@@ -15,12 +15,27 @@ endif()
 
 set(HYBRID_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz test (ctest -L '^fuzz$') fuzzes, in seconds")
 
+# What is instrumented. The fuzz build must stay under 5 minutes on CI's 2
+# cores from cold: with coverage, ASan and UBSan on every library it took
+# 13m51s of CPU (about 7 min on 2 cores). So:
+#  - the CLI and config layers (hybridsim_cli), which the harnesses are
+#    about: coverage feedback, ASan and UBSan;
+#  - the libraries under them (engine, solvers, models, verification):
+#    coverage feedback only (about half the compile time of full
+#    instrumentation); their own tests run under ASan/UBSan (preset asan);
+#  - `paper` and `plot` (apps/hybridsim/paper_*.cpp, plot_*.cpp), which the
+#    harnesses never run (the cli target skips them, the config target
+#    simulates nothing): -O0, no instrumentation (a third of the time).
 set(hybrid_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
-# Coverage feedback from the code under test, not only from the harness.
-foreach(t hybrid_core hybrid_solvers hybrid_models hybrid_verification hybridsim_cli)
-  target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link ${hybrid_fuzz_sanitizers} -fno-omit-frame-pointer)
-  target_link_options(${t} INTERFACE ${hybrid_fuzz_sanitizers})
+foreach(t hybrid_core hybrid_solvers hybrid_models hybrid_verification)
+  target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
+target_compile_options(hybridsim_cli PRIVATE -fsanitize=fuzzer-no-link ${hybrid_fuzz_sanitizers} -fno-omit-frame-pointer)
+target_link_options(hybridsim_cli INTERFACE ${hybrid_fuzz_sanitizers})
+get_target_property(hybrid_fuzz_never_run hybridsim_cli SOURCES)
+list(FILTER hybrid_fuzz_never_run INCLUDE REGEX "/(paper|plot)_[a-z0-9_]+\\.cpp$")
+set_source_files_properties(${hybrid_fuzz_never_run} TARGET_DIRECTORY hybridsim_cli
+                            PROPERTIES COMPILE_OPTIONS "-O0;-g0;-fno-sanitize=all")
 
 foreach(harness cli config)
   add_executable(hybridsim_${harness}_fuzz hybridsim_${harness}_fuzz.cpp)
