@@ -26,6 +26,9 @@ set(HYBRID_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz test (ctest -L '^fuz
 #  - `paper` and `plot` (apps/hybridsim/paper_*.cpp, plot_*.cpp), which the
 #    harnesses never run (the cli target skips them, the config target
 #    simulates nothing): -O0, no instrumentation (a third of the time).
+# Measured cold (no ccache, -j2, on a machine loaded by other builds, so CPU
+# time is the number that transfers): 9m55s of CPU (user 9m07s + sys 48s),
+# i.e. about 5 min on 2 idle cores: at the limit, not clearly under it.
 set(hybrid_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 foreach(t hybrid_core hybrid_solvers hybrid_models hybrid_verification)
   target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
