@@ -8,6 +8,7 @@
 #include "hybrid/models/registry.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
 #include "hybrid/verification/state_samplers.hpp"
+#include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
 
@@ -19,7 +20,8 @@ using namespace hybrid::verification;
 nlohmann::json vec(const std::vector<double>& v) { return v; }
 
 // Samples C and D in the box, checks the flow and jump conditions of V and
-// prints the verdict as JSON; exit status 0 when V passes, 1 when not.
+// prints the verdict as JSON; exit status 0 when V passes, 1 when not (also
+// when the model's or the certificate's code threw: verdict model_error).
 int sample_check_report(const CheckArguments& a, const RunnableModel& model, const Certificate& V,
                         const FlowCheckOptions& fo, const Box& box, const Projector& proj, const nlohmann::json& rate,
                         std::ostream& out) {
@@ -59,7 +61,11 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   j["jump_samples"] = has_jumps ? jump.samples : 0;
   if (has_jumps) j["jump"] = describe(jump);
   j["samples"] = flow.samples + (has_jumps ? jump.samples : 0);
-  j["verdict"] = holds ? "holds" : "fails";
+  // A certificate or model that threw at a sample: no verdict on V, the
+  // message and the sample (flow_counterexample / jump_counterexample).
+  const std::string& fault = !flow.model_error.empty() ? flow.model_error : jump.model_error;
+  if (!fault.empty()) j["model_error"] = fault;
+  j["verdict"] = !fault.empty() ? "model_error" : holds ? "holds" : "fails";
   out << j.dump(2) << "\n";
   return holds ? 0 : 1;
 }
@@ -154,10 +160,10 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
           },
           "CERTIFICATE"));
   c->add_option("--param", a.params, "NAME=VALUE (repeatable)");
-  c->add_option("--samples", a.samples, "samples per set (default 1e5)");
-  c->add_option("--seed", a.seed, "sampler seed");
-  c->add_option("--rate", a.rate, "c in <grad V, f> <= -c v^2 (default 2 (kp kd - ki); 0: non-increase)");
-  c->add_option("--tolerance", a.tolerance, "relative tolerance of the verdict (default 1e-9)");
+  add_value_option(*c, "--samples", a.samples, "samples per set (default 1e5)");
+  add_value_option(*c, "--seed", a.seed, "sampler seed");
+  add_value_option(*c, "--rate", a.rate, "c in <grad V, f> <= -c v^2 (default 2 (kp kd - ki); 0: non-increase)");
+  add_value_option(*c, "--tolerance", a.tolerance, "relative tolerance of the verdict (default 1e-9)");
   return c;
 }
 
@@ -174,11 +180,7 @@ int run_check(const CheckArguments& a, std::ostream& out) {
     throw InvalidArgument("--lyapunov " + a.lyapunov + " is stated for " + known + ", not for " + a.model);
   }
   auto model = models::make_model(model_name);
-  for (const auto& p : a.params) {
-    const auto eq = p.find('=');
-    if (eq == std::string::npos || eq == 0) throw InvalidArgument("--param: expected NAME=VALUE, got '" + p + "'");
-    model->set_parameter_text(p.substr(0, eq), p.substr(eq + 1));
-  }
+  model->set_parameters(parameter_assignments(a.params, "--param"));  // all, then one validation
   const Certificate V = bound_certificate(*e, *model, model_name);
   const Sampling s = sampling_of(a, *e, *model, V);
   const FlowCheckOptions fo{.tolerance = a.tolerance, .rate = s.rate, .relative = true};

@@ -20,6 +20,8 @@
 #include "hybrid/simulation_options.hpp"
 #include "hybrid/solvers/moreau_solver.hpp"
 #include "hybrid/solvers/solver_registry.hpp"
+#include "hybridsim/input_limits.hpp"
+#include "hybridsim/memory_budget.hpp"
 
 namespace hybridsim {
 
@@ -30,7 +32,7 @@ enum class ProgressMode { automatic, always, never };
 struct RunArguments {
   std::string config;  // --config FILE (empty: none)
   std::string model;
-  std::vector<std::string> params;  // NAME=VALUE, applied in order (the last one of a name wins)
+  std::vector<std::string> params;  // NAME=VALUE, each name once, all applied before the model validates them
   std::vector<std::string> x0;      // one text per solution; empty: the model's default state
   std::string tspan = "0,10";
   std::string jspan = "0,1000";
@@ -50,6 +52,10 @@ struct RunArguments {
   ProgressMode progress = ProgressMode::automatic;
   int threads = 0;  // several x0: worker threads, 0 = std::thread::hardware_concurrency()
   double settle_threshold = 1e-3;
+  // Bounded resources: the arcs kept (memory_budget.hpp), the --config file
+  // (input_limits.hpp).
+  std::uint64_t memory_budget = kDefaultMemoryBudget;
+  std::uint64_t max_input_bytes = InputLimits{}.max_bytes;
 };
 
 // Declares the options of `run` (run_option_schema.hpp) on `run`, stored
