@@ -64,7 +64,8 @@ Command add_run(CLI::App& program, const CommandContext& c) {
             }
             // The file's run, then the command line's options on top of it.
             const auto run_word = std::find(c.args.begin(), c.args.end(), "run");
-            const RunArguments merged = merge_command_line(load_run_config(a->config, a->max_input_bytes), {run_word + 1, c.args.end()});
+            const RunArguments merged =
+                merge_command_line(load_run_config(a->config, a->max_input_bytes), {run_word + 1, c.args.end()});
             validate_simulator_options(merged);
             return run_model(merged, c.out, c.err);
           }};

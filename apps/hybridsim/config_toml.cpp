@@ -68,9 +68,40 @@ ConfigNode convert(const toml::node& n, SourcePos pos, const std::string& file, 
   return c;
 }
 
+// toml++ builds a dotted key a.b.c… (in a key, a [table] header or an
+// inline table) by recursion, one frame per part: 50000 parts overflow the
+// stack inside toml::parse (found by the config fuzzer), before the tree
+// can be measured. So the parts are counted first, on the text: the dots of
+// a line outside quotes, except a dot between two digits (a float, a time's
+// fraction). A line with as many as the nesting limit is refused; a false
+// refusal needs 64 such dots in one line of a multi-line string.
+void refuse_deep_keys(std::string_view text, const std::string& file) {
+  long line = 1;
+  std::size_t line_start = 0;
+  int dots = 0;
+  char quote = 0;  // the open quote, or 0
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '\n') {
+      ++line;
+      line_start = k + 1;
+      dots = 0;
+      quote = 0;
+    } else if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '.' && !(k > 0 && digit(text[k - 1]) && k + 1 < text.size() && digit(text[k + 1]))) {
+      if (++dots >= kMaxConfigNesting) too_deep(file, SourcePos{line, static_cast<long>(k - line_start + 1)});
+    }
+  }
+}
+
 }  // namespace
 
 ConfigNode parse_toml_document(std::string_view text, const std::string& file) {
+  refuse_deep_keys(text, file);
   toml::table root;
   try {
     root = toml::parse(text, std::string_view(file));
