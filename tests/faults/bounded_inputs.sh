@@ -9,6 +9,16 @@
 FAULT_NAME=bounded
 source "$(dirname "$0")/fault_lib.sh"
 cap_kib=$((1536 * 1024))  # 1.5 GiB of address space: the program and its libraries need ~0.3
+# AddressSanitizer reserves terabytes of address space for its shadow
+# memory, so an instrumented program cannot start under the cap: there the
+# cases check the refusals and the time bound only (the release build,
+# where the cap holds, checks the memory).
+if (ulimit -v $cap_kib && "$hybridsim" list) >/dev/null 2>&1; then
+  cap=(ulimit -v "$cap_kib")
+else
+  echo "bounded_inputs: $hybridsim does not start under a ${cap_kib} KiB address-space cap (a sanitizer build): no cap"
+  cap=(true)
+fi
 printf 't,j,x\n0,0,1\n1,0,2\n1,1,0\n2,1,1\n' >ok.csv
 mkfifo pipe.csv pipe.csv.toml
 truncate -s 2G sparse.csv  # 2 GiB of zeros, no block on disk: past the 1 GiB limit
@@ -20,7 +30,7 @@ truncate -s 2G sparse.toml
 refused() {
   local name="$1" mentions="$2"
   shift 2
-  (ulimit -v $cap_kib && timeout 20 "$hybridsim" "$@") >/dev/null 2>err </dev/null
+  ("${cap[@]}" && timeout 20 "$hybridsim" "$@") >/dev/null 2>err </dev/null
   local status=$?
   [[ $status -eq 2 ]] && one_error_line err "$mentions"
   record $? "$name: exit $status (2 expected), stderr: $(head -c 300 err | tr '\n' '|')"
@@ -42,13 +52,13 @@ refused "Moreau to 1e9 with --out" "more than the memory budget" \
   run pid-coulomb --solver moreau --tspan 0,1e9 --out moreau.csv
 
 # Raising a limit lets the same file through.
-(ulimit -v $cap_kib && timeout 20 "$hybridsim" arc stats ok.csv --max-rows 4) >/dev/null 2>err
+("${cap[@]}" && timeout 20 "$hybridsim" arc stats ok.csv --max-rows 4) >/dev/null 2>err
 record $? "arc stats --max-rows 4 on 4 samples: $(tr '\n' '|' <err)"
 
 # Moreau to t = 1e9 without --out: the storage no longer grows with the
 # steps (it used to reserve 2.4 GB at once, then grow to 3.5 GB in 20 s).
 # Still running after 5 s under the cap means it has not run out of memory.
-(ulimit -v $cap_kib && timeout 5 "$hybridsim" run pid-coulomb --solver moreau --tspan 0,1e9) >/dev/null 2>err
+("${cap[@]}" && timeout 5 "$hybridsim" run pid-coulomb --solver moreau --tspan 0,1e9) >/dev/null 2>err
 status=$?
 [[ $status -eq 124 ]]
 record $? "Moreau to 1e9 without --out: exit $status (124, stopped by timeout, expected), $(head -c 300 err | tr '\n' '|')"
