@@ -117,9 +117,12 @@ RunArguments merge_command_line(RunArguments from_file, const std::vector<std::s
     // command line's: every name once (configured_model refuses a repeat).
     std::vector<std::string> kept;
     const auto named = parameter_assignments(from_file.params, "--param");
-    for (const auto& [name, text] : parameter_assignments(file_params, "--param")) {
+    for (const auto& assignment : parameter_assignments(file_params, "--param")) {
+      // (Not a structured binding: clang 14, the fuzz build's compiler,
+      // cannot capture one in a lambda.)
+      const std::string& name = assignment.first;
       const bool overridden = std::any_of(named.begin(), named.end(), [&](const auto& n) { return n.first == name; });
-      if (!overridden) kept.push_back(name + "=" + text);
+      if (!overridden) kept.push_back(name + "=" + assignment.second);
     }
     from_file.params.insert(from_file.params.begin(), kept.begin(), kept.end());
   }

@@ -60,7 +60,11 @@ class RunnableInterconnection final : public RunnableModel {
  private:
   void set_parameters_to(const std::vector<std::pair<std::string, double>>& values) {
     const std::vector<ParameterInfo> old = params_;
-    for (const auto& [pname, value] : values) {
+    for (const auto& assignment : values) {
+      // (Not a structured binding: clang 14, the fuzz build's compiler,
+      // cannot capture one in a lambda.)
+      const std::string& pname = assignment.first;
+      const double value = assignment.second;
       auto p = std::find_if(params_.begin(), params_.end(), [&](const ParameterInfo& q) { return q.name == pname; });
       if (p == params_.end()) {
         params_ = old;
