@@ -35,6 +35,7 @@ namespace {
 
 using hybrid::test_support::CliRun;
 using hybrid::test_support::hybridsim;
+using hybrid::test_support::write_file;
 
 // The message without the "hybridsim: error: " prefix and the newline.
 std::string message_of(const CliRun& r) {
@@ -43,17 +44,6 @@ std::string message_of(const CliRun& r) {
   if (m.rfind(prefix, 0) == 0) m = m.substr(prefix.size());
   if (!m.empty() && m.back() == '\n') m.pop_back();
   return m;
-}
-
-// Written atomically (temporary name, then rename): CTest runs the cases as
-// parallel processes that share the working directory.
-void write_file(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << content;
-  }
-  std::rename(tmp.c_str(), path.c_str());
 }
 
 struct BadInput {

@@ -23,17 +23,7 @@ namespace {
 using hybrid::test_support::CliRun;
 using hybrid::test_support::file_bytes;
 using hybrid::test_support::hybridsim;
-
-// Atomic (temporary name, then rename): CTest runs the cases of this
-// executable as parallel processes sharing the working directory.
-void write_file(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << content;
-  }
-  std::rename(tmp.c_str(), path.c_str());
-}
+using hybrid::test_support::write_file;
 
 void remove_files(const std::vector<std::string>& paths) {
   for (const auto& p : paths) std::remove(p.c_str());

@@ -30,16 +30,7 @@ namespace {
 
 using hybrid::test_support::CliRun;
 using hybrid::test_support::hybridsim;
-
-// Written atomically: CTest runs the cases as parallel processes in one folder.
-void write_file(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << content;
-  }
-  std::rename(tmp.c_str(), path.c_str());
-}
+using hybrid::test_support::write_file;
 
 // One option of one (sub)command, as CLI11 holds it.
 struct OptionUnderTest {

@@ -2,7 +2,9 @@
 // hybridsim called in-process, as a shell would call the program: exit
 // status, stdout and stderr. Shared by tests/apps and tests/plugins.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -29,6 +31,17 @@ inline std::string file_bytes(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   EXPECT_TRUE(f.good()) << "missing " << path;
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// Written atomically (a temporary, then rename): CTest runs the cases of one
+// executable as parallel processes sharing the working directory.
+inline void write_file(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << content;
+  }
+  std::rename(tmp.c_str(), path.c_str());
 }
 
 }  // namespace hybrid::test_support
