@@ -1,4 +1,5 @@
 #include "hybridsim/arc_command.hpp"
+#include "hybridsim/json_text.hpp"
 
 #include <algorithm>
 
@@ -164,7 +165,7 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     const bool flows = hybrid::total_flow_time(arc) > 0.0;
     j["shortest_positive_flow_interval"] =
         flows ? number_or_null(hybrid::shortest_flow_interval(arc, true)) : nlohmann::json(nullptr);
-    out << j.dump(2) << "\n";
+    out << json_text(j) << "\n";
     return true;
   }
   if (c.closeness->parsed()) {
@@ -178,7 +179,7 @@ bool run_arc_command(const ArcCommands& c, const ArcArguments& a, std::ostream& 
     j["jumps_compared"] = rep.jumps_compared;
     j["reason"] = rep.reason;
     j["graph_sup_distance"] = number_or_null(hybrid::verification::graph_sup_distance(a1, a2));
-    out << j.dump(2) << "\n";
+    out << json_text(j) << "\n";
     return true;
   }
   return false;

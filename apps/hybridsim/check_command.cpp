@@ -1,4 +1,5 @@
 #include "hybridsim/check_command.hpp"
+#include "hybridsim/json_text.hpp"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -66,7 +67,7 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   const std::string& fault = !flow.model_error.empty() ? flow.model_error : jump.model_error;
   if (!fault.empty()) j["model_error"] = fault;
   j["verdict"] = !fault.empty() ? "model_error" : holds ? "holds" : "fails";
-  out << j.dump(2) << "\n";
+  out << json_text(j) << "\n";
   return holds ? 0 : 1;
 }
 

@@ -1,4 +1,5 @@
 #include "hybridsim/compare_command.hpp"
+#include "hybridsim/json_text.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -206,7 +207,7 @@ int run_compare(const CompareArguments& a, std::ostream& out) {
     for (std::size_t s = 0; s < m.shared_aut.size(); ++s) xi[s] = xa[m.shared_aut[s]];
   };
   const auto rep = hybrid::verification::compare_representation(incl_shared, candidates, project, T, a.tau);
-  out << report_json(a, names, aut_names, rep).dump(2) << "\n";
+  out << json_text(report_json(a, names, aut_names, rep)) << "\n";
   return rep.complete > 0 ? 0 : 1;
 }
 

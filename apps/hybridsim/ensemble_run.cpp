@@ -1,4 +1,5 @@
 #include "hybridsim/ensemble_run.hpp"
+#include "hybridsim/json_text.hpp"
 
 #include <iomanip>
 #include <memory>
@@ -174,7 +175,7 @@ void write_ensemble(const Ensemble& ens, std::vector<std::optional<Finished>>& f
   }
   std::optional<PendingOutput> json;
   if (!a.summary.empty()) {
-    json.emplace(a.summary).stream() << summary.dump(2) << "\n";
+    json.emplace(a.summary).stream() << json_text(summary) << "\n";
     files.push_back(&*json);
   }
   publish_together(files);

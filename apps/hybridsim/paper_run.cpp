@@ -1,4 +1,5 @@
 #include "hybridsim/paper_run.hpp"
+#include "hybridsim/json_text.hpp"
 
 #include "hybridsim/atomic_output.hpp"
 
@@ -14,7 +15,7 @@ void PaperRun::write_files() {
       {"quick", s.quick}, {"h", s.h}, {"sample_every", s.every}, {"horizon", s.T}, {"seconds", rep.elapsed()}};
   // Both written first, then renamed into place together.
   PendingOutput numbers_file((rep.dir() / "numbers.json").string());
-  numbers_file.stream() << numbers.dump(2) << "\n";
+  numbers_file.stream() << json_text(numbers) << "\n";
   PendingOutput report_file((rep.dir() / "report.md").string());
   report_file.stream() << md().str();
   publish_together({&numbers_file, &report_file});

@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
 #include <set>
@@ -16,13 +15,13 @@
 #include "hybrid/errors.hpp"
 #include "hybridsim/directory_lock.hpp"
 #include "hybridsim/posix_io.hpp"
+#include "hybridsim/publish_record_text.hpp"
 
 namespace hybridsim {
 
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 constexpr const char* kCommitPrefix = ".hybridsim-commit.";
 constexpr const char* kPreparePrefix = ".hybridsim-prepare.";
@@ -58,36 +57,31 @@ int write_durably(const fs::path& path, const std::string& text) {
   return 0;
 }
 
-std::optional<json> read_record(const fs::path& path) {
+std::optional<PublishRecordContents> read_record(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  json record = json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (record.is_discarded() || !record.is_object() || record.value("libhybrid_publish", 0) != 1 ||
-      !record.contains("files") || !record["files"].is_array()) {
-    return std::nullopt;  // not ours (or not a record at all): left alone
-  }
-  return record;
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return parse_publish_record(text);  // not ours, or not a whole record: left alone
 }
 
 // Step 3 and 4 for a committed set: the renames still due (a temporary that
 // is gone was renamed already), then the records. Returns false, leaving the
 // records for a later attempt, when a rename fails.
-bool finish_committed(const json& record) {
+bool finish_committed(const PublishRecordContents& record) {
   std::set<fs::path> dirs;
-  for (const json& f : record["files"]) {
-    const fs::path temp = f.value("temporary", ""), target = f.value("target", "");
-    if (::rename(temp.c_str(), target.c_str()) != 0 && errno != ENOENT) return false;
-    dirs.insert(directory_of(target));
+  for (const auto& f : record.files) {
+    if (::rename(f.temporary.c_str(), f.target.c_str()) != 0 && errno != ENOENT) return false;
+    dirs.insert(directory_of(f.target));
   }
   for (const fs::path& d : dirs) sync_directory(d);
-  for (const json& p : record.value("prepares", json::array())) ::unlink(p.get<std::string>().c_str());
-  ::unlink(record.value("commit", "").c_str());
+  for (const fs::path& p : record.prepares) ::unlink(p.c_str());
+  ::unlink(record.commit.c_str());
   return true;
 }
 
 // A prepare record without its commit record: the set never committed.
-void discard_uncommitted(const json& record, const fs::path& prepare) {
-  for (const json& f : record["files"]) ::unlink(f.value("temporary", "").c_str());
+void discard_uncommitted(const PublishRecordContents& record, const fs::path& prepare) {
+  for (const auto& f : record.files) ::unlink(f.temporary.c_str());
   ::unlink(prepare.c_str());
 }
 
@@ -116,21 +110,19 @@ PublishRecord::PublishRecord(const std::vector<PublishEntry>& entries) {
   const fs::path first_dir = canonical_directory(entries.front().target);
   commit_ = first_dir / (kCommitPrefix + id);
   std::set<fs::path> other_dirs;
-  json files = json::array();
+  PublishRecordContents contents;
+  contents.commit = commit_;
   for (const PublishEntry& e : entries) {
-    files.push_back({{"temporary", fs::absolute(e.temporary).string()}, {"target", fs::absolute(e.target).string()}});
+    contents.files.push_back({fs::absolute(e.temporary), fs::absolute(e.target)});
     const fs::path d = canonical_directory(e.target);
     if (d != first_dir) other_dirs.insert(d);
   }
-  json prepares = json::array();
-  for (const fs::path& d : other_dirs) prepares.push_back((d / (kPreparePrefix + id)).string());
-  const std::string text =
-      json{{"libhybrid_publish", 1}, {"commit", commit_.string()}, {"prepares", prepares}, {"files", files}}.dump();
+  for (const fs::path& d : other_dirs) contents.prepares.push_back(d / (kPreparePrefix + id));
+  const std::string text = publish_record_text(contents);
   const auto fail = [&](int error) {
     throw hybrid::InvalidArgument("cannot write '" + entries.front().target.string() + "': " + std::strerror(error));
   };
-  for (const json& p : prepares) {
-    const fs::path path = p.get<std::string>();
+  for (const fs::path& path : contents.prepares) {
     if (const int e = write_durably(path, text); e != 0) fail(e);  // (the destructor removes those written)
     prepares_.push_back(path);
   }
@@ -168,8 +160,8 @@ void recover_interrupted_publishes(const fs::path& dir) {
     }
   }
   std::set<fs::path> still_named;  // temporaries of records that stay
-  const auto keep = [&](const json& record) {
-    for (const json& f : record["files"]) still_named.insert(fs::path(f.value("temporary", "")).filename());
+  const auto keep = [&](const PublishRecordContents& record) {
+    for (const auto& f : record.files) still_named.insert(f.temporary.filename());
   };
   for (const fs::path& c : commits) {
     if (const auto record = read_record(c); record && !finish_committed(*record)) keep(*record);
@@ -177,7 +169,7 @@ void recover_interrupted_publishes(const fs::path& dir) {
   for (const fs::path& p : prepares) {
     const auto record = read_record(p);
     if (!record) continue;
-    if (!fs::exists(record->value("commit", ""), ec)) {
+    if (!fs::exists(record->commit, ec)) {
       discard_uncommitted(*record, p);
     } else if (!finish_committed(*record)) {
       keep(*record);

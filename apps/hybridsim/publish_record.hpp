@@ -21,9 +21,8 @@
 // removed too: a live writer holds an flock on each of its temporaries, a
 // dead one's lock is gone with it.
 //
-// Records are JSON: {"libhybrid_publish": 1, "commit": PATH,
-// "prepares": [PATH...], "files": [{"temporary": PATH, "target": PATH}...]}
-// with absolute paths.
+// Records are JSON naming the commit record, the prepare records and each
+// file's temporary and target, all by absolute path (publish_record_text.hpp).
 #include <filesystem>
 #include <string>
 #include <vector>

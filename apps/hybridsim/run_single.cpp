@@ -1,4 +1,5 @@
 #include "hybridsim/run_single.hpp"
+#include "hybridsim/json_text.hpp"
 
 #include <unistd.h>
 
@@ -88,7 +89,7 @@ int explore_model(const hybrid::RunnableModel& model, const std::vector<double>&
   }
   if (!a.summary.empty()) {
     files.push_back(std::make_unique<PendingOutput>(a.summary));
-    files.back()->stream() << j.dump(2) << "\n";
+    files.back()->stream() << json_text(j) << "\n";
   }
   std::vector<PendingOutput*> set;
   for (const auto& f : files) set.push_back(f.get());
@@ -108,7 +109,7 @@ void write_outputs(const hybrid::RunnableModel& model, const hybrid::SimulationR
   // The CSV and the summary: written first, then renamed into place together.
   std::optional<PendingOutput> csv, json;
   if (!a.out_csv.empty()) result.arc.write_csv(csv.emplace(a.out_csv).stream());
-  if (!a.summary.empty()) json.emplace(a.summary).stream() << summary.dump(2) << "\n";
+  if (!a.summary.empty()) json.emplace(a.summary).stream() << json_text(summary) << "\n";
   std::vector<PendingOutput*> set;
   for (auto* f : {&csv, &json}) {
     if (*f) set.push_back(&**f);
@@ -119,7 +120,7 @@ void write_outputs(const hybrid::RunnableModel& model, const hybrid::SimulationR
   out << "termination  " << hybrid::to_string(result.cause) << " (" << result.message << ")\n";
   out << "end (t, j)   (" << summary["t_end"].get<double>() << ", " << summary["j_end"].get<long>() << ")\n";
   out << "jumps        " << result.arc.jump_count() << "\n";
-  out << "x_end        " << summary["x_end"].dump() << "\n";
+  out << "x_end        " << json_text(summary["x_end"], -1) << "\n";
   if (summary.contains("dist_A_end")) out << "dist_A_end   " << summary["dist_A_end"].get<double>() << "\n";
   const auto times = result.arc.jump_times();
   const std::size_t shown = std::min<std::size_t>(times.size(), 20);

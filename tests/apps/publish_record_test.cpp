@@ -19,6 +19,7 @@
 
 #include "hybridsim/atomic_output.hpp"
 #include "hybridsim/publish_record.hpp"
+#include "hybridsim/publish_record_text.hpp"
 
 namespace {
 
@@ -101,14 +102,12 @@ TEST(PublishRecord, TwoFoldersPreparedButNotCommittedIsDiscarded) {
   const auto entries = old_pair_and_new_temporaries(a / "x.csv", b / "x.json");
   // The prepare record as PublishRecord writes it (format in the header),
   // its commit record never written: killed between the two.
-  nlohmann::json files = nlohmann::json::array();
-  for (const PublishEntry& e : entries) files.push_back({{"temporary", e.temporary}, {"target", e.target}});
+  hybridsim::PublishRecordContents record;
   const fs::path prepare = b / ".hybridsim-prepare.1-1";
-  put(prepare, nlohmann::json{{"libhybrid_publish", 1},
-                              {"commit", (a / ".hybridsim-commit.1-1").string()},
-                              {"prepares", {prepare.string()}},
-                              {"files", files}}
-                   .dump());
+  record.commit = a / ".hybridsim-commit.1-1";
+  record.prepares = {prepare};
+  for (const PublishEntry& e : entries) record.files.push_back({e.temporary, e.target});
+  put(prepare, hybridsim::publish_record_text(record));
   recover_before_reading(b / "x.json");
   recover_before_reading(a / "x.csv");
   EXPECT_EQ(bytes(a / "x.csv"), "old csv\n");
@@ -152,6 +151,60 @@ TEST(PublishRecord, PublishTogetherLeavesNoRecord) {
   hybridsim::publish_together({&csv, &json});
   EXPECT_EQ(names_in(d), (std::vector<std::string>{"x.csv", "x.json"}));
   EXPECT_EQ(bytes(d / "x.json"), "j\n");
+}
+
+// A Linux path is any bytes but NUL, JSON text is UTF-8: the record keeps
+// the bytes percent-encoded, so a pair named in Latin-1 is published and
+// finished like any other (the CI fuzzer's input that threw here was a
+// summary named "e.json" followed by 0xFF bytes).
+TEST(PublishRecord, PathBytesSurviveTheRecord) {
+  std::string all;
+  for (int c = 1; c < 256; ++c) all.push_back(static_cast<char>(c));
+  const std::string encoded = hybridsim::encode_path_bytes(all);
+  for (const char c : encoded) EXPECT_TRUE(c >= 0x20 && c < 0x7F) << int(c);
+  EXPECT_EQ(hybridsim::decode_path_bytes(encoded), all);
+  EXPECT_EQ(hybridsim::encode_path_bytes("/d/x 1.csv"), "/d/x 1.csv");  // printable ASCII reads as itself
+  EXPECT_EQ(hybridsim::encode_path_bytes("a%\xff"), "a%25%FF");
+  for (const char* bad : {"%", "%4", "%G0", "a\n"}) EXPECT_FALSE(hybridsim::decode_path_bytes(bad)) << bad;
+}
+
+TEST(PublishRecord, NonUtf8NamesKilledBetweenTheRenamesAreFinished) {
+  const fs::path d = fresh_dir("latin1");
+  const auto entries = old_pair_and_new_temporaries(d / "caf\xe9.csv", d / "e.json\xff\xff");
+  {
+    const PublishRecord record(entries);
+    fs::rename(entries[0].temporary, entries[0].target);
+  }
+  recover_before_reading(d / "caf\xe9.csv");
+  EXPECT_EQ(bytes(d / "e.json\xff\xff"), "new json\n");
+  EXPECT_EQ(names_in(d), (std::vector<std::string>{"caf\xe9.csv", "e.json\xff\xff"}));
+}
+
+// Records of the right names but the wrong shape (another version, a
+// member of the wrong type, truncated) are not ours: recovery leaves them
+// and every file alone, and does not throw.
+TEST(PublishRecord, MalformedRecordsAreLeftAlone) {
+  const fs::path d = fresh_dir("malformed");
+  put(d / "x.csv", "old csv\n");
+  const std::vector<std::string> records = {
+      R"({"libhybrid_publish": 1, "commit": "/c", "prepares": [], "files": []})",
+      R"({"libhybrid_publish": "2", "commit": "/c", "prepares": [], "files": [{"temporary": "/t", "target": "/u"}]})",
+      R"({"libhybrid_publish": 2, "commit": 5, "prepares": [], "files": [{"temporary": "/t", "target": "/u"}]})",
+      R"({"libhybrid_publish": 2, "commit": "/c", "prepares": [7], "files": [{"temporary": "/t", "target": "/u"}]})",
+      R"({"libhybrid_publish": 2, "commit": "/c", "prepares": [], "files": [{"temporary": 1, "target": "/u"}]})",
+      R"({"libhybrid_publish": 2, "commit": "/c", "prepares": [], "files": ["/t"]})",
+      R"({"libhybrid_publish": 2, "commit": "/c", "prepares": [], "files": [{"temporary": "%Z", "target": "/u"}]})",
+      R"({"libhybrid_publish": 2, "commit": "/c", "prepares": [], "files": [{"temporary": "/t")",
+      R"([1, 2])"};
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    EXPECT_FALSE(hybridsim::parse_publish_record(records[k])) << records[k];
+    put(d / (".hybridsim-commit.9-" + std::to_string(k)), records[k]);
+    put(d / (".hybridsim-prepare.9-" + std::to_string(k)), records[k]);
+  }
+  const auto before = names_in(d);
+  EXPECT_NO_THROW(recover_before_reading(d / "x.csv"));
+  EXPECT_EQ(names_in(d), before);
+  EXPECT_EQ(bytes(d / "x.csv"), "old csv\n");
 }
 
 }  // namespace
