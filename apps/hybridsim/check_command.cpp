@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/model_error.hpp"
 #include "hybrid/models/plugin.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
@@ -69,6 +70,23 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   j["verdict"] = !fault.empty() ? "model_error" : holds ? "holds" : "fails";
   out << json_text(j) << "\n";
   return holds ? 0 : 1;
+}
+
+// The report when user code threw before any sample was checked: no
+// verdict on V, exit status 1 (as for a failing check).
+int model_error_before_samples(const CheckArguments& a, const RunnableModel& model, const std::string& message,
+                               std::ostream& out) {
+  nlohmann::json j;
+  j["model"] = model.name();
+  j["lyapunov"] = a.lyapunov;
+  j["flow_samples"] = 0;
+  j["jump_samples"] = 0;
+  j["samples"] = 0;
+  j["model_error"] = message;
+  j["model_error_stage"] = "binding the certificate or sampling C and D";
+  j["verdict"] = "model_error";
+  out << json_text(j) << "\n";
+  return 1;
 }
 
 // V of the registered certificate, bound to the model as configured; a V of
@@ -182,10 +200,21 @@ int run_check(const CheckArguments& a, std::ostream& out) {
   }
   auto model = models::make_model(model_name);
   model->set_parameters(parameter_assignments(a.params, "--param"));  // all, then one validation
-  const Certificate V = bound_certificate(*e, *model, model_name);
-  const Sampling s = sampling_of(a, *e, *model, V);
-  const FlowCheckOptions fo{.tolerance = a.tolerance, .rate = s.rate, .relative = true};
-  return sample_check_report(a, *model, V, fo, s.box, s.projector, s.rate_text, out);
+  // User code runs before any sample is checked too: the certificate's
+  // binding to the model, a plugin's sampling and projection, the sets'
+  // atoms while C and D are sampled. Its InvalidArgument is a refusal (exit
+  // 2, as everywhere); anything else is verdict model_error, no sample
+  // checked (a throw at a sample is check_flow's and check_jump's own).
+  try {
+    const Certificate V = bound_certificate(*e, *model, model_name);
+    const Sampling s = sampling_of(a, *e, *model, V);
+    const FlowCheckOptions fo{.tolerance = a.tolerance, .rate = s.rate, .relative = true};
+    return sample_check_report(a, *model, V, fo, s.box, s.projector, s.rate_text, out);
+  } catch (const InvalidArgument&) {
+    throw;
+  } catch (...) {
+    return model_error_before_samples(a, *model, current_exception_message(), out);
+  }
 }
 
 }  // namespace hybridsim

@@ -121,7 +121,11 @@ void write_outputs(const hybrid::RunnableModel& model, const hybrid::SimulationR
   out << "end (t, j)   (" << summary["t_end"].get<double>() << ", " << summary["j_end"].get<long>() << ")\n";
   out << "jumps        " << result.arc.jump_count() << "\n";
   out << "x_end        " << json_text(summary["x_end"], -1) << "\n";
-  if (summary.contains("dist_A_end")) out << "dist_A_end   " << summary["dist_A_end"].get<double>() << "\n";
+  if (summary.contains("dist_A_error")) {
+    out << "dist_A_end   none: the model's |x|_A threw (" << summary["dist_A_error"].get<std::string>() << ")\n";
+  } else if (summary.contains("dist_A_end")) {
+    out << "dist_A_end   " << summary["dist_A_end"].get<double>() << "\n";
+  }
   const auto times = result.arc.jump_times();
   const std::size_t shown = std::min<std::size_t>(times.size(), 20);
   for (std::size_t k = 0; k < shown; ++k) out << "jump " << std::setw(7) << k + 1 << " at t = " << times[k] << "\n";

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "hybrid/model_error.hpp"
 #include "hybrid/verification/convergence_metrics.hpp"
 
 namespace hybridsim {
@@ -35,14 +36,24 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
   const auto x = r.arc.x(r.arc.size() - 1);
   for (std::size_t i = 0; i < names.size(); ++i) x_end[names[i]] = x[i];
   j["x_end"] = x_end;
-  if (const auto d = model.distance_to_attractor(x)) {
-    j["dist_A_end"] = *d;
-    // First time after which |x|_A stays at or below the threshold (on the
-    // stored samples); null when it has not settled within the horizon.
-    const double t_settle = hybrid::verification::settling_time(
-        r.arc, [&model](std::span<const double> y) { return *model.distance_to_attractor(y); }, settle_threshold);
-    j["settling_threshold"] = settle_threshold;
-    j["settling_time"] = std::isfinite(t_settle) ? nlohmann::json(t_settle) : nlohmann::json(nullptr);
+  // |x|_A is the model's code (a plugin's relay distance), run after the
+  // solution and outside the engine's containment: a throw here leaves the
+  // solution and its termination as they are, and the summary says why it
+  // has no |x|_A (null, and the message as "dist_A_error").
+  try {
+    if (const auto d = model.distance_to_attractor(x)) {
+      j["dist_A_end"] = *d;
+      // First time after which |x|_A stays at or below the threshold (on the
+      // stored samples); null when it has not settled within the horizon.
+      const double t_settle = hybrid::verification::settling_time(
+          r.arc, [&model](std::span<const double> y) { return *model.distance_to_attractor(y); }, settle_threshold);
+      j["settling_threshold"] = settle_threshold;
+      j["settling_time"] = std::isfinite(t_settle) ? nlohmann::json(t_settle) : nlohmann::json(nullptr);
+    }
+  } catch (...) {
+    j["dist_A_end"] = nullptr;
+    j["settling_time"] = nullptr;
+    j["dist_A_error"] = hybrid::current_exception_message();
   }
   j["samples"] = r.arc.recorded_samples();
   j["stats"] = {{"steps", r.stats.steps},
@@ -56,7 +67,13 @@ nlohmann::json summary_json(const hybrid::RunnableModel& model, const hybrid::Si
 }
 
 hybrid::ArcWatch settling_watch(const hybrid::RunnableModel& model, double settle_threshold) {
-  if (!model.distance_to_attractor(model.default_initial_state())) return {};  // no attractor: no settling time
+  // Whether the model has an attractor, asked at its default x0. A |x|_A
+  // that throws there gets no watch: the summary reports its error.
+  try {
+    if (!model.distance_to_attractor(model.default_initial_state())) return {};  // no attractor: no settling time
+  } catch (...) {
+    return {};
+  }
   // settling_time's test, negated: NaN counts as not settled.
   return [&model, settle_threshold](std::span<const double> x) {
     return !(*model.distance_to_attractor(x) <= settle_threshold);

@@ -15,7 +15,10 @@
 #     is at ceil(T / dt) dt;
 #   check: the model's InvalidArgument is its refusal (exit 2, one line),
 #     anything else a model_error of x0 alone;
-#   several x0: the throwing one ends with model_error, the others reach t.
+#   several x0: the throwing one ends with model_error, the others reach t;
+#   hybridsim check, a set's atom or the certificate's binding: verdict
+#     model_error before any sample (exit 1);
+#   a relay model's |x|_A, after the solution: the summary's dist_A_error.
 # Usage: throwing_plugin.sh HYBRIDSIM PLUGIN
 FAULT_NAME=throwing_plugin
 plugin="$(realpath "$2")"
@@ -116,4 +119,45 @@ for solver in cvode odeint; do
     record $ok "ensemble $solver $kind: exit $status, $(tr '\n' '|' <out) $(tr '\n' '|' <err)"
   done
 done
+# User code outside any solution or sample. hybridsim check: the sets'
+# atoms while C and D are sampled (where=set, throw_x = 0.5 is inside the
+# certificate's box [0, 2]) and the certificate's binding (where=bind):
+# exit 1, verdict model_error with the message and no sample checked; the
+# model's InvalidArgument is its refusal (exit 2, one line).
+for where in set bind; do
+  place=$([[ $where == set ]] && echo "flow set" || echo "certificate binding")
+  for kind in std int bad_alloc; do
+    hs check test-faulty --lyapunov Vfaulty --param "where=$where" --param "kind=$kind" --param throw_x=0.5 \
+      --samples 100 >out 2>err
+    status=$?
+    ok=0
+    [[ $status -eq 1 && ! -s err ]] || ok=1
+    grep -qF '"verdict": "model_error"' out && grep -qF "\"model_error\": \"$(message_of "$kind" "$place")\"" out || ok=1
+    grep -qF '"samples": 0' out || ok=1
+    record $ok "check, $where throws $kind: exit $status, $(tr '\n' '|' <out) $(tr '\n' '|' <err)"
+  done
+  hs check test-faulty --lyapunov Vfaulty --param "where=$where" --param kind=invalid_argument --param throw_x=0.5 \
+    --samples 100 >out 2>err
+  status=$?
+  [[ $status -eq 2 ]] && one_error_line err "$place threw InvalidArgument"
+  record $? "check, $where throws invalid_argument: exit $status, $(tr '\n' '|' <err)"
+done
+
+# A relay model's |x|_A (where=distance), evaluated for the summary after
+# the solution: the solution stands (t_reached, exit 0), the summary has
+# dist_A_end null and the message as dist_A_error, stdout says so.
+for kind in std int bad_alloc; do
+  rm -f faulty.*
+  hs run test-faulty-relay --solver moreau --dt 0.01 --tspan 0,1 --param where=distance --param "kind=$kind" \
+    --out faulty.csv --summary faulty.json >out 2>err
+  status=$?
+  ok=0
+  [[ $status -eq 0 ]] || ok=1
+  grep -qF 'termination  t_reached' out || ok=1
+  grep -qF "dist_A_end   none: the model's |x|_A threw ($(message_of "$kind" "attractor distance"))" out || ok=1
+  grep -qF '"dist_A_end": null' faulty.json && grep -qF "\"dist_A_error\": \"$(message_of "$kind" "attractor distance")\"" faulty.json || ok=1
+  [[ $(wc -l <faulty.csv) -gt 100 ]] || ok=1  # t in [0, 1] at dt 0.01: 101 samples and the header
+  record $ok "distance throws $kind: exit $status, $(tr '\n' '|' <out) $(tr '\n' '|' <err)"
+done
+
 finish throwing_plugin

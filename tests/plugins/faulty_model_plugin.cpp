@@ -9,10 +9,14 @@
 //   set     C's atom (a function of x alone: x >= throw_x only)
 //   check   the initial-state check (x0 >= throw_x only)
 //   certificate   V of the certificate Vfaulty (x >= throw_x only)
+//   bind    the binding of Vfaulty to the model (always, before any sample)
 // test-faulty-relay: τ' = 1, v' = −v − F Sign(v) (B = c = e_v, F = 0.5), for
-// Moreau; its smooth flow throws once τ >= throw_at (where = flow).
+// Moreau; with where = flow its smooth flow throws once τ >= throw_at, with
+// where = distance its |x|_A = |v| (evaluated for the summary, after the
+// solution) throws always.
 #include <cmath>
 #include <new>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -21,10 +25,12 @@
 namespace {
 
 // The values of the parameters `where` and `kind` (choice indices).
-enum class Where { flow, jump, set, check, certificate };
+enum class Where { flow, jump, set, check, certificate, bind, distance };
 enum class Kind { standard, integer, invalid_argument, bad_alloc };
 
-const std::string kPlaceNames[] = {"flow map", "jump map", "flow set", "initial-state check", "certificate"};
+const std::string kPlaceNames[] = {
+    "flow map",          "jump map", "flow set", "initial-state check", "certificate", "certificate binding",
+    "attractor distance"};
 
 [[noreturn]] void raise(double kind, Where where) {
   const std::string what = "test-faulty: the " + kPlaceNames[static_cast<int>(where)] + " threw";
@@ -84,9 +90,9 @@ struct FaultyV {
 struct FaultyRelay {
   static constexpr int dim = 2;
   static constexpr std::array<std::string_view, dim> components{"tau", "v"};
-  double kind = 0.0, throw_at = 1e300;
+  double where = 0.0, kind = 0.0, throw_at = 1e300;  // where: 0 flow, 1 distance
   hybrid::Vec<2> smooth_flow(const hybrid::Vec<2>& x) const {
-    if (x[0] >= throw_at) raise(kind, Where::flow);
+    if (where == 0.0 && x[0] >= throw_at) raise(kind, Where::flow);
     return hybrid::Vec<2>{1.0, -x[1]};
   }
   hybrid::Vec<2> relay_input() const { return hybrid::Vec<2>{0.0, 1.0}; }
@@ -102,7 +108,7 @@ hybrid::ParamSpec<M> choice(const char* name, double M::*member, const char* wha
   return {name, [member](M& m) -> double& { return m.*member; }, what, std::move(names)};
 }
 
-const std::vector<std::string> kWhere{"flow", "jump", "set", "check", "certificate"};
+const std::vector<std::string> kWhere{"flow", "jump", "set", "check", "certificate", "bind"};
 const std::vector<std::string> kKinds{"std", "int", "invalid_argument", "bad_alloc"};
 
 }  // namespace
@@ -115,10 +121,17 @@ HYBRID_PLUGIN(registrar) {
                                {"throw_x", &Faulty::throw_x, "throws once x >= throw_x"},
                                {"jump_at", &Faulty::jump_at, "D = {x >= jump_at}"}},
                               {0.0});
-  registrar.add_certificate<Faulty>("Vfaulty", {"test-faulty"}, {.lo = {0.0}, .hi = {2.0}},
-                                    [](const Faulty& m) { return FaultyV{m}; });
-  registrar.add_model<FaultyRelay>("test-faulty-relay", "tau' = 1, v' = -v - 0.5 Sign(v); throws once tau >= throw_at",
-                                   {choice<FaultyRelay>("kind", &FaultyRelay::kind, "what it throws", kKinds),
-                                    {"throw_at", &FaultyRelay::throw_at, "throws once tau >= throw_at"}},
-                                   {0.0, 1.0});
+  registrar.add_certificate<Faulty>("Vfaulty", {"test-faulty"}, {.lo = {0.0}, .hi = {2.0}}, [](const Faulty& m) {
+    if (static_cast<Where>(m.where) == Where::bind) raise(m.kind, Where::bind);
+    return FaultyV{m};
+  });
+  registrar.add_model<FaultyRelay>(
+      "test-faulty-relay", "tau' = 1, v' = -v - 0.5 Sign(v); throws once tau >= throw_at",
+      {choice<FaultyRelay>("where", &FaultyRelay::where, "the part that throws", {"flow", "distance"}),
+       choice<FaultyRelay>("kind", &FaultyRelay::kind, "what it throws", kKinds),
+       {"throw_at", &FaultyRelay::throw_at, "throws once tau >= throw_at"}},
+      {0.0, 1.0}, FaultyRelay{}, [](const FaultyRelay& m, std::span<const double> x) {
+        if (m.where == 1.0) raise(m.kind, Where::distance);
+        return std::abs(x[1]);
+      });
 }
