@@ -662,4 +662,18 @@ TEST(RunFaults, QuadraticBlowupWritesTheArcSoFar) {
   EXPECT_NEAR(j["t_end"].get<double>(), arc.end_time().t, 1e-12);
 }
 
+// Not bad input: a Linux file name is bytes, and a pair named in Latin-1
+// (or with 0xFF bytes, the CI fuzzer's input that ended in an internal
+// error when the publish record was dumped as JSON) is written whole.
+TEST(RunOutputs, NonUtf8NamesArePublishedAsAPair) {
+  const std::string csv = "bad_input_caf\xe9.csv", json = "bad_input_e.json\xff\xff";
+  std::remove(csv.c_str());
+  std::remove(json.c_str());
+  const CliRun r = hybridsim({"run", "bouncing_ball", "--tspan", "0,1", "--out", csv, "--summary", json});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GE(hybrid::HybridArc::read_csv(csv).jump_count(), 1u);  // the ball from 1 m lands at t = 0.45
+  std::ifstream f(json);
+  EXPECT_EQ(nlohmann::json::parse(f)["termination"], "t_reached");
+}
+
 }  // namespace
