@@ -63,6 +63,8 @@ GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set, int dim
   jump_set.fold_margin(fixed_.data() + nc_, jump_margin_);
   watched_atom_.reserve(ng_);
   root_values_.resize(ng_);
+  root_atoms_.reserve(ng_);
+  root_form_list_.reserve(forms_.size());
   // A root function per set that can change membership.
   if (!flow_set.is_everything() && !flow_set.is_nothing()) {
     flow_root_ = static_cast<int>(root_sets_.size());
@@ -74,6 +76,7 @@ GuardBank::GuardBank(const StateSet& flow_set, const StateSet& jump_set, int dim
     root_sets_.push_back(&jump_set_);
     root_directions_.push_back(+1);
   }
+  read_by_margins();
   // Groups: one per component (or product) bound, whatever its side and
   // sign (x_c ≥ b and x_c ≤ b have the same |g|), one per general atom.
   group_.assign(ng_, -1);
@@ -209,13 +212,38 @@ void GuardBank::select_watched(const char* moving) {
   }
   flow_set_.fold_margin(fixed_.data(), flow_margin_);
   jump_set_.fold_margin(fixed_.data() + nc_, jump_margin_);
+  read_by_margins();
+}
+
+void GuardBank::read_by_margins() {
+  root_atoms_.clear();
+  root_form_list_.clear();
+  const auto add = [this](const StateSet::MarginProgram& program, int offset) {
+    for (const StateSet::MarginProgram::Op& op : program.ops) {
+      if (op.code != StateSet::MarginProgram::atom) continue;
+      const int i = op.atom + offset;
+      if (std::find(root_atoms_.begin(), root_atoms_.end(), i) != root_atoms_.end()) continue;
+      root_atoms_.push_back(i);
+      const int u = source_[i];
+      if (u >= 0 && std::find(root_form_list_.begin(), root_form_list_.end(), u) == root_form_list_.end()) {
+        root_form_list_.push_back(u);
+      }
+    }
+  };
+  if (flow_root_ >= 0) add(flow_margin_, 0);
+  if (jump_root_ >= 0) add(jump_margin_, nc_);
 }
 
 void GuardBank::event_values(const void* bank, double, const double* x, double* r) {
   const auto& b = *static_cast<const GuardBank*>(bank);
   double* values = b.root_values_.data();
-  b.evaluate_into(x, b.root_forms_.data(), values);
-  for (int i = 0; i < b.ng_; ++i) values[i] -= b.threshold_[i];
+  double* forms = b.root_forms_.data();
+  // Only the atoms the folded margins read, with the formula of
+  // evaluate_into (the same doubles): the others are never looked at.
+  for (const int u : b.root_form_list_) forms[u] = form_value(b.forms_[u], x);
+  for (const int i : b.root_atoms_) {
+    values[i] = (b.source_[i] >= 0 ? forms[b.source_[i]] : b.atom_value(i, x)) - b.threshold_[i];
+  }
   // The atoms of components the flow does not move are folded away with
   // their truths (select_watched): they cannot pin the margin at their own
   // value (j ≤ 0 with j = 0 would hold min(t − 0.5, 0) at 0 for every

@@ -76,6 +76,10 @@ struct CvodeIntegrator::Impl {
   std::vector<int> root_directions;
   std::vector<int> roots_found;
   long roots_in_segment = 0;
+  // The last step's end and size (CVodeGetCurrentTime, CVodeGetLastStep);
+  // NaN until a step of this segment is taken.
+  double step_end = std::numeric_limits<double>::quiet_NaN();
+  double step_size = 0.0;
 
   ~Impl() { release(); }
 
@@ -239,6 +243,7 @@ void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions&
   s.max_steps = options.max_internal_steps;
   s.register_roots(problem);
   s.roots_in_segment = 0;
+  s.step_end = std::numeric_limits<double>::quiet_NaN();
   s.nonfinite_rhs = false;
   s.t_stop = t_stop;
   s.t_start = t0;
@@ -271,6 +276,8 @@ StepReport CvodeIntegrator::advance() {
   sunrealtype tn = tret;
   CVodeGetCurrentTime(s.mem, &tn);
   r.step_begin = tn - hu;
+  s.step_end = tn;
+  s.step_size = hu;
   if (flag == CV_TSTOP_RETURN) {
     r.kind = StepReport::Kind::stop_reached;
   } else if (flag == CV_ROOT_RETURN) {
@@ -306,7 +313,28 @@ void CvodeIntegrator::dky(double t, int k, double* out) {
 
 void CvodeIntegrator::interpolate(double t, double* x) { dky(t, 0, x); }
 
-void CvodeIntegrator::interpolate_derivative(double t, double* dxdt) { dky(t, 1, dxdt); }
+// At the step's end t = t_n, CVodeGetDky(t_n, 1) sums the Nordsieck history
+// z_j with coefficients j s^(j−1), s = (t − t_n)/h = 0: every term but z_1's
+// is an exact zero, and the sum is z_1 times 1/h (SUNRpowerI(h, −1)), h the
+// step just taken (CVODE changes h only when the next step starts). The
+// same doubles without the loop over the history: the engine asks for ẋ at
+// every step's end (cvode_derivative_test.cpp checks they are equal).
+void CvodeIntegrator::interpolate_derivative(double t, double* dxdt) {
+  Impl& s = *impl_;
+  if (t == s.step_end && s.step_size != 0.0) {
+    sunrealtype tcur = 0.0, gamma = 0.0, rl1 = 0.0;
+    N_Vector ypred = nullptr, yn = nullptr, fn = nullptr, zn1 = nullptr;
+    void* user_data = nullptr;
+    if (CVodeGetNonlinearSystemData(s.mem, &tcur, &ypred, &yn, &fn, &gamma, &rl1, &zn1, &user_data) == CV_SUCCESS &&
+        zn1) {
+      const double r = 1.0 / s.step_size;
+      const double* z = N_VGetArrayPointer(zn1);
+      for (int i = 0; i < s.dim; ++i) dxdt[i] = r * z[i];
+      return;
+    }
+  }
+  dky(t, 1, dxdt);
+}
 
 bool CvodeIntegrator::locates_events() const { return true; }
 

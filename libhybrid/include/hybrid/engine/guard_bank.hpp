@@ -181,6 +181,10 @@ class GuardBank {
 
  private:
   double general_rate(int i, const double* x, const double* xdot) const;
+  // After each fold: the atoms (and distinct bounds) the root functions
+  // still read, the only ones event_values evaluates (a folded-away atom
+  // cannot move the margin, so its value is never needed there).
+  void read_by_margins();
   double general_terms(int i, const double* x) const;
 
   const StateSet& flow_set_;
@@ -197,7 +201,9 @@ class GuardBank {
   std::vector<const StateSet*> root_sets_;             // C and/or D: the sets with a root function
   std::vector<int> root_directions_;                   // per root
   int flow_root_ = -1, jump_root_ = -1;                // C's and D's root, or −1
-  mutable std::vector<double> root_values_;            // event_values' scratch: r_i of every atom
+  mutable std::vector<double> root_values_;            // event_values' scratch: r_i of the atoms read
+  std::vector<int> root_atoms_;                        // the atoms the folded margins read (read_by_margins)
+  std::vector<int> root_form_list_;                    // the distinct bounds among them
   std::vector<double> pt_g_, pt_tol_;                  // the last measured point
   std::vector<double> rates_at_point_;
   std::vector<int> group_;                  // atoms of one component bound share a group (their |g| is the same)

@@ -40,9 +40,12 @@ class CvodeIntegrator final : public FlowIntegrator {
   std::string name() const override;
   // The name a run with `options` reports (name() after start()).
   static std::string name_for(const SimulationOptions& options);
+  // CVodeGetDky of order k at t (valid on the last step): what interpolate
+  // and interpolate_derivative return, the latter by a shortcut at the
+  // step's end that tests compare with this.
+  void dky(double t, int k, double* out);
 
  private:
-  void dky(double t, int k, double* out);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
