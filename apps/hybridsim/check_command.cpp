@@ -183,6 +183,7 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
   add_value_option(*c, "--seed", a.seed, "sampler seed");
   add_value_option(*c, "--rate", a.rate, "c in <grad V, f> <= -c v^2 (default 2 (kp kd - ki); 0: non-increase)");
   add_value_option(*c, "--tolerance", a.tolerance, "relative tolerance of the verdict (default 1e-9)");
+  add_memory_budget_option(*c, a.memory_budget);
   return c;
 }
 
@@ -200,6 +201,11 @@ int run_check(const CheckArguments& a, std::ostream& out) {
   }
   auto model = models::make_model(model_name);
   model->set_parameters(parameter_assignments(a.params, "--param"));  // all, then one validation
+  // The samples of C and of D are held at once, dim doubles each, before
+  // the sampler reserves them (and before 1000 · samples, its attempt cap,
+  // could overflow).
+  check_memory_budget("check: --samples " + std::to_string(a.samples) + " in C and in D", 2.0 * double(a.samples),
+                      8.0 * model->dim(), a.memory_budget);
   // User code runs before any sample is checked too: the certificate's
   // binding to the model, a plugin's sampling and projection, the sets'
   // atoms while C and D are sampled. Its InvalidArgument is a refusal (exit

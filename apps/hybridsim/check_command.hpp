@@ -4,9 +4,13 @@
 // on seeded samples of the model's C and D (verification/lyapunov_check.hpp).
 // JSON on stdout; exit 0 when the certificate holds, 1 when it fails.
 #include <CLI/CLI.hpp>
+
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "hybridsim/memory_budget.hpp"
 
 namespace hybridsim {
 
@@ -17,6 +21,7 @@ struct CheckArguments {
   unsigned long seed = 1;
   double rate = -1.0;       // c in ⟨∇V, f⟩ ≤ −c v²; negative: 2 (kp kd − ki), the paper's c
   double tolerance = 1e-9;  // relative to the size of the terms that cancel
+  std::uint64_t memory_budget = kDefaultMemoryBudget;  // the samples of C and D, held at once
 };
 
 CLI::App* add_check_command(CLI::App& app, CheckArguments& a);

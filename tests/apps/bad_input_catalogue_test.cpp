@@ -419,6 +419,14 @@ std::vector<BadInput> bounded_resource_cases() {
       {"MoreauToLargeTOverTheBudget",
        {"run", "pid-coulomb", "--solver", "moreau", "--tspan", "0,1e9", "--out", "bad_input_never.csv"},
        "--dt 0.001 would hold about 1e+12 samples of 48 bytes"},
+      // 2 · 2⁶² samples of 3 doubles (pid-coulomb): the sampler's reserve()
+      // threw length_error ("internal error") before.
+      {"CheckSamplesOverTheBudget",
+       {"check", "pid-coulomb", "--lyapunov", "V25", "--samples", "4611686018427387904"},
+       "check: --samples 4611686018427387904 in C and in D would hold about 9.22e+18 samples of 24 bytes"},
+      {"CheckSamplesOverARaisedBudget",
+       {"check", "pid-coulomb", "--lyapunov", "V25", "--samples", "100000", "--memory-budget", "1000000"},
+       "would hold about 2e+05 samples of 24 bytes (4.8e+06 bytes), more than the memory budget of 1000000 bytes"},
       {"MemoryBudgetZero", {"run", "bouncing_ball", "--memory-budget", "0"}, "--memory-budget"},
       {"MaxRowsNegative", {"arc", "stats", "bad_input_ok.csv", "--max-rows", "-1"}, "--max-rows"},
   };
