@@ -25,7 +25,7 @@ set(fault_tests faults.full_disk_leaves_previous_files faults.readonly_targets_r
                 faults.throwing_plugin_ends_only_its_solution faults.bounded_inputs_and_memory)
 if(Python3_Interpreter_FOUND)
   add_test(NAME faults.signals_leave_old_or_new_files
-           COMMAND bash ${fault_dir}/signals.sh $<TARGET_FILE:hybridsim> ${Python3_EXECUTABLE} 150)
+           COMMAND bash ${fault_dir}/signals.sh $<TARGET_FILE:hybridsim> ${Python3_EXECUTABLE} 300)
   list(APPEND fault_tests faults.signals_leave_old_or_new_files)
 endif()
 set_tests_properties(${fault_tests} PROPERTIES LABELS faults TIMEOUT 600 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -12,7 +12,7 @@ python="$2"
 checker="$(cd "$(dirname "$0")" && pwd)/check_pair.py"
 FAULT_NAME=signals
 source "$(dirname "$0")/fault_lib.sh"
-reps="${3:-150}"
+reps="${3:-300}"
 args=(run bouncing_ball --tspan 0,10 --jspan 0,40 --max-step 1e-4)
 
 mkdir -p d
