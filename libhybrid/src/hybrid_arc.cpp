@@ -40,18 +40,30 @@ void HybridArc::set_recording(ArcRecording recording, ArcWatch watch) {
 void HybridArc::push_back(double t, long j, const double* x) {
   ++recorded_;
   if (recording_ == ArcRecording::flow_interval_ends) {
+    if (empty()) {
+      // The first sample is kept whatever the watch says, and stored before
+      // the watch is asked: the watch is the model's code (its |x|_A), and
+      // a throw there must still leave x0 in the arc (model_error keeps
+      // every sample stored before the throw; an empty arc has no end).
+      t_.push_back(t);
+      j_.push_back(j);
+      x_.insert(x_.end(), x, x + dim_);
+      fixed_ = size();
+      watched_ = watch_ && watch_({x, static_cast<std::size_t>(dim_)});
+      return;
+    }
     const bool watched = watch_ && watch_({x, static_cast<std::size_t>(dim_)});
     const bool changed = watched != watched_;
     watched_ = watched;
     // The latest sample of a flow interval replaces the previous latest,
     // unless that one is fixed: the interval's first, a jump's pre-jump
     // sample, either side of a change of the watch.
-    if (!empty() && j == j_.back() && !changed && size() > fixed_) {
+    if (j == j_.back() && !changed && size() > fixed_) {
       t_.back() = t;
       std::copy(x, x + dim_, x_.end() - dim_);
       return;
     }
-    const bool fix = empty() || j != j_.back() || changed;
+    const bool fix = j != j_.back() || changed;
     t_.push_back(t);
     j_.push_back(j);
     x_.insert(x_.end(), x, x + dim_);

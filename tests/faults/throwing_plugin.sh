@@ -160,4 +160,29 @@ for kind in std int bad_alloc; do
   record $ok "distance throws $kind: exit $status, $(tr '\n' '|' <out) $(tr '\n' '|' <err)"
 done
 
+# The same |x|_A throwing only where v >= 2, from x0 = (0, 5), without --out:
+# the default x0 (0, 1) says the model has an attractor, so the run keeps
+# only what it reports and asks |x|_A at every sample, from x0 on. The
+# throw at x0 ends that solution with model_error and x0 kept (before the
+# fix the arc was empty and the summary read past its end); x0 = (0, 1)
+# beside it never reaches v >= 2 and completes.
+for kind in std int bad_alloc; do
+  rm -f faulty.*
+  hs run test-faulty-relay --solver moreau --dt 0.01 --tspan 0,1 --param where=distance --param "kind=$kind" \
+    --param throw_v=2 --x0 0,5 --summary faulty.json >out 2>err
+  status=$?
+  ok=0
+  [[ $status -eq 0 ]] || ok=1
+  grep -qF "termination  model_error ($(message_of "$kind" "attractor distance"))" out || ok=1
+  grep -qF 'end (t, j)   (0, 0)' out && grep -qF 'x_end        {"tau":0.0,"v":5.0}' out || ok=1
+  record $ok "distance throws $kind at x0, no --out: exit $status, $(tr '\n' '|' <out) $(tr '\n' '|' <err)"
+  hs run test-faulty-relay --solver moreau --dt 0.01 --tspan 0,1 --param where=distance --param "kind=$kind" \
+    --param throw_v=2 --x0 0,5 --x0 0,1 --summary faulty.json >out 2>err
+  status=$?
+  ok=0
+  [[ $status -eq 0 ]] || ok=1
+  grep -q '^  0: model_error, 0 jumps, ends at (t, j) = (0, 0)' out && grep -q '^  1: t_reached' out || ok=1
+  record $ok "distance throws $kind at one of two x0, no --out: exit $status, $(tr '\n' '|' <out) $(tr '\n' '|' <err)"
+done
+
 finish throwing_plugin

@@ -91,6 +91,7 @@ struct FaultyRelay {
   static constexpr int dim = 2;
   static constexpr std::array<std::string_view, dim> components{"tau", "v"};
   double where = 0.0, kind = 0.0, throw_at = 1e300;  // where: 0 flow, 1 distance
+  double throw_v = -1e300;                           // where = distance: |x|_A throws where v >= throw_v
   hybrid::Vec<2> smooth_flow(const hybrid::Vec<2>& x) const {
     if (where == 0.0 && x[0] >= throw_at) raise(kind, Where::flow);
     return hybrid::Vec<2>{1.0, -x[1]};
@@ -129,9 +130,10 @@ HYBRID_PLUGIN(registrar) {
       "test-faulty-relay", "tau' = 1, v' = -v - 0.5 Sign(v); throws once tau >= throw_at",
       {choice<FaultyRelay>("where", &FaultyRelay::where, "the part that throws", {"flow", "distance"}),
        choice<FaultyRelay>("kind", &FaultyRelay::kind, "what it throws", kKinds),
-       {"throw_at", &FaultyRelay::throw_at, "throws once tau >= throw_at"}},
+       {"throw_at", &FaultyRelay::throw_at, "throws once tau >= throw_at"},
+       {"throw_v", &FaultyRelay::throw_v, "where = distance: throws where v >= throw_v"}},
       {0.0, 1.0}, FaultyRelay{}, [](const FaultyRelay& m, std::span<const double> x) {
-        if (m.where == 1.0) raise(m.kind, Where::distance);
+        if (m.where == 1.0 && x[1] >= m.throw_v) raise(m.kind, Where::distance);
         return std::abs(x[1]);
       });
 }
