@@ -45,9 +45,7 @@ void HybridArc::push_back(double t, long j, const double* x) {
       // the watch is asked: the watch is the model's code (its |x|_A), and
       // a throw there must still leave x0 in the arc (model_error keeps
       // every sample stored before the throw; an empty arc has no end).
-      t_.push_back(t);
-      j_.push_back(j);
-      x_.insert(x_.end(), x, x + dim_);
+      append(t, j, x);
       fixed_ = size();
       watched_ = watch_ && watch_({x, static_cast<std::size_t>(dim_)});
       return;
@@ -64,12 +62,14 @@ void HybridArc::push_back(double t, long j, const double* x) {
       return;
     }
     const bool fix = j != j_.back() || changed;
-    t_.push_back(t);
-    j_.push_back(j);
-    x_.insert(x_.end(), x, x + dim_);
+    append(t, j, x);
     if (fix) fixed_ = size();
     return;
   }
+  append(t, j, x);
+}
+
+void HybridArc::append(double t, long j, const double* x) {
   t_.push_back(t);
   j_.push_back(j);
   x_.insert(x_.end(), x, x + dim_);

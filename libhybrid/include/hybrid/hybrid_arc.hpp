@@ -102,6 +102,7 @@ class HybridArc {
   static HybridArc read_csv(const std::string& path);
 
  private:
+  void append(double t, long j, const double* x);  // one more sample, whatever the recording
   int dim_ = 0;
   std::vector<std::string> names_;
   std::vector<double> t_;
