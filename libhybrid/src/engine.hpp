@@ -78,6 +78,7 @@ class Engine {
   // flow_segment.cpp
   SegmentEnd flow_segment();
   bool step_failed(const StepReport& rep, double prev_t, SegmentEnd& why);
+  bool step_usable(const StepReport& rep, double prev_t) const;
   bool scan_step(const StepReport& rep, double prev_t, SegmentEnd& why);
   bool checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why);
   void collect_changes(double s_prev, double s, const double* point, const int* roots);
@@ -101,6 +102,9 @@ class Engine {
   bool output_due_at(double t);
   // t0 + k·output_step for the next grid index k; ∞ without a grid.
   double next_grid_time() const;
+  // Output times or an output grid were asked for (emit_outputs_before and
+  // output_due_at have something to do).
+  bool outputs_listed_ = false;
 
   // Where C and D are evaluated for the state x at time t: x itself, or,
   // when the model's sets read hybrid time, the extended point (x, t, j)
@@ -150,7 +154,7 @@ class Engine {
   std::vector<double> xdot_, xdot_pt_;
   std::vector<double> probe_x_;  // moving_components' Euler probes
   std::vector<char> moving_;     // per component of the point: the flow moves it (select_watched)
-  std::vector<double> rates_prev_, rates_, rates_pt_, relax_;
+  std::vector<double> rates_pt_, relax_;
   bool have_start_rates_ = false;
   double step_width_ = 0.0;        // of the step that holds the current checkpoint
   double checkpoint_width_ = 0.0;  // s − s_prev of the current checkpoint
@@ -178,5 +182,40 @@ class Engine {
   std::string failure_;
   bool segment_open_ = false;  // inside flow_segment(): its statistics are not yet added
 };
+
+// The step can be used: no failure, time moved, the state finite and
+// within max_state_magnitude (step_failed says why not).
+inline bool Engine::step_usable(const StepReport& rep, double prev_t) const {
+  return rep.kind != StepReport::Kind::failure && rep.t > prev_t &&
+         finite_and_bounded(std::span<const double>(rep.x, n_), o_.max_state_magnitude);
+}
+
+// Inline: find_grazing asks these of every watched atom at every checkpoint.
+// A cheap bound before locating the extremum of an atom whose rate turns
+// from towards the boundary to away from it. Between two checkpoints the
+// rate u' is taken as monotone, falling from d0 > 0 to d1 < 0 (d = rate ·
+// width; the checkpoints are a step apart, short against the rate's own
+// variation, the assumption the one-root locator makes too): u then rises
+// no faster than at the start and falls no faster than at the end, so its
+// maximum is at most u0 + d0 and at most u1 − d1. Below 0 it cannot cross.
+inline bool Engine::monotone_rate_may_cross(int i, double sign) const {
+  const double u0 = sign * (guards_.previous_value(i) - guards_.threshold(i));
+  const double u1 = sign * (guards_.value(i) - guards_.threshold(i));
+  const double w = checkpoint_width_;
+  const double d0 = sign * guards_.previous_rate(i) * w, d1 = sign * guards_.rate(i) * w;
+  return std::min(u0 + d0, u1 - d1) >= 0.0;
+}
+
+// A cheap bound before hermite_peak: with Δ = u1 − u0, the Hermite cubic is
+// the chord plus σ(1 − σ)[(d0 − Δ)(1 − σ) − (d1 − Δ)σ], so it stays below
+// max(u0, u1) + max(|d0 − Δ|, |d1 − Δ|) / 4 (d = rate · width). Most
+// checkpoints of most atoms end here.
+inline bool Engine::hermite_may_peak(int i, double sign) const {
+  const double u0 = sign * (guards_.previous_value(i) - guards_.threshold(i));
+  const double u1 = sign * (guards_.value(i) - guards_.threshold(i));
+  const double w = checkpoint_width_, delta = u1 - u0;
+  const double d0 = sign * guards_.previous_rate(i) * w, d1 = sign * guards_.rate(i) * w;
+  return std::max(u0, u1) + 0.25 * std::max(std::abs(d0 - delta), std::abs(d1 - delta)) >= 0.0;
+}
 
 }  // namespace hybrid::engine

@@ -18,13 +18,19 @@
 //    towards the boundary and away (an interior extremum), the extremum is
 //    located on the dense output and, if it lies across the boundary, the
 //    first crossing before it is a change like the others.
+//
+// [[gnu::hot]] marks the functions every step runs through (here, in
+// guard_bank.cpp and in cvode_integrator.cpp): GCC places them together in
+// .text.hot, so a step touches fewer instruction-cache lines beside CVODE's
+// own code (1–2 % in time on the raw-CVODE benchmarks, bench/README.md);
+// [[gnu::cold]] moves the failure path out of the way.
 #include <sstream>
 
 #include "engine.hpp"
 
 namespace hybrid::engine {
 
-Engine::SegmentEnd Engine::flow_segment() {
+[[gnu::hot]] Engine::SegmentEnd Engine::flow_segment() {
   t_segment_start_ = t_;
   guards_.start_segment(set_point(x_.data(), t_));  // with the tolerances measured at x_ (hybrid_loop.cpp)
   FlowProblem p;
@@ -35,8 +41,10 @@ Engine::SegmentEnd Engine::flow_segment() {
   guards_.select_watched(moving_components());  // the atoms find_grazing checks
   if (integ_.locates_events()) {
     p.event_count = guards_.root_count();
-    p.event_context = this;
-    p.events = &Engine::event_values;
+    // Sets of x alone read the integrator's state as it is: the bank is
+    // the root function itself (no extended point to build per call).
+    p.event_context = m_.sets_read_hybrid_time ? static_cast<const void*>(this) : &guards_;
+    p.events = m_.sets_read_hybrid_time ? &Engine::event_values : &GuardBank::event_values;
     p.event_directions = guards_.event_directions();
   }
   integ_.start(p, o_, t_, x_.data(), h_.t);
@@ -55,7 +63,10 @@ Engine::SegmentEnd Engine::flow_segment() {
       prev_t = rep.t;
       continue;
     }
-    if (step_failed(rep, prev_t, why) || scan_step(rep, prev_t, why) || finish_step(rep, why)) return why;
+    if ((!step_usable(rep, prev_t) && step_failed(rep, prev_t, why)) || scan_step(rep, prev_t, why) ||
+        finish_step(rep, why)) {
+      return why;
+    }
     prev_t = rep.t;
   }
 }
@@ -99,11 +110,9 @@ const char* Engine::moving_components() {
 // non-finite f(x) is the flow map's fault, a state_not_finite), its step
 // size underflowed, or the state escaped. The message is built only then
 // (no stream per step).
-bool Engine::step_failed(const StepReport& rep, double prev_t, SegmentEnd& why) {
+[[gnu::cold]] bool Engine::step_failed(const StepReport& rep, double prev_t, SegmentEnd& why) {
   const std::span<const double> xr(rep.x, n_);
-  if (rep.kind != StepReport::Kind::failure && rep.t > prev_t && finite_and_bounded(xr, o_.max_state_magnitude)) {
-    return false;
-  }
+  if (step_usable(rep, prev_t)) return false;
   std::ostringstream os;
   os.precision(10);
   if (rep.kind == StepReport::Kind::failure && rep.failure == FlowFailure::nonfinite_rhs) {
@@ -136,7 +145,7 @@ bool Engine::step_failed(const StepReport& rep, double prev_t, SegmentEnd& why) 
 
 // The checkpoints of the step (prev_t, rep.t]: k interior points on the dense
 // output, then rep.t itself. True when a located change ends the segment.
-bool Engine::scan_step(const StepReport& rep, double prev_t, SegmentEnd& why) {
+[[gnu::hot]] bool Engine::scan_step(const StepReport& rep, double prev_t, SegmentEnd& why) {
   step_width_ = rep.t - rep.step_begin;
   const int k = o_.interior_samples;
   double s_prev = prev_t;
@@ -155,15 +164,15 @@ bool Engine::scan_step(const StepReport& rep, double prev_t, SegmentEnd& why) {
 
 // One checkpoint s at state xs after s_prev; `roots` (null: none) are the
 // back end's root flags at s. True when a change ends the segment.
-bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why) {
+[[gnu::hot]] bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why) {
   if (!have_start_rates_) {  // the segment's start: its first step's dense output covers it
     integ_.interpolate_derivative(s_prev, xdot_.data());
-    guards_.rates(set_point(x_.data(), s_prev), set_rate(xdot_.data()), rates_prev_);
+    guards_.start_rates(set_point(x_.data(), s_prev), set_rate(xdot_.data()));
     have_start_rates_ = true;
   }
   integ_.interpolate_derivative(s, xdot_.data());
   const double* point = set_point(xs, s);  // one copy for both (rates() does not touch it)
-  guards_.rates(point, set_rate(xdot_.data()), rates_);
+  guards_.checkpoint_rates(point, set_rate(xdot_.data()));
   changes_.clear();
   if (guards_.observe(point) > 0) collect_changes(s_prev, s, point, roots);
   checkpoint_width_ = s - s_prev;
@@ -179,7 +188,6 @@ bool Engine::checkpoint(double s_prev, double s, const double* xs, const int* ro
     if (stop_at(ch, xs, s, why)) return true;
   }
   guards_.accept();
-  rates_prev_.swap(rates_);
   return false;
 }
 
@@ -204,7 +212,7 @@ void Engine::collect_changes(double s_prev, double s, const double* point, const
     // rounding): s is then the after-crossing end of its bracket. An atom
     // that changed earlier in the interval, away from the root, is
     // bracketed like any other.
-    const double reach = kRateSafety * res * std::abs(rates_[i]) + guards_.rounding_tolerance(i, point);
+    const double reach = kRateSafety * res * std::abs(guards_.rate(i)) + guards_.rounding_tolerance(i, point);
     if (roots && guards_.root_reported(roots, i) && std::abs(guards_.value(i) - guards_.threshold(i)) <= reach) {
       const double lo = std::max(s_prev, s - res);
       changes_.push_back({i, lo, s, lo > s_prev});
@@ -227,7 +235,7 @@ bool Engine::change_cannot_matter(int i, double s) {
       continue;
     }
     const double drift = std::abs(guards_.value(k) - guards_.previous_value(k));
-    const double rate = std::max(std::abs(rates_prev_[k]), std::abs(rates_[k]));
+    const double rate = std::max(std::abs(guards_.previous_rate(k)), std::abs(guards_.rate(k)));
     relax_[k] = kRoundingRelative * (std::abs(guards_.value(k)) + drift) + kRateSafety * res * rate;
   }
   return guards_.change_cannot_matter(i, relax_);
@@ -238,7 +246,7 @@ bool Engine::change_cannot_matter(int i, double s) {
 // rising, D's rising then falling): the extremum in between is located on
 // the rate (a root of ġ on the dense output) and, when it lies across the
 // boundary, the first crossing before it is bracketed.
-void Engine::find_grazing(double s_prev, double s) {
+[[gnu::hot]] void Engine::find_grazing(double s_prev, double s) {
   // One atom per watched bound: its copies (the same bound, threshold and
   // direction) graze together; atoms of components the flow does not move
   // keep their values (guard_bank.hpp, select_watched).
@@ -251,7 +259,7 @@ void Engine::find_grazing(double s_prev, double s) {
     // u = ±(g − threshold), oriented so that u crossing 0 upwards is the
     // change that matters (D's atom turning true, C's turning false).
     const double sign = flow_atom ? -1.0 : 1.0;
-    const double towards = sign * rates_prev_[i], away = -sign * rates_[i];
+    const double towards = sign * guards_.previous_rate(i), away = -sign * guards_.rate(i);
     double t_ext;
     if (towards > 0.0 && away > 0.0) {
       if (!monotone_rate_may_cross(i, sign)) continue;
@@ -280,33 +288,6 @@ void Engine::find_grazing(double s_prev, double s) {
   }
 }
 
-// A cheap bound before locating the extremum of an atom whose rate turns
-// from towards the boundary to away from it. Between two checkpoints the
-// rate u' is taken as monotone, falling from d0 > 0 to d1 < 0 (d = rate ·
-// width; the checkpoints are a step apart, short against the rate's own
-// variation, the assumption the one-root locator makes too): u then rises
-// no faster than at the start and falls no faster than at the end, so its
-// maximum is at most u0 + d0 and at most u1 − d1. Below 0 it cannot cross.
-bool Engine::monotone_rate_may_cross(int i, double sign) const {
-  const double u0 = sign * (guards_.previous_value(i) - guards_.threshold(i));
-  const double u1 = sign * (guards_.value(i) - guards_.threshold(i));
-  const double w = checkpoint_width_;
-  const double d0 = sign * rates_prev_[i] * w, d1 = sign * rates_[i] * w;
-  return std::min(u0 + d0, u1 - d1) >= 0.0;
-}
-
-// A cheap bound before hermite_peak: with Δ = u1 − u0, the Hermite cubic is
-// the chord plus σ(1 − σ)[(d0 − Δ)(1 − σ) − (d1 − Δ)σ], so it stays below
-// max(u0, u1) + max(|d0 − Δ|, |d1 − Δ|) / 4 (d = rate · width). Most
-// checkpoints of most atoms end here.
-bool Engine::hermite_may_peak(int i, double sign) const {
-  const double u0 = sign * (guards_.previous_value(i) - guards_.threshold(i));
-  const double u1 = sign * (guards_.value(i) - guards_.threshold(i));
-  const double w = checkpoint_width_, delta = u1 - u0;
-  const double d0 = sign * rates_prev_[i] * w, d1 = sign * rates_[i] * w;
-  return std::max(u0, u1) + 0.25 * std::max(std::abs(d0 - delta), std::abs(d1 - delta)) >= 0.0;
-}
-
 // Two extrema of u = sign (g − threshold) between the checkpoints leave its
 // rate with one sign at both: the cubic Hermite interpolant of u from the
 // values and rates there (event_locator.hpp) says where a maximum across
@@ -314,8 +295,8 @@ bool Engine::hermite_may_peak(int i, double sign) const {
 double Engine::hermite_peak(int i, double s_prev, double s, double sign) const {
   const double w = s - s_prev;
   const double sigma = hermite_maximum(sign * (guards_.previous_value(i) - guards_.threshold(i)),
-                                       sign * (guards_.value(i) - guards_.threshold(i)), sign * rates_prev_[i] * w,
-                                       sign * rates_[i] * w);
+                                       sign * (guards_.value(i) - guards_.threshold(i)),
+                                       sign * guards_.previous_rate(i) * w, sign * guards_.rate(i) * w);
   return s_prev + sigma * w;  // NaN stays NaN
 }
 
@@ -381,16 +362,16 @@ bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& w
 
 // The step is accepted: store it, and end the segment at TSPAN's end or on
 // cancellation.
-bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
+[[gnu::hot]] bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
   t_ = rep.t;
   x_.assign(rep.x, rep.x + n_);
-  emit_outputs_before(t_);
+  if (outputs_listed_) emit_outputs_before(t_);
   if (rep.kind == StepReport::Kind::stop_reached || t_ >= h_.t) {
     r_.arc.push_back(t_, j_, x_.data());
     why = SegmentEnd::reached_t;
     return true;
   }
-  const bool on_output = output_due_at(t_);
+  const bool on_output = outputs_listed_ && output_due_at(t_);
   if (o_.store_steps || on_output) r_.arc.push_back(t_, j_, x_.data());
   // A visit of C ∩ D ends when the flow leaves D (checked at step ends: a
   // leave-and-return inside one step is one visit).
@@ -400,7 +381,7 @@ bool Engine::finish_step(const StepReport& rep, SegmentEnd& why) {
         [] { return static_cast<const std::vector<double>*>(nullptr); });
     if (!guards_.point_in_jump_set()) visit_flows_ = false;
   }
-  if (!report_progress()) {
+  if (o_.progress && !report_progress()) {
     if (!o_.store_steps) r_.arc.push_back(t_, j_, x_.data());
     why = SegmentEnd::cancelled;
     return true;

@@ -16,18 +16,6 @@ double GuardBank::rounding_tolerance(int i, const double* x) const {
   return kRoundingRelative * (std::abs(y) + std::abs(f.bound));
 }
 
-namespace {
-
-// g = ±(y − bound) with y = x_c or x_c x_f: ġ = ±ẏ.
-double form_rate(const StateSet::BoundForm& f, const double* x, const double* xdot) {
-  double ydot = xdot[f.component];
-  if (f.factor >= 0) ydot = xdot[f.component] * x[f.factor] + x[f.component] * xdot[f.factor];
-  const double sign = (f.upper ? -1.0 : 1.0) * (f.negated ? -1.0 : 1.0);
-  return sign * ydot;
-}
-
-}  // namespace
-
 double GuardBank::rate(int i, const double* x, const double* xdot) const {
   const int u = source_[i];
   return u < 0 ? general_rate(i, x, xdot) : form_rate(forms_[u], x, xdot);

@@ -71,7 +71,8 @@ Engine::Engine(const ErasedModel& m, const Horizon& h, const SimulationOptions& 
       guards_(m.flow_set, m.jump_set, m.dim + (m.sets_read_hybrid_time ? 2 : 0), o.set_tolerance) {
   for (auto* v : {&xs_, &xhi_, &xc_, &xdot_, &xdot_pt_, &pre_jump_x_, &probe_x_}) v->resize(n_);
   for (auto* v : {&point_, &pre_jump_point_, &root_point_, &rate_point_}) v->resize(n_ + 2);
-  for (auto* v : {&rates_prev_, &rates_, &rates_pt_, &relax_, &pre_jump_rates_}) v->resize(guards_.size());
+  for (auto* v : {&rates_pt_, &relax_, &pre_jump_rates_}) v->resize(guards_.size());
+  outputs_listed_ = !o.output_times.empty() || o.output_step > 0.0;
 }
 
 void Engine::measure_current_point() {

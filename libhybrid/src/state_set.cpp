@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -286,10 +287,14 @@ bool StateSet::is_everything() const { return nodes_[root_].kind == Kind::all; }
 bool StateSet::is_nothing() const { return nodes_[root_].kind == Kind::none; }
 
 namespace {
+// "%g" is what `ostream << double` writes by default (precision 6), without
+// building a stream for every atom of every model a run constructs.
 std::string bound_name(const std::string& component, const char* op, double value) {
-  std::ostringstream os;
-  os << component << " " << op << " " << value;
-  return os.str();
+  char number[32];
+  std::snprintf(number, sizeof number, "%g", value);
+  std::string name = component;
+  name.append(" ").append(op).append(" ").append(number);
+  return name;
 }
 std::string bound_name(int component, const char* op, double value) {
   return bound_name("x[" + std::to_string(component) + "]", op, value);

@@ -80,6 +80,9 @@ struct CvodeIntegrator::Impl {
   // NaN until a step of this segment is taken.
   double step_end = std::numeric_limits<double>::quiet_NaN();
   double step_size = 0.0;
+  // The Nordsieck column z_1's data (CVodeGetNonlinearSystemData, once per
+  // CVODE memory: CVodeInit allocates the history, CVodeReInit keeps it).
+  const double* z1 = nullptr;
 
   ~Impl() { release(); }
 
@@ -118,6 +121,7 @@ struct CvodeIntegrator::Impl {
     LS = nullptr;
     A = nullptr;
     y = ytmp = nullptr;
+    z1 = nullptr;
     dim = -1;
     roots_registered = -1;
     roots_for = nullptr;
@@ -127,7 +131,7 @@ struct CvodeIntegrator::Impl {
   // may unwind through it) and rethrown by advance() once CVode() returned.
   std::exception_ptr fault;
 
-  static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user) {
+  [[gnu::hot]] static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user) {
     auto* self = static_cast<Impl*>(user);
     try {
       self->problem.rhs(self->problem.rhs_context, t, self->problem.j, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
@@ -144,7 +148,7 @@ struct CvodeIntegrator::Impl {
     return 0;
   }
   // CVODE's root function: the problem's event functions at y.
-  static int root_values(sunrealtype t, N_Vector x, sunrealtype* r, void* user) {
+  [[gnu::hot]] static int root_values(sunrealtype t, N_Vector x, sunrealtype* r, void* user) {
     auto* self = static_cast<Impl*>(user);
     try {
       self->problem.events(self->problem.event_context, t, N_VGetArrayPointer(x), r);
@@ -250,7 +254,7 @@ void CvodeIntegrator::start(const FlowProblem& problem, const SimulationOptions&
   if (std::isfinite(t_stop)) s.check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime");
 }
 
-StepReport CvodeIntegrator::advance() {
+[[gnu::hot]] StepReport CvodeIntegrator::advance() {
   Impl& s = *impl_;
   StepReport r;
   long nst_before = 0;
@@ -273,8 +277,10 @@ StepReport CvodeIntegrator::advance() {
   r.x = N_VGetArrayPointer(s.y);
   sunrealtype hu = 0.0;
   CVodeGetLastStep(s.mem, &hu);
+  // A step return of CV_ONE_STEP is at the step's end (tret = t_n); a root
+  // or stop-time return may be inside the step.
   sunrealtype tn = tret;
-  CVodeGetCurrentTime(s.mem, &tn);
+  if (flag != CV_SUCCESS) CVodeGetCurrentTime(s.mem, &tn);
   r.step_begin = tn - hu;
   s.step_end = tn;
   s.step_size = hu;
@@ -319,17 +325,21 @@ void CvodeIntegrator::interpolate(double t, double* x) { dky(t, 0, x); }
 // step just taken (CVODE changes h only when the next step starts). The
 // same doubles without the loop over the history: the engine asks for ẋ at
 // every step's end (cvode_derivative_test.cpp checks they are equal).
-void CvodeIntegrator::interpolate_derivative(double t, double* dxdt) {
+[[gnu::hot]] void CvodeIntegrator::interpolate_derivative(double t, double* dxdt) {
   Impl& s = *impl_;
   if (t == s.step_end && s.step_size != 0.0) {
-    sunrealtype tcur = 0.0, gamma = 0.0, rl1 = 0.0;
-    N_Vector ypred = nullptr, yn = nullptr, fn = nullptr, zn1 = nullptr;
-    void* user_data = nullptr;
-    if (CVodeGetNonlinearSystemData(s.mem, &tcur, &ypred, &yn, &fn, &gamma, &rl1, &zn1, &user_data) == CV_SUCCESS &&
-        zn1) {
+    if (!s.z1) {
+      sunrealtype tcur = 0.0, gamma = 0.0, rl1 = 0.0;
+      N_Vector ypred = nullptr, yn = nullptr, fn = nullptr, zn1 = nullptr;
+      void* user_data = nullptr;
+      if (CVodeGetNonlinearSystemData(s.mem, &tcur, &ypred, &yn, &fn, &gamma, &rl1, &zn1, &user_data) == CV_SUCCESS &&
+          zn1) {
+        s.z1 = N_VGetArrayPointer(zn1);
+      }
+    }
+    if (s.z1) {
       const double r = 1.0 / s.step_size;
-      const double* z = N_VGetArrayPointer(zn1);
-      for (int i = 0; i < s.dim; ++i) dxdt[i] = r * z[i];
+      for (int i = 0; i < s.dim; ++i) dxdt[i] = r * s.z1[i];
       return;
     }
   }

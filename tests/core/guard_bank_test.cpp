@@ -306,6 +306,83 @@ TEST(GuardBankScaled, AnEventsToleranceStaysWhileTheStateStaysOnTheBoundary) {
   EXPECT_FALSE(bank.point_in_flow_set());
 }
 
+TEST(GuardBankWatched, AStillComponentThatMovesEndsTheRestrictionFromTheLastCheckpoint) {
+  // The sets of the test above at q = 0: restricted to C's first v ≥ 0 and
+  // D's v ≤ 0. If q moves after all (the probes saw q̇ = 0, a later
+  // checkpoint sees q = 1e-3), every atom is looked at again, the skipped
+  // ones from their values at the last checkpoint (by hand: v = 0.4 there,
+  // 0.3 now), so the change of q's atoms is seen between the two.
+  const StateSet c = (equal_to(0, 0.0) && at_least(1, 0.0)) || (equal_to(0, 1.0) && at_least(1, 0.0));
+  const StateSet d = equal_to(0, 0.0) && at_most(1, 0.0);
+  GuardBank bank(c, d, 2, std::nullopt);
+  const double x0[2] = {0.0, 0.5}, x1[2] = {0.0, 0.4}, x2[2] = {1e-3, 0.3};
+  const double still_q[2] = {0.0, -1.0}, moving_q[2] = {1.0, -1.0};
+  start_at(bank, x0);
+  const char moving[2] = {0, 1};
+  bank.select_watched(moving);
+  ASSERT_TRUE(bank.restricted_to_margins());
+  bank.start_rates(x0, still_q);
+  bank.checkpoint_rates(x1, still_q);
+  EXPECT_EQ(bank.observe(x1), 0);
+  bank.accept();
+  EXPECT_EQ(bank.previous_value(5), 0.5);  // skipped: still the segment's start
+  bank.checkpoint_rates(x2, moving_q);
+  EXPECT_FALSE(bank.restricted_to_margins());
+  EXPECT_EQ(bank.previous_value(5), 0.4);  // re-evaluated at the last checkpoint
+  EXPECT_EQ(bank.previous_rate(5), -1.0);
+  // C's q ≤ 0 (atom 1) and D's q ≤ 0 (atom 7) turn false; C's q ≥ 0 and
+  // everything else keeps its truth.
+  EXPECT_EQ(bank.observe(x2), 2);
+  EXPECT_TRUE(bank.changed(1));
+  EXPECT_TRUE(bank.changed(7));
+  EXPECT_EQ(bank.value(5), 0.3);
+  EXPECT_EQ(bank.watch_of(2), bank.watch_of(5));  // watched again, as one
+}
+
+TEST(GuardBankWatched, NoRestrictionWhereAToleranceCouldFlipAStillAtomOfD) {
+  // D = (q ≥ 1 ∧ v ≤ 0) ∨ v ≤ −1 at q = 1 − 1e-10: q ≥ 1 is false by its
+  // sign but true within its rounding tolerance (1e-9 (|q| + 1) ≈ 2e-9),
+  // which stop_at's membership test applies. Folding it as false would drop
+  // the first part, so the bank does not restrict itself.
+  const StateSet c = everywhere();
+  const StateSet d = (at_least(0, 1.0) && at_most(1, 0.0)) || at_most(1, -1.0);
+  GuardBank bank(c, d, 2, std::nullopt);
+  const double x[2] = {1.0 - 1e-10, 0.5};
+  start_at(bank, x);
+  const char moving[2] = {0, 1};
+  bank.select_watched(moving);
+  EXPECT_FALSE(bank.restricted_to_margins());
+  // At q = 0.5 the same atom is false beyond any tolerance: restricted.
+  const double far[2] = {0.5, 0.5};
+  start_at(bank, far);
+  bank.select_watched(moving);
+  EXPECT_TRUE(bank.restricted_to_margins());
+}
+
+TEST(GuardBankWatched, AnAtomHeldDownToMinusTolIsScaledToOrderOneInItsMargin) {
+  // C = {v = 0 ∧ φ ≤ 1} (a stick phase): the thin atoms of v hold down to
+  // −tol, so r = g + tol is tiny for the whole segment; in the root function
+  // it is r / tol (the margin's sign, hence its roots, unchanged). v is
+  // located 1e-13 below 0 (res 1e-12, v̇ = −5: tol ≈ 4 · 1e-12 · 5 = 2e-11):
+  // the margin is min(≈ 1, ≈ 1e9, 1 − 0.5) = 0.5 exactly, not ≈ 2e-11.
+  const StateSet c = equal_to(0, 0.0) && at_most(1, 1.0);
+  GuardBank bank(c, nowhere(), 2, std::nullopt);
+  const double x[2] = {-1e-13, 0.5}, xdot[2] = {-5.0, 1.0};
+  bank.measure(
+      x, 1e-12, [&] { return xdot; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
+  bank.start_segment(x);
+  ASSERT_LT(bank.threshold(0), 0.0);  // held down to −tol
+  const char moving[2] = {1, 1};
+  bank.select_watched(moving);
+  double r[1];
+  GuardBank::event_values(&bank, 0.0, x, r);
+  EXPECT_EQ(r[0], 0.5);
+  // v at −2 tol: outside, and the margin says so.
+  const double out[2] = {2.0 * bank.threshold(0), 0.5};
+  GuardBank::event_values(&bank, 0.0, out, r);
+  EXPECT_LT(r[0], 0.0);
+}
+
 }  // namespace
 }  // namespace hybrid
 
@@ -314,9 +391,11 @@ namespace {
 
 TEST(GuardBankWatched, OnePerDistinctBoundAndNoneForComponentsTheFlowDoesNotMove) {
   // x = (q, v), a mode and a velocity: C = (q = 0 ∧ v ≥ 0) ∨ (q = 1 ∧ v ≥ 0),
-  // D = q = 0 ∧ v ≤ 0. The flow moves v only: C's two copies of v ≥ 0 (same
-  // bound, threshold and direction) are watched as one, D's v ≤ 0 on its
-  // own, and the four q atoms of C and two of D not at all: 2 of 9 atoms.
+  // D = q = 0 ∧ v ≤ 0. The flow moves v only: C's v ≥ 0 of the q = 0 part
+  // and D's v ≤ 0 are watched; the four q atoms of C and two of D are not
+  // (their component keeps its value), nor is the v ≥ 0 of C's q = 1 part,
+  // which q = 1 being false decides (the bank is restricted to the atoms
+  // the folded margins read): 2 of 9 atoms.
   const StateSet c = (equal_to(0, 0.0) && at_least(1, 0.0)) || (equal_to(0, 1.0) && at_least(1, 0.0));
   const StateSet d = equal_to(0, 0.0) && at_most(1, 0.0);
   engine::GuardBank bank(c, d, 2, std::nullopt);
@@ -329,8 +408,10 @@ TEST(GuardBankWatched, OnePerDistinctBoundAndNoneForComponentsTheFlowDoesNotMove
   const char moving[2] = {0, 1};
   bank.select_watched(moving);
   ASSERT_EQ(bank.watched_count(), 2);
-  EXPECT_EQ(bank.watch_of(2), bank.watch_of(5));  // C's two v ≥ 0 (atoms 2 and 5)
-  EXPECT_EQ(bank.watch_of(0), -1);                // C's q ≥ 0
+  EXPECT_TRUE(bank.restricted_to_margins());
+  EXPECT_GE(bank.watch_of(2), 0);   // C's v ≥ 0 of q = 0
+  EXPECT_EQ(bank.watch_of(5), -1);  // C's v ≥ 0 of q = 1: cannot alter C while q = 0
+  EXPECT_EQ(bank.watch_of(0), -1);  // C's q ≥ 0
   // The q atoms fold out of the root functions with their truths at q = 0:
   // C = (true ∧ v ≥ 0) ∨ (false ∧ …) is v ≥ 0, D = true ∧ v ≤ 0 is v ≤ 0.
   double folded[2];
@@ -340,7 +421,9 @@ TEST(GuardBankWatched, OnePerDistinctBoundAndNoneForComponentsTheFlowDoesNotMove
   // Everything moving: every distinct (bound, threshold, direction) once.
   const char all[2] = {1, 1};
   bank.select_watched(all);
-  EXPECT_EQ(bank.watched_count(), 2 + 4 + 2);  // + C's q ≥ 0, q ≤ 0, q ≥ 1, q ≤ 1 and D's q ≥ 0, q ≤ 0
+  EXPECT_FALSE(bank.restricted_to_margins());     // nothing is still: nothing to fold
+  EXPECT_EQ(bank.watch_of(2), bank.watch_of(5));  // C's two v ≥ 0 (same bound, threshold, direction): one
+  EXPECT_EQ(bank.watched_count(), 2 + 4 + 2);     // + C's q ≥ 0, q ≤ 0, q ≥ 1, q ≤ 1 and D's q ≥ 0, q ≤ 0
   // The root functions are the margins: C's max(min(0, 0, 0.5), min(q ≥ 1:
   // −1 + tol, …)) = 0 (q = 0 is an equality: its atoms are exactly 0
   // here), D's min(0, 0, −0.5) = −0.5.

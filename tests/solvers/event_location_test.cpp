@@ -149,5 +149,30 @@ TEST(CvodeRootfinding, OdeintReportsNoIntegratorRoots) {
   EXPECT_GE(r.stats.bracketed_events, r.stats.located_events);
 }
 
+// A component that the start's probes see at rest and that moves later:
+// q' = max(0, s − 1), s' = 1 from (0, 0), D = {q ≥ 0.1 ∧ s ≥ 1.5}, G sends
+// q to −10. At the start q ≥ 0.1 is false, so D's s ≥ 1.5 cannot matter
+// and the checkpoints skip it (guard_bank.hpp, restricted_to_margins); once
+// q leaves 0 (just after s = 1) every atom is compared again, and the jump
+// is at s = 1.5, where q = (s − 1)² / 2 = 0.125 ≥ 0.1 (closed form).
+struct LateMover {
+  static constexpr int dim = 2;
+  static constexpr std::array<std::string_view, dim> components{"q", "s"};
+  Vec<2> flow(const Vec<2>& x) const { return {std::max(0.0, x[1] - 1.0), 1.0}; }
+  Vec<2> jump(const Vec<2>& x) const { return {-10.0, x[1]}; }
+  StateSet flow_set() const { return everywhere(); }
+  StateSet jump_set() const { return at_least<dim>(0, 0.1) && at_least<dim>(1, 1.5); }
+};
+
+TEST(StillComponents, OneThatMovesLaterStillHasItsEventsFound) {
+  const auto r = simulate(LateMover{}, Vec<2>{0.0, 0.0}, Horizon{.t = 3.0, .j = 5});
+  ASSERT_EQ(r.arc.jump_count(), 1) << r.message;
+  // s = t is integrated exactly (s' = 1) and the crossing of s ≥ 1.5 is
+  // bracketed on the dense output to the locator's resolution (about 1e-14
+  // here): 1e-10 leaves room for the step at which q is seen to move.
+  EXPECT_NEAR(r.arc.jump_times()[0], 1.5, 1e-10);
+  test_support::expect_arc_invariants(r, LateMover{});
+}
+
 }  // namespace
 }  // namespace hybrid

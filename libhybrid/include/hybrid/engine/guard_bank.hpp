@@ -91,6 +91,13 @@ class GuardBank {
     const double g = f.upper ? f.bound - y : y - f.bound;
     return f.negated ? -g : g;
   }
+  // ġ = ±ẏ for g = ±(y − bound), y = x_c or x_c x_f.
+  static double form_rate(const StateSet::BoundForm& f, const double* x, const double* xdot) {
+    double ydot = xdot[f.component];
+    if (f.factor >= 0) ydot = xdot[f.component] * x[f.factor] + x[f.component] * xdot[f.factor];
+    const double sign = (f.upper ? -1.0 : 1.0) * (f.negated ? -1.0 : 1.0);
+    return sign * ydot;
+  }
   double value(int i) const { return g_[i]; }
   double previous_value(int i) const { return g_prev_[i]; }
 
@@ -158,6 +165,24 @@ class GuardBank {
   int watched_count() const { return static_cast<int>(watched_atom_.size()); }
   int watched_atom(int k) const { return watched_atom_[k]; }
   int watch_of(int i) const { return watch_of_[i]; }  // −1: not watched
+  // The atoms a checkpoint looks at (observe, checkpoint_rates, the watched
+  // bounds): after select_watched, only the atoms the folded margins read
+  // when the components the flow does not move keep their values. The other
+  // atoms lie in parts of C and D that the still atoms' truths decide (q = 0
+  // false makes C_stick false whatever v and φ do), so their changes cannot
+  // alter membership; their values and truths stay those of the segment's
+  // start (stale, and read by nobody). A still component that changes after
+  // all (bitwise, or with ẋ_c ≠ 0 at a checkpoint) ends this for the rest of
+  // the segment: the skipped atoms are evaluated at the last checkpoint and
+  // every atom is looked at from there on, as without the restriction.
+  bool restricted_to_margins() const { return skip_; }
+  // The rates ġ_i at the segment's start (before the first checkpoint) and
+  // at each checkpoint, kept here with the values: rate(i) now,
+  // previous_rate(i) at the last accepted checkpoint.
+  void start_rates(const double* x, const double* xdot);
+  void checkpoint_rates(const double* x, const double* xdot);
+  double rate(int i) const { return rate_now_[i]; }
+  double previous_rate(int i) const { return rate_prev_[i]; }
   // The next checkpoint at x: evaluates, compares each atom's truth with the
   // last checkpoint's, and returns how many changed.
   int observe(const double* x);
@@ -181,6 +206,13 @@ class GuardBank {
 
  private:
   double general_rate(int i, const double* x, const double* xdot) const;
+  // select_watched's parts: the watched bounds among `atoms`, and whether the
+  // still atoms' truths are unambiguous (no tolerance could flip one).
+  void build_watched(const std::vector<int>& atoms);
+  bool still_truths_unambiguous() const;
+  bool still_components_moved(const double* x, const double* xdot) const;
+  void leave_restriction();  // every atom again, from the last checkpoint on
+  void carry(int group, double tolerance);
   // After each fold: the atoms (and distinct bounds) the root functions
   // still read, the only ones event_values evaluates (a folded-away atom
   // cannot move the margin, so its value is never needed there).
@@ -195,21 +227,39 @@ class GuardBank {
   std::vector<int> directions_;                        // per atom: −1 for C's, +1 for D's
   std::vector<int> watched_atom_;                      // per watched bound: its atom (select_watched)
   std::vector<int> still_;                             // atoms of components the flow does not move (select_watched)
+  std::vector<int> all_atoms_, all_forms_;             // 0 … size() − 1, 0 … distinct bounds − 1
+  std::vector<int> live_atoms_, live_forms_;           // what a checkpoint evaluates (restricted_to_margins)
+  std::vector<char> is_live_;                          // per atom: in live_atoms_
+  std::vector<int> still_components_;                  // the components the still atoms read
+  std::vector<double> start_point_;                    // the segment's start point (start_segment)
+  std::vector<double> last_point_, last_xdot_;         // the last checkpoint's point and ẋ, while restricted
+  bool skip_ = false;                                  // restricted_to_margins()
+  std::vector<double> rate_now_, rate_prev_;           // rate(i), previous_rate(i)
+  std::vector<int> carried_groups_;                    // the groups with carried_ > 0
+  std::vector<int> group_atom_;                        // per group: one of its atoms (their |g| is the same)
   std::vector<signed char> fixed_;                     // per atom: +1/−1 its truth while still, else 0
   StateSet::MarginProgram flow_margin_, jump_margin_;  // the root functions, folded per segment
-  std::vector<int> watch_of_;                          // per atom: its watched bound, or −1
-  std::vector<const StateSet*> root_sets_;             // C and/or D: the sets with a root function
-  std::vector<int> root_directions_;                   // per root
-  int flow_root_ = -1, jump_root_ = -1;                // C's and D's root, or −1
-  mutable std::vector<double> root_values_;            // event_values' scratch: r_i of the atoms read
-  std::vector<int> root_atoms_;                        // the atoms the folded margins read (read_by_margins)
-  std::vector<int> root_form_list_;                    // the distinct bounds among them
-  std::vector<double> pt_g_, pt_tol_;                  // the last measured point
+  struct RootOp {  // a margin's op, with an atom's distinct bound (or −1) resolved
+    StateSet::MarginProgram::Code code;
+    int atom, form;
+    double value;               // a constant's
+    double scale;               // r_i's positive factor (read_by_margins)
+    StateSet::BoundForm bound;  // a bound atom's form (a copy: no indirection per call)
+  };
+  std::vector<RootOp> flow_program_, jump_program_;  // read_by_margins
+  mutable std::vector<double> root_stack_;
+  double run_root_program(const std::vector<RootOp>& program, const double* x) const;
+  std::vector<int> watch_of_;               // per atom: its watched bound, or −1
+  std::vector<const StateSet*> root_sets_;  // C and/or D: the sets with a root function
+  std::vector<int> root_directions_;        // per root
+  int flow_root_ = -1, jump_root_ = -1;     // C's and D's root, or −1
+  std::vector<int> root_atoms_;             // the atoms the folded margins read (read_by_margins)
+  std::vector<int> root_form_list_;         // the distinct bounds among them
+  std::vector<double> pt_g_, pt_tol_;       // the last measured point
   std::vector<double> rates_at_point_;
   std::vector<int> group_;                  // atoms of one component bound share a group (their |g| is the same)
   std::vector<double> carried_;             // per group: the tolerance an event gave it, while |g| stays within
   mutable std::vector<double> probe_;       // general atoms' finite differences
-  mutable std::vector<double> root_forms_;  // evaluate_into's scratch for event_values
   mutable std::vector<double> form_rates_;  // rates()' scratch: one per distinct bound
   std::vector<double> g_, g_prev_;          // atom values at this and at the previous checkpoint
   std::vector<char> truth_, new_truth_, scratch_truth_;
@@ -246,9 +296,7 @@ void GuardBank::measure(const double* x, double res, Rates&& rates, PreJumpRates
     }
   }
   for (int i = 0; i < ng_; ++i) {
-    if (pt_tol_[i] > 0.0 && std::abs(pt_g_[i]) <= pt_tol_[i]) {
-      carried_[group_[i]] = std::max(carried_[group_[i]], pt_tol_[i]);
-    }
+    if (pt_tol_[i] > 0.0 && std::abs(pt_g_[i]) <= pt_tol_[i]) carry(group_[i], pt_tol_[i]);
   }
 }
 

@@ -55,20 +55,6 @@ StateSet one_of(Component<N> i, std::initializer_list<double> values) {
   for (double v : values) s = s || equal_to(i.index, v);
   return s;
 }
-// General atoms (not the engine's inline product bounds), as they always
-// were here: a change of atom kind would change which atoms the engine
-// evaluates inline and deduplicates. They read x[i] and x[k], and say so
-// for the run-time dimension check.
-template <int N>
-StateSet product_at_least(Component<N> i, Component<N> k, double c, const char* name) {
-  return StateSet::atom(
-      name, [i = i.index, k = k.index, c](const double* x) { return x[i] * x[k] - c; }, std::max(i.index, k.index) + 1);
-}
-template <int N>
-StateSet product_at_most(Component<N> i, Component<N> k, double c, const char* name) {
-  return StateSet::atom(
-      name, [i = i.index, k = k.index, c](const double* x) { return c - x[i] * x[k]; }, std::max(i.index, k.index) + 1);
-}
 // τ ∈ [lo, hi] with a relative slack of 1e-9 (docs/numerics.md: compare timers with
 // a relative tolerance: ten steps of 0.001 sum to 0.009999999999999998).
 template <int N>
