@@ -79,6 +79,7 @@ class Engine {
   SegmentEnd flow_segment();
   bool step_failed(const StepReport& rep, double prev_t, SegmentEnd& why);
   bool step_usable(const StepReport& rep, double prev_t) const;
+  bool stop_at_changes(const double* xs, double s, SegmentEnd& why);
   bool scan_step(const StepReport& rep, double prev_t, SegmentEnd& why);
   bool checkpoint(double s_prev, double s, const double* xs, const int* roots, SegmentEnd& why);
   void collect_changes(double s_prev, double s, const double* point, const int* roots);

@@ -177,6 +177,14 @@ const char* Engine::moving_components() {
   if (guards_.observe(point) > 0) collect_changes(s_prev, s, point, roots);
   checkpoint_width_ = s - s_prev;
   find_grazing(s_prev, s);
+  if (!changes_.empty() && stop_at_changes(xs, s, why)) return true;
+  guards_.accept();
+  return false;
+}
+
+// The checkpoint's located changes in time order; true when one ends the
+// segment. Out of line: most checkpoints have none.
+[[gnu::cold]] bool Engine::stop_at_changes(const double* xs, double s, SegmentEnd& why) {
   if (changes_.size() > 1) {
     // At equal times an atom of D first, so the event log names the guard
     // that made the jump due.
@@ -187,12 +195,11 @@ const char* Engine::moving_components() {
   for (const Change& ch : changes_) {
     if (stop_at(ch, xs, s, why)) return true;
   }
-  guards_.accept();
   return false;
 }
 
 // The relevant changes of the interval (s_prev, s], located.
-void Engine::collect_changes(double s_prev, double s, const double* point, const int* roots) {
+[[gnu::cold]] void Engine::collect_changes(double s_prev, double s, const double* point, const int* roots) {
   int changed = 0, last_changed = -1;
   for (int i = 0; i < guards_.size(); ++i) {
     if (guards_.changed(i)) {
@@ -227,7 +234,7 @@ void Engine::collect_changes(double s_prev, double s, const double* point, const
 // The D atoms relaxed by their tolerances at the two checkpoints, for the
 // guard bank's "cannot matter" test (it predicts stop_at's membership test
 // just past the change, which uses the tolerance there).
-bool Engine::change_cannot_matter(int i, double s) {
+[[gnu::cold]] bool Engine::change_cannot_matter(int i, double s) {
   const double res = time_resolution(s, step_width_);
   for (int k = guards_.flow_atoms(); k < guards_.size(); ++k) {
     if (o_.set_tolerance) {
@@ -292,7 +299,7 @@ bool Engine::change_cannot_matter(int i, double s) {
 // rate with one sign at both: the cubic Hermite interpolant of u from the
 // values and rates there (event_locator.hpp) says where a maximum across
 // the boundary can be. The time to probe, or NaN.
-double Engine::hermite_peak(int i, double s_prev, double s, double sign) const {
+[[gnu::cold]] double Engine::hermite_peak(int i, double s_prev, double s, double sign) const {
   const double w = s - s_prev;
   const double sigma = hermite_maximum(sign * (guards_.previous_value(i) - guards_.threshold(i)),
                                        sign * (guards_.value(i) - guards_.threshold(i)),
@@ -304,7 +311,7 @@ double Engine::hermite_peak(int i, double s_prev, double s, double sign) const {
 // True when the segment ends there: a jump is due, x has left C, or no flow
 // is possible at all; false when the flow goes on (e.g. the velocity changes
 // sign in mid-air).
-bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why) {
+[[gnu::cold]] bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& why) {
   ++r_.stats.located_events;
   const double* xh = xs;
   if (ch.hi != s) {
@@ -391,7 +398,7 @@ bool Engine::stop_at(const Change& ch, const double* xs, double s, SegmentEnd& w
 
 // Guard i's change of truth on [lo, hi], on the dense output, measured from
 // the atom's threshold (so 0 is the boundary).
-Bracket Engine::locate(int i, double lo, double hi, bool before) {
+[[gnu::cold]] Bracket Engine::locate(int i, double lo, double hi, bool before) {
   auto value_at = [&](double t) {
     integ_.interpolate(t, xc_.data());
     return guards_.atom_value(i, set_point(xc_.data(), t)) - guards_.threshold(i);

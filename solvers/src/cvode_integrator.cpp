@@ -133,14 +133,15 @@ struct CvodeIntegrator::Impl {
 
   [[gnu::hot]] static int rhs(sunrealtype t, N_Vector x, N_Vector dxdt, void* user) {
     auto* self = static_cast<Impl*>(user);
+    double* out = N_VGetArrayPointer(dxdt);  // once: each call goes through the vector's ops table
     try {
-      self->problem.rhs(self->problem.rhs_context, t, self->problem.j, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
+      self->problem.rhs(self->problem.rhs_context, t, self->problem.j, N_VGetArrayPointer(x), out);
     } catch (...) {
       self->fault = std::current_exception();
       return -1;  // unrecoverable: CVode() returns at once
     }
     for (int i = 0; i < self->dim; ++i) {
-      if (!std::isfinite(N_VGetArrayPointer(dxdt)[i])) {
+      if (!std::isfinite(out[i])) {
         self->nonfinite_rhs = true;  // remembered: CVODE's final flag may be a convergence failure
         return 1;                    // recoverable: CVODE cuts the step
       }
