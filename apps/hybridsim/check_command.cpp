@@ -2,6 +2,7 @@
 #include "hybridsim/json_text.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "hybrid/errors.hpp"
@@ -167,6 +168,29 @@ std::string known_certificates() {
 
 }  // namespace
 
+namespace {
+
+// A finite number ≥ 0: an infinite tolerance would turn every failing
+// sample into "holds", a negative one fail every sample, and a negative
+// rate is the "not given" of CheckArguments (the certificate's own c).
+CLI::Option* add_nonnegative_option(CLI::App& app, const std::string& flag, double& value, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          flag,
+          [&value, flag](const std::string& text) {
+            const double v = option_value<double>(text, flag);
+            if (!std::isfinite(v) || v < 0.0) {
+              throw hybrid::InvalidArgument(flag + " = " + text + ": must be finite and >= 0");
+            }
+            value = v;
+          },
+          help)
+      ->type_name("FLOAT")
+      ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+}
+
+}  // namespace
+
 CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
   auto* c = app.add_subcommand("check", "check one of the paper's Lyapunov certificates on samples of C and D");
   c->add_option("model", a.model, "model name")->required();
@@ -181,8 +205,11 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
   c->add_option("--param", a.params, "NAME=VALUE (repeatable)");
   add_value_option(*c, "--samples", a.samples, "samples per set (default 1e5)");
   add_value_option(*c, "--seed", a.seed, "sampler seed");
-  add_value_option(*c, "--rate", a.rate, "c in <grad V, f> <= -c v^2 (default 2 (kp kd - ki); 0: non-increase)");
-  add_value_option(*c, "--tolerance", a.tolerance, "relative tolerance of the verdict (default 1e-9)");
+  add_nonnegative_option(*c, "--rate", a.rate,
+                         "decay rate c >= 0 of the flow condition <grad V, f> <= -c w(x), w the certificate's "
+                         "rate function (default: the certificate's own c; 0: non-increase)");
+  add_nonnegative_option(*c, "--tolerance", a.tolerance,
+                         "relative tolerance >= 0 of the verdict, finite (default 1e-9)");
   add_memory_budget_option(*c, a.memory_budget);
   return c;
 }

@@ -198,8 +198,8 @@ TEST(GuardBankScaled, ABoundsRoundingToleranceIsRelativeToItsTerms) {
   EXPECT_DOUBLE_EQ(bank.rounding_tolerance(0, x), engine::kRoundingRelative * 5.5);
   EXPECT_DOUBLE_EQ(bank.rounding_tolerance(1, x), engine::kRoundingRelative * 12.0);
   // Scaled by 1e-6 (bound too): the tolerance scales with it.
-  const StateSet c_small = at_least(0, 3e-6);
-  const GuardBank small(c_small, nowhere(), 2, std::nullopt);
+  const StateSet c_small = at_least(0, 3e-6), none = nowhere();  // the bank keeps references
+  const GuardBank small(c_small, none, 2, std::nullopt);
   const double xs[2] = {2.5e-6, 0.0};
   EXPECT_DOUBLE_EQ(small.rounding_tolerance(0, xs), engine::kRoundingRelative * 5.5e-6);
 }
@@ -288,8 +288,8 @@ TEST(GuardBankScaled, AnEventsToleranceStaysWhileTheStateStaysOnTheBoundary) {
   // holds v = 0; later, in the stick phase (v̇ = 0, no event), the same v
   // still holds: the tolerance was carried. Once a checkpoint sees v far
   // from 0, it is dropped.
-  const StateSet c = equal_to(1, 0.0);
-  GuardBank bank(c, nowhere(), 2, std::nullopt);
+  const StateSet c = equal_to(1, 0.0), d = nowhere();  // the bank keeps references
+  GuardBank bank(c, d, 2, std::nullopt);
   const double stuck[2] = {1.0, -1e-17}, at_event[2] = {0.0, -5.0}, resting[2] = {0.0, 0.0};
   bank.measure(
       stuck, 1e-14, [&] { return at_event; }, [] { return static_cast<const std::vector<double>*>(nullptr); });
@@ -365,8 +365,8 @@ TEST(GuardBankWatched, AnAtomHeldDownToMinusTolIsScaledToOrderOneInItsMargin) {
   // it is r / tol (the margin's sign, hence its roots, unchanged). v is
   // located 1e-13 below 0 (res 1e-12, v̇ = −5: tol ≈ 4 · 1e-12 · 5 = 2e-11):
   // the margin is min(≈ 1, ≈ 1e9, 1 − 0.5) = 0.5 exactly, not ≈ 2e-11.
-  const StateSet c = equal_to(0, 0.0) && at_most(1, 1.0);
-  GuardBank bank(c, nowhere(), 2, std::nullopt);
+  const StateSet c = equal_to(0, 0.0) && at_most(1, 1.0), d = nowhere();  // the bank keeps references
+  GuardBank bank(c, d, 2, std::nullopt);
   const double x[2] = {-1e-13, 0.5}, xdot[2] = {-5.0, 1.0};
   bank.measure(
       x, 1e-12, [&] { return xdot; }, [] { return static_cast<const std::vector<double>*>(nullptr); });

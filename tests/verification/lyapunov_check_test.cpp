@@ -5,6 +5,8 @@
 // where it does not.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -162,6 +164,19 @@ TEST(LyapunovCheck, DecayPassesWithRateBelowTwoAndFailsWithThree) {
   EXPECT_GT(bad.worst, 99.0);
   EXPECT_LE(bad.worst, 100.0);
   EXPECT_NEAR(bad.worst, bad.counterexample[0] * bad.counterexample[0], 1e-12);
+}
+
+TEST(LyapunovCheck, AToleranceThatCouldHideAViolationIsRefused) {
+  // The failing certificate above (W = 3x², worst ≈ 100) would "hold" with
+  // an infinite tolerance and compare false with NaN everywhere; a negative
+  // one would fail the exact identity. All three are bad input.
+  const Decay m;
+  const auto s = line(-10, 10, 10), in_d = line(0, 10, 10);
+  for (const double tol : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), -1.0}) {
+    EXPECT_THROW(check_flow(erase(m), square(), s, {.tolerance = tol, .rate = times_square(3)}), InvalidArgument)
+        << tol;
+    EXPECT_THROW(check_jump(erase(m), square(), in_d, {.tolerance = tol}), InvalidArgument) << tol;
+  }
 }
 
 TEST(LyapunovCheck, FiniteDifferencesAreUsedWhenTheGradientIsEmpty) {

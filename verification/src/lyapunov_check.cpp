@@ -65,6 +65,16 @@ void require_samples(const StateSamples& s, int dim, const char* check) {
   }
 }
 
+// A verdict's tolerance is finite and ≥ 0: ∞ would pass every violation,
+// NaN compare false with all of them (a failing certificate "holds" either
+// way), and a negative one fail an exact certificate.
+void require_tolerance(double tolerance, const char* check) {
+  if (std::isfinite(tolerance) && tolerance >= 0.0) return;
+  std::ostringstream os;
+  os << check << ": the tolerance must be finite and >= 0 (got " << tolerance << ")";
+  throw InvalidArgument(os.str());
+}
+
 void require_member(const StateSet& set, std::span<const double> x, double tol, std::size_t k, const char* check,
                     const char* set_name) {
   if (tol < 0.0 || user_code([&] { return set.contains(x.data(), tol); })) return;
@@ -181,6 +191,7 @@ double flow_violation(const FlowData& m, GradientSource& grad, std::span<const d
 CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSamples& samples,
                        const FlowCheckOptions& o, const char* kind) {
   require_samples(samples, m.dim, "check_flow");
+  require_tolerance(o.tolerance, "check_flow");
   GradientSource grad(cert, m.dim);
   std::vector<double> f(static_cast<std::size_t>(m.dim));
   Tally tally;
@@ -211,6 +222,7 @@ struct JumpData {
 CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSamples& samples,
                        const JumpCheckOptions& o) {
   require_samples(samples, m.dim, "check_jump");
+  require_tolerance(o.tolerance, "check_jump");
   if (!cert.V) throw InvalidArgument("certificate '" + cert.name + "' has no V");
   Tally tally;
   std::vector<double> succ;
@@ -296,6 +308,7 @@ CheckReport check_jump(int dim, const StateSet& D, const JumpFunction& G, const 
 CheckReport check_gradient(const Certificate& V, const StateSamples& samples, const std::vector<int>& components,
                            double tolerance) {
   if (samples.size() == 0) throw InvalidArgument("check_gradient: no samples");
+  require_tolerance(tolerance, "check_gradient");
   if (!V.V || !(V.gradient || V.generalized_gradient)) {
     throw InvalidArgument("check_gradient: certificate '" + V.name + "' has no V or no gradient to check");
   }
@@ -340,6 +353,7 @@ CheckReport check_gradient(const Certificate& V, const StateSamples& samples, co
 CheckReport check_positivity(const Certificate& V, const StateSamples& samples, const StateFunction& distance,
                              double c1, double tolerance) {
   if (samples.size() == 0) throw InvalidArgument("check_positivity: no samples");
+  require_tolerance(tolerance, "check_positivity");
   if (!V.V || !distance) throw InvalidArgument("check_positivity: V and distance are required");
   Tally tally;
   for (std::size_t k = 0; k < samples.size(); ++k) {
@@ -356,6 +370,8 @@ CheckReport check_positivity(const Certificate& V, const StateSamples& samples, 
 ArcCheckReport check_along_arcs(std::span<const HybridArc> arcs, const StateFunction& V, const ArcCheckOptions& o) {
   if (!V) throw InvalidArgument("check_along_arcs: V is required");
   if (!(o.scale > 0.0)) throw InvalidArgument("check_along_arcs: scale = " + number(o.scale) + " must be > 0");
+  require_tolerance(o.flow_tolerance, "check_along_arcs (flow)");
+  require_tolerance(o.jump_tolerance, "check_along_arcs (jump)");
   Tally flow, jump;
   ArcCheckReport out;
   for (std::size_t a = 0; a < arcs.size(); ++a) {
