@@ -23,7 +23,8 @@
 // guard_bank.cpp and in cvode_integrator.cpp): GCC places them together in
 // .text.hot, so a step touches fewer instruction-cache lines beside CVODE's
 // own code (1–2 % in time on the raw-CVODE benchmarks, bench/README.md);
-// [[gnu::cold]] moves the failure path out of the way.
+// [[gnu::cold]] moves the bookkeeping of failures and events out of the way
+// (not the locators, whose loops run per event).
 #include <sstream>
 
 #include "engine.hpp"
@@ -299,7 +300,7 @@ const char* Engine::moving_components() {
 // rate with one sign at both: the cubic Hermite interpolant of u from the
 // values and rates there (event_locator.hpp) says where a maximum across
 // the boundary can be. The time to probe, or NaN.
-[[gnu::cold]] double Engine::hermite_peak(int i, double s_prev, double s, double sign) const {
+double Engine::hermite_peak(int i, double s_prev, double s, double sign) const {
   const double w = s - s_prev;
   const double sigma = hermite_maximum(sign * (guards_.previous_value(i) - guards_.threshold(i)),
                                        sign * (guards_.value(i) - guards_.threshold(i)),
@@ -398,7 +399,7 @@ const char* Engine::moving_components() {
 
 // Guard i's change of truth on [lo, hi], on the dense output, measured from
 // the atom's threshold (so 0 is the boundary).
-[[gnu::cold]] Bracket Engine::locate(int i, double lo, double hi, bool before) {
+Bracket Engine::locate(int i, double lo, double hi, bool before) {
   auto value_at = [&](double t) {
     integ_.interpolate(t, xc_.data());
     return guards_.atom_value(i, set_point(xc_.data(), t)) - guards_.threshold(i);

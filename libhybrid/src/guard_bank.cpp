@@ -385,8 +385,8 @@ void GuardBank::read_by_margins() {
       // An atom held down to −tol (a thin atom of C, a band start) sits a
       // tiny tol inside for the whole segment: at that size it would pin the
       // min of C's margin next to 0 and leave the root finder's secant steps
-      // no slope to work with (a stick phase's v = 0 beside |φ| ≤ F_s: 40
-      // Illinois halvings per event). Dividing r_i by tol keeps its sign and
+      // no slope to work with (a stick phase's v = 0 beside |φ| ≤ F_s: about
+      // 40 root-function calls per event). Dividing r_i by tol keeps its sign and
       // makes it O(1); any positive scale per atom leaves the margin's sign,
       // hence its roots, as they were.
       const double tol = i >= 0 ? -threshold_[i] : 0.0;
@@ -400,9 +400,9 @@ void GuardBank::read_by_margins() {
   compile(jump_margin_, nc_, jump_program_);
 }
 
-// One pass per margin over its folded program, each atom's r_i = g_i −
-// threshold(i) computed where the program reads it, with the formula of
-// evaluate_into (the same doubles as StateSet::run_margin on them).
+// One pass per margin over its folded program, each atom's r_i = (g_i −
+// threshold(i)) · scale_i computed where the program reads it (g_i with the
+// formula of evaluate_into, the same double).
 inline double GuardBank::run_root_program(const std::vector<RootOp>& program, const double* x) const {
   double* top = root_stack_.data();  // one past the top
   const double* threshold = threshold_.data();

@@ -135,8 +135,11 @@ class GuardBank {
   void start_segment(const double* x);
 
   // The event functions for a back end that locates events: one per set,
-  // the set's margin (StateSet::margin) over r_i = g_i − threshold(i), so
-  // that it crosses 0 exactly when membership changes: C's watched falling
+  // the set's margin (StateSet::margin) over r_i = g_i − threshold(i), each
+  // times a positive scale (1/tol for an atom held down to −tol, else 1: a
+  // secant root finder needs the crossing atom, not a tiny constant, to set
+  // the margin near its root), so that it crosses 0 exactly when membership
+  // changes: C's watched falling
   // (−1: the flow leaves C), D's rising (+1: the flow reaches D). An atom
   // that changes truth without changing membership (a ball's v ≤ 0 at its
   // apex, in D = {h ≤ 0, v ≤ 0} with h > 0) costs the root finder nothing;
