@@ -156,7 +156,7 @@ void GuardBank::start_segment(const double* x) {
 
 [[gnu::hot]] int GuardBank::observe(const double* x) {
   if (skip_ && still_components_moved(x, nullptr)) leave_restriction();
-  // The formula of evaluate_into for the live atoms (all of them unless
+  // The formula of evaluate() for the live atoms (all of them unless
   // restricted_to_margins()): the same doubles.
   // Raw pointers in locals: the truths are chars, and a store through a
   // char may alias anything, so members would be reloaded after each one.
@@ -402,7 +402,7 @@ void GuardBank::read_by_margins() {
 
 // One pass per margin over its folded program, each atom's r_i = (g_i −
 // threshold(i)) · scale_i computed where the program reads it (g_i with the
-// formula of evaluate_into, the same double).
+// formula of evaluate(), the same double).
 inline double GuardBank::run_root_program(const std::vector<RootOp>& program, const double* x) const {
   double* top = root_stack_.data();  // one past the top
   const double* threshold = threshold_.data();

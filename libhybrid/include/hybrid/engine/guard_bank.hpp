@@ -75,15 +75,12 @@ class GuardBank {
   double atom_value(int i, const double* x) const {
     return i < nc_ ? flow_set_.atom_value(i, x) : jump_set_.atom_value(i - nc_, x);
   }
-  // g(x) of every atom into the current checkpoint's values; bounds inline
-  // (the formula of StateSet::atom_value, so the values are the same doubles).
-  void evaluate(const double* x) { evaluate_into(x, form_values_.data(), g_.data()); }
-  // The same into out[0 .. size()), with `forms` as scratch (one value per
-  // distinct bound): the root functions use it from inside the integrator.
-  void evaluate_into(const double* x, double* forms, double* out) const {
-    const std::size_t nf = forms_.size();
-    for (std::size_t u = 0; u < nf; ++u) forms[u] = form_value(forms_[u], x);
-    for (int i = 0; i < ng_; ++i) out[i] = source_[i] >= 0 ? forms[source_[i]] : atom_value(i, x);
+  // g(x) of every atom into the current checkpoint's values; bounds inline,
+  // once per distinct bound (the formula of StateSet::atom_value, so the
+  // values are the same doubles).
+  void evaluate(const double* x) {
+    for (std::size_t u = 0; u < forms_.size(); ++u) form_values_[u] = form_value(forms_[u], x);
+    for (int i = 0; i < ng_; ++i) g_[i] = source_[i] >= 0 ? form_values_[source_[i]] : atom_value(i, x);
   }
   static double form_value(const StateSet::BoundForm& f, const double* x) {
     double y = x[f.component];
