@@ -24,7 +24,9 @@ nlohmann::json vec(const std::vector<double>& v) { return v; }
 
 // Samples C and D in the box, checks the flow and jump conditions of V and
 // prints the verdict as JSON; exit status 0 when V passes, 1 when not (also
-// when the model's or the certificate's code threw: verdict model_error).
+// when the model's or the certificate's code threw: verdict model_error), 3
+// when nothing failed but a condition compared nothing (verdict undecided:
+// every sample of D without a successor).
 int sample_check_report(const CheckArguments& a, const RunnableModel& model, const Certificate& V,
                         const FlowCheckOptions& fo, const Box& box, const Projector& proj, const nlohmann::json& rate,
                         std::ostream& out) {
@@ -49,7 +51,8 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
     jump = check_jump(
         e, V, sample_in_set(e.jump_set, box, {.count = a.samples, .seed = a.seed + 1, .allow_fewer = true}, proj), jo);
   }
-  const bool holds = flow.holds && (!has_jumps || jump.holds);
+  const bool fails = (!flow.holds && !flow.undecided) || (has_jumps && !jump.holds && !jump.undecided);
+  const bool undecided = !fails && (flow.undecided || (has_jumps && jump.undecided));
   nlohmann::json j;
   j["model"] = model.name();  // the canonical name, also when an alias was given
   j["lyapunov"] = a.lyapunov;
@@ -68,9 +71,9 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   // message and the sample (flow_counterexample / jump_counterexample).
   const std::string& fault = !flow.model_error.empty() ? flow.model_error : jump.model_error;
   if (!fault.empty()) j["model_error"] = fault;
-  j["verdict"] = !fault.empty() ? "model_error" : holds ? "holds" : "fails";
+  j["verdict"] = !fault.empty() ? "model_error" : fails ? "fails" : undecided ? "undecided" : "holds";
   out << json_text(j) << "\n";
-  return holds ? 0 : 1;
+  return fails ? 1 : undecided ? 3 : 0;
 }
 
 // The report when user code threw before any sample was checked: no

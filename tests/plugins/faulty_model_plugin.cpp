@@ -104,6 +104,21 @@ struct FaultyRelay {
   hybrid::Set<2> jump_set() const { return hybrid::nowhere(); }
 };
 
+// test-no-successor: x' = −1 on C = {x ≥ 0}, D = {x ≥ 1} with G(x) = {}
+// (set-valued, empty): a certificate's jump condition has nothing to compare.
+struct NoSuccessor {
+  static constexpr int dim = 1;
+  static constexpr std::array<std::string_view, dim> components{"x"};
+  hybrid::Vec<1> flow(const hybrid::Vec<1>&) const { return hybrid::Vec<1>{-1.0}; }
+  std::vector<hybrid::Vec<1>> jump(const hybrid::Vec<1>&) const { return {}; }
+  hybrid::Set<1> flow_set() const { return hybrid::at_least(0, 0.0); }
+  hybrid::Set<1> jump_set() const { return hybrid::at_least(0, 1.0); }
+};
+struct SquareV {  // V = x²: ⟨∇V, f⟩ = −2x ≤ 0 on C
+  static constexpr int dim = 1;
+  double value(const hybrid::Vec<1>& x) const { return x[0] * x[0]; }
+};
+
 template <class M>
 hybrid::ParamSpec<M> choice(const char* name, double M::*member, const char* what, std::vector<std::string> names) {
   return {name, [member](M& m) -> double& { return m.*member; }, what, std::move(names)};
@@ -126,6 +141,9 @@ HYBRID_PLUGIN(registrar) {
     if (static_cast<Where>(m.where) == Where::bind) raise(m.kind, Where::bind);
     return FaultyV{m};
   });
+  registrar.add_model<NoSuccessor>("test-no-successor", "x' = -1 on x >= 0; D = {x >= 1} with no successor", {}, {2.0});
+  registrar.add_certificate<NoSuccessor>("Vnosucc", {"test-no-successor"}, {.lo = {0.0}, .hi = {2.0}},
+                                         [](const NoSuccessor&) { return SquareV{}; });
   registrar.add_model<FaultyRelay>(
       "test-faulty-relay", "tau' = 1, v' = -v - 0.5 Sign(v); throws once tau >= throw_at",
       {choice<FaultyRelay>("where", &FaultyRelay::where, "the part that throws", {"flow", "distance"}),

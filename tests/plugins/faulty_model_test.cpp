@@ -133,4 +133,15 @@ TEST(FaultyPlugin, CheckWithAThrowingCertificateReportsTheSample) {
   EXPECT_TRUE(has(r.out, "\"model_error\": \"test-faulty: the certificate threw\"")) << r.out;
 }
 
+TEST(FaultyPlugin, ACheckWhoseJumpConditionComparesNothingIsUndecided) {
+  // test-no-successor's G is empty on all of D: the flow condition holds
+  // (V = x², <grad V, f> = -2x <= 0 on [0, 2]), the jump condition has no
+  // successor to compare: verdict undecided, exit 3 (neither 0 nor 1).
+  const auto r = faulty({"check", "test-no-successor", "--lyapunov", "Vnosucc", "--samples", "200"});
+  EXPECT_EQ(r.status, 3) << r.err << r.out;
+  EXPECT_TRUE(has(r.out, "\"verdict\": \"undecided\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"jump_samples\": 0")) << r.out;
+  EXPECT_TRUE(has(r.out, "200 samples without a successor")) << r.out;
+}
+
 }  // namespace

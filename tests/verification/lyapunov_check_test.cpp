@@ -295,6 +295,28 @@ TEST(LyapunovCheck, JumpCheckTakesEverySuccessor) {
   EXPECT_NE(both.what.find("200000 successors"), std::string::npos) << both.what;
 }
 
+TEST(LyapunovCheck, AJumpCheckWithNoSuccessorIsUndecidedNotHolds) {
+  // G(x) = {} on all of D = {x ≥ 0}: nothing is compared, so the sup over
+  // no sample (−∞) must not read as "holds". With G(x) = {2x} on x ≥ 5 only,
+  // the samples there decide (3x² > 0: fails), the others are skipped.
+  const StateSet d_set = at_least(0, 0.0);
+  const auto d = line(0, 10, 1000);
+  const JumpFunction none = [](std::span<const double>, std::vector<double>&) {};
+  const auto empty = check_jump(1, d_set, none, square(), d);
+  EXPECT_TRUE(empty.undecided);
+  EXPECT_FALSE(empty.holds);
+  EXPECT_EQ(empty.samples, 0);
+  EXPECT_NE(describe(empty).find("UNDECIDED"), std::string::npos) << describe(empty);
+  const JumpFunction some = [](std::span<const double> x, std::vector<double>& out) {
+    if (x[0] >= 5.0) out.push_back(2.0 * x[0]);
+  };
+  const auto partial = check_jump(1, d_set, some, square(), d);
+  EXPECT_FALSE(partial.undecided);
+  EXPECT_FALSE(partial.holds);
+  EXPECT_GT(partial.samples, 0);
+  EXPECT_GE(partial.counterexample[0], 5.0);
+}
+
 TEST(LyapunovCheck, PositivityReportsTheNegatedMinimum) {
   // V = x², |x|_𝒜 = |x| (𝒜 = {0}): V − c₁ x² = (1 − c₁) x².
   const auto s = line(-2, 2);

@@ -65,6 +65,16 @@ void require_samples(const StateSamples& s, int dim, const char* check) {
   }
 }
 
+// A check that compared nothing proves nothing: undecided, not "holds"
+// (the sup over no sample is −∞, below any tolerance).
+CheckReport undecided_if_empty(CheckReport r) {
+  if (r.samples == 0 && r.model_error.empty()) {
+    r.undecided = true;
+    r.holds = false;
+  }
+  return r;
+}
+
 // A verdict's tolerance is finite and ≥ 0: ∞ would pass every violation,
 // NaN compare false with all of them (a failing certificate "holds" either
 // way), and a negative one fail an exact certificate.
@@ -210,7 +220,7 @@ CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSa
   what << "flow condition sup <dV, f> + W <= " << number(o.tolerance) << (o.relative ? " (relative)" : "") << " of '"
        << cert.name << "' on " << kind << " samples [" << samples.source << "]; " << grad.kind();
   if (m.B) what << "; " << on_surface << " samples on the switching surface (support function over Sign)";
-  return tally.finish(o.tolerance, what.str());
+  return undecided_if_empty(tally.finish(o.tolerance, what.str()));
 }
 
 struct JumpData {
@@ -257,7 +267,7 @@ CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSa
   what << "jump condition sup V(g) - V(x) <= " << number(o.tolerance) << (o.relative ? " (relative)" : "") << " of '"
        << cert.name << "' on D samples [" << samples.source << "]; " << successors << " successors";
   if (without > 0) what << "; " << without << " samples without a successor (skipped)";
-  return tally.finish(o.tolerance, what.str());
+  return undecided_if_empty(tally.finish(o.tolerance, what.str()));
 }
 
 }  // namespace
@@ -414,7 +424,10 @@ std::string describe(const CheckReport& r) {
   os.precision(10);
   for (std::size_t i = 0; i < r.counterexample.size(); ++i) os << (i ? ", " : "") << r.counterexample[i];
   os.precision(6);
-  os << "), samples " << r.samples << ", tolerance " << r.tolerance << ", " << (r.holds ? "holds" : "FAILS");
+  os << "), samples " << r.samples << ", tolerance " << r.tolerance << ", "
+     << (r.undecided ? "UNDECIDED (nothing compared)"
+         : r.holds   ? "holds"
+                     : "FAILS");
   if (!r.model_error.empty()) os << " (model_error at that sample: " << r.model_error << ")";
   return os.str();
 }

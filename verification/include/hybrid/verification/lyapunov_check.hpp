@@ -78,7 +78,10 @@ struct CheckReport {
   std::vector<double> counterexample{};
   long samples = 0;
   double tolerance = 0.0;
-  bool holds = false;  // worst ≤ tolerance
+  bool holds = false;  // worst ≤ tolerance, on at least one compared sample
+  // Nothing was compared (every sample of D without a successor): no
+  // evidence either way, so neither holds nor fails (hybridsim: exit 3).
+  bool undecided = false;
   std::string what{};  // the condition, the set, the gradient used, the counts
   // Not empty: user code (the model's maps or sets, V, its gradient, the
   // rate) threw at `counterexample`, with this message (model_error.hpp);
