@@ -169,27 +169,13 @@ std::string known_certificates() {
   return known;
 }
 
-}  // namespace
-
-namespace {
-
 // A finite number ≥ 0: an infinite tolerance would turn every failing
 // sample into "holds", a negative one fail every sample, and a negative
 // rate is the "not given" of CheckArguments (the certificate's own c).
 CLI::Option* add_nonnegative_option(CLI::App& app, const std::string& flag, double& value, const std::string& help) {
-  return app
-      .add_option_function<std::string>(
-          flag,
-          [&value, flag](const std::string& text) {
-            const double v = option_value<double>(text, flag);
-            if (!std::isfinite(v) || v < 0.0) {
-              throw hybrid::InvalidArgument(flag + " = " + text + ": must be finite and >= 0");
-            }
-            value = v;
-          },
-          help)
-      ->type_name("FLOAT")
-      ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+  return add_checked_value_option(app, flag, value, help, [flag](double v, const std::string& text) {
+    if (!std::isfinite(v) || v < 0.0) throw hybrid::InvalidArgument(flag + " = " + text + ": must be finite and >= 0");
+  });
 }
 
 }  // namespace

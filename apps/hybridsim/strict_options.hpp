@@ -48,18 +48,28 @@ const char* option_type_name() {
 
 // `flag` ("--rtol", or a positional's name) bound to `value`, written only
 // when given (what the override rule of merge_command_line relies on).
-template <class T>
-CLI::Option* add_value_option(CLI::App& app, const std::string& flag, T& value, const std::string& help,
-                              bool nan_to_the_check = false) {
+// `check(value, text)` may refuse a parsed value (InvalidArgument) before it
+// is stored.
+template <class T, class Check>
+CLI::Option* add_checked_value_option(CLI::App& app, const std::string& flag, T& value, const std::string& help,
+                                      Check check, bool nan_to_the_check = false) {
   return app
       .add_option_function<std::string>(
           flag,
-          [&value, flag, nan_to_the_check](const std::string& text) {
-            value = option_value<T>(text, flag, nan_to_the_check);
+          [&value, flag, nan_to_the_check, check](const std::string& text) {
+            const T v = option_value<T>(text, flag, nan_to_the_check);
+            check(v, text);
+            value = v;
           },
           help)
       ->type_name(option_type_name<T>())
       ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+}
+template <class T>
+CLI::Option* add_value_option(CLI::App& app, const std::string& flag, T& value, const std::string& help,
+                              bool nan_to_the_check = false) {
+  return add_checked_value_option(
+      app, flag, value, help, [](const T&, const std::string&) {}, nan_to_the_check);
 }
 
 // A file or folder name: the empty name is refused.
