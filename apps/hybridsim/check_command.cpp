@@ -181,7 +181,8 @@ CLI::Option* add_nonnegative_option(CLI::App& app, const std::string& flag, doub
 }  // namespace
 
 CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
-  auto* c = app.add_subcommand("check", "check one of the paper's Lyapunov certificates on samples of C and D");
+  auto* c = app.add_subcommand(
+      "check", "check a registered Lyapunov certificate (the paper's or a plugin's) on samples of C and D");
   c->add_option("model", a.model, "model name")->required();
   c->add_option("--lyapunov", a.lyapunov, "V25, Vbar27, Vhat35, Vinf37, Ve47, or a plugin's certificate")
       ->required()

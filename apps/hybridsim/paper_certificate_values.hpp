@@ -14,4 +14,10 @@ double V47(std::span<const double> x);           // (47) on (σ, φ, v, b, q, τ
 double Vinf_of_loop(std::span<const double> x);  // (37) on (σ, φ, v) of (38), q = sign v, τ = 0
 double V27_of_44(std::span<const double> x);     // (27) on the subcomponent (σ, φ, v, q, τ) of (44)
 
+// ∇V of the piece of V at x (V (25) at v = 0: the stick branch's), for the
+// along-solution allowances of Moreau data; the components V does not read
+// (τ of (30)) get 0.
+void V25_gradient(std::span<const double> x, std::span<double> g);
+void Vinf_of_loop_gradient(std::span<const double> x, std::span<double> g);
+
 }  // namespace hybridsim::paper

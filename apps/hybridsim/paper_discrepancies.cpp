@@ -41,8 +41,8 @@ int along_disagreements(const json& along, std::ostringstream& md) {
     ++n;
     md << "- Along-solution check " << c["certificate"].get<std::string>() << " on " << c["figure"].get<std::string>()
        << ": expected " << c["paper_expects"].get<std::string>() << ", found " << c["verdict"].get<std::string>()
-       << " (flow worst " << json_num(c.value("flow_worst_relative_increase", json())) << ", jump worst "
-       << json_num(c.value("jump_worst_relative_increase", json())) << ").\n";
+       << " (largest rise beyond the allowance: flow " << json_num(c.value("flow_worst_excess", json())) << ", jump "
+       << json_num(c.value("jump_worst_excess", json())) << ").\n";
   }
   return n;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "hybridsim/check_command.hpp"
 #include "hybridsim/paper_format.hpp"
@@ -27,7 +28,8 @@ void sampled_table_header(const SampledCheckSettings& s, std::ostringstream& md)
         "of "
         "(V(g) - V(x)) / (1 + |V(x)|) on samples of D, jump samples with seed + 1; verdict: both <= 1e-9). Parameters "
         "of "
-        "Table 1, delta = 0.01. 'paper' is what the paper's statement implies for that check.\n\n"
+        "Table 1, delta = 0.01. 'paper' is what the paper's statement implies for that check, with the analysis of the "
+        "set where it differs (below the table).\n\n"
      << "| certificate | model | paper | verdict | flow worst | at (state) | jump worst | at (state) | samples | "
         "agrees |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
@@ -60,9 +62,14 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
   e["tolerance"] = r.at("tolerance");
   const bool agrees = verdict == c.expects;
   e["agrees_with_paper"] = agrees;
+  e["analysis_expects"] = c.implied();
+  if (c.analysis) e["analysis"] = c.analysis;
+  e["agrees_with_analysis"] = verdict == c.implied();
   if (std::string(c.certificate) == "Vinf37")
     e["counterexample_in_stated_exception"] = in_stated_exception(c, r["flow_counterexample"]);
-  md << "| " << c.certificate << " | " << c.model << " | " << c.expects << " | **" << verdict << "** | "
+  const std::string expected =
+      c.analysis_expects ? std::string(c.expects) + " (analysis: " + c.analysis_expects + ")" : c.expects;
+  md << "| " << c.certificate << " | " << c.model << " | " << expected << " | **" << verdict << "** | "
      << fmt3_or_dash(r["flow_max"]) << " | " << fmt_json_vec(r["flow_counterexample"]) << " | "
      << fmt3_or_dash(r["jump_max"]) << " | " << fmt_json_vec(r["jump_counterexample"]) << " | "
      << r["flow_samples"].dump() << " + " << r["jump_samples"].dump() << " | " << (agrees ? "yes" : "**no**") << " |\n";
@@ -82,7 +89,9 @@ const std::vector<CertificateClaim>& certificate_claims() {
       {"V25", "reset-pid-coulomb-stribeck", "no claim: (30) does not remove hunting (Section 6.2, Fig. 20)", "fails"},
       {"Vbar27", "hdelta-coulomb", "Prop. 2: (28a) <grad Vbar, f> = -c v^2 on C, (28b) Vbar(g) <= Vbar on D", "holds"},
       {"Vhat35", "hdelta-reset-coulomb-shifted",
-       "(35a) <grad Vhat, f> = -c v^2 on C_slip and C_stick, (35b) Vhat(g) <= Vhat on D", "holds"},
+       "(35a) <grad Vhat, f> = -c v^2 on C_slip and C_stick, (35b) Vhat(g) <= Vhat on D", "holds", "fails",
+       "in C_stick (33c) has v' = 0 and phihat' = sigma, so <grad Vhat, f> = 2 sigma phihat, > 0 = -c v^2 wherever "
+       "sigma phihat > 0: (35a) fails on part of C_stick"},
       {"Vinf37", "hdelta-stribeck-limit",
        "Section 6.1: (28) holds except when flowing in C_stick with |phi| in (Finf, Fs)", "fails"},
       {"Ve47", "hdelta-reset-stribeck", "Prop. 4: Clarke derivative <= -c v^2 on C, Ve(g_p) <= Ve on each D_p",
@@ -105,10 +114,15 @@ json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep) {
       e["verdict"] = "error";
       e["error"] = ex.what();
       e["agrees_with_paper"] = false;
+      e["agrees_with_analysis"] = false;
       md << "| " << c.certificate << " | " << c.model << " | " << c.expects << " | error: " << ex.what()
          << " | | | | | | no |\n";
     }
     all.push_back(e);
+  }
+  md << "\n";
+  for (const auto& c : certificate_claims()) {
+    if (c.analysis) md << "- Analysis, " << c.certificate << " on `" << c.model << "`: " << c.analysis << ".\n";
   }
   md << "\n";
   return all;
@@ -119,13 +133,21 @@ json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::H
   double scale = 0.0;
   for (const auto& a : arcs) scale = std::max(scale, V(a.x(0)));
   if (!(scale > 0.0)) scale = 1.0;
-  const auto r = hv::check_along_arcs(
-      arcs, V,
-      {.flow_tolerance = c.tolerance, .jump_tolerance = c.tolerance, .scale = scale, .first_step = c.first_step});
-  const bool holds = r.flow.holds && r.jump.holds;
+  const auto r = hv::check_along_arcs(arcs, V,
+                                      {.flow_tolerance = c.tolerance,
+                                       .jump_tolerance = c.tolerance,
+                                       .scale = scale,
+                                       .flow_allowance = c.flow_allowance,
+                                       .jump_allowance = c.jump_allowance});
+  const std::string verdict = r.undecided() ? "undecided" : r.holds() ? "holds" : "fails";
   const auto where = [&](const hv::CheckReport& cr, const hv::ArcStep& at) {
     if (cr.samples == 0) return json(nullptr);
-    return json{{"initial_condition", at.arc + 1}, {"t", at.t}, {"j", at.j}, {"state", cr.counterexample}};
+    return json{{"initial_condition", at.arc + 1},
+                {"t", at.t},
+                {"j", at.j},
+                {"state", cr.counterexample},
+                {"rise", finite_or_null(at.rise)},
+                {"allowance", at.allowance}};
   };
   const auto worst = [](const hv::CheckReport& cr) {
     return cr.samples > 0 ? finite_or_null(cr.worst) : json(nullptr);
@@ -136,20 +158,21 @@ json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::H
          {"solver", c.solver},
          {"paper_expects", c.paper_expects},
          {"note", c.note},
-         {"verdict", holds ? "holds" : "fails"},
-         {"agrees_with_paper", (holds ? "holds" : "fails") == c.paper_expects},
+         {"verdict", verdict},
+         {"agrees_with_paper", verdict == c.paper_expects},
          {"scale", scale},
          {"tolerance", c.tolerance},
-         {"first_step_checked", c.first_step},
-         {"flow_worst_relative_increase", worst(r.flow)},
+         {"allowance", c.allowance},
+         {"flow_worst_excess", worst(r.flow)},
          {"flow_where", where(r.flow, r.flow_at)},
          {"flow_steps", r.flow.samples},
-         {"jump_worst_relative_increase", worst(r.jump)},
+         {"jump_worst_excess", worst(r.jump)},
          {"jump_where", where(r.jump, r.jump_at)},
          {"jump_steps", r.jump.samples}};
+  if (c.incomparable) e["steps_without_allowance"] = *c.incomparable;
   for (const char* k : {"flow", "jump"}) {  // no such steps: nothing to report
     if (e[std::string(k) + "_steps"].get<long>() == 0) {
-      e.erase(std::string(k) + "_worst_relative_increase");
+      e.erase(std::string(k) + "_worst_excess");
       e.erase(std::string(k) + "_where");
     }
   }
@@ -158,25 +181,38 @@ json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::H
 
 void along_solution_table(const json& checks, std::ostringstream& md) {
   md << "## Lyapunov checks along the figures' solutions\n\n"
-     << "Largest increase of V between consecutive samples, divided by the largest V at the initial states "
-        "(verification `check_along_arcs`), flow steps and jump steps apart; verdict: both <= tolerance.\n\n"
-     << "| certificate | figure | model, solver | paper | tolerance | verdict | flow worst | at (IC, t, state) | jump "
-        "worst | at (IC, t, state) | agrees |\n"
+     << "Largest increase of V between consecutive samples beyond what the data's own error allows for that step "
+        "(the allowance: from rtol and atol for CVODE data, by step doubling for Moreau data; docs/numerics.md), "
+        "divided by the largest V at the initial states (verification `check_along_arcs`), flow steps and jump "
+        "steps apart; verdict: both <= tolerance (V's rounding).\n\n"
+     << "| certificate | figure | model, solver | paper | verdict | flow excess | rise, allowance | at (IC, t, state) "
+        "| jump excess | at (IC, t, state) | agrees |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto at = [](const json& w) {
     if (w.is_null()) return std::string("—");
     return "IC " + w["initial_condition"].dump() + ", t = " + fmt(w["t"].get<double>(), 5) + ", " +
            fmt_json_vec(w["state"]);
   };
+  const auto rise = [](const json& w) {
+    if (w.is_null()) return std::string("—");
+    return fmt3_or_dash(w["rise"]) + ", " + fmt3_or_dash(w["allowance"]);
+  };
   for (const auto& c : checks) {
+    const json fw = c.value("flow_where", json()), jw = c.value("jump_where", json());
     md << "| " << c["certificate"].get<std::string>() << " | " << c["figure"].get<std::string>() << " | `"
        << c["model"].get<std::string>() << "`, " << c["solver"].get<std::string>() << " | "
-       << c["paper_expects"].get<std::string>() << " | " << fmt3_or_dash(c["tolerance"]) << " | **"
-       << c["verdict"].get<std::string>() << "** | " << fmt3_or_dash(c.value("flow_worst_relative_increase", json()))
-       << " | " << at(c.value("flow_where", json())) << " | "
-       << fmt3_or_dash(c.value("jump_worst_relative_increase", json())) << " | " << at(c.value("jump_where", json()))
-       << " | " << (c["agrees_with_paper"].get<bool>() ? "yes" : "**no**") << " |\n";
+       << c["paper_expects"].get<std::string>() << " | **" << c["verdict"].get<std::string>() << "** | "
+       << fmt3_or_dash(c.value("flow_worst_excess", json())) << " | " << rise(fw) << " | " << at(fw) << " | "
+       << fmt3_or_dash(c.value("jump_worst_excess", json())) << " | " << at(jw) << " | "
+       << (c["agrees_with_paper"].get<bool>() ? "yes" : "**no**") << " |\n";
   }
+  md << "\n";
+  std::set<std::string> allowances;
+  for (const auto& c : checks) allowances.insert(c["allowance"].get<std::string>());
+  md << "Allowances and tolerance: ";
+  for (const auto& a : allowances) md << a << "; ";
+  md << "the tolerance " << fmt3_or_dash(checks.empty() ? json() : checks[0]["tolerance"])
+     << " of V(x0) is V's rounding.\n";
   md << "\n";
   for (const auto& c : checks) {
     if (!c["note"].get<std::string>().empty()) {

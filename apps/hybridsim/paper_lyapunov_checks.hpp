@@ -9,8 +9,11 @@
 //    states an exception, is no discrepancy; a "fails" where it claims the
 //    condition holds is one, and the report says so);
 //  - along solutions: the largest increase of a certificate between
-//    consecutive samples of the figures' arcs (verification/lyapunov_check.hpp,
-//    check_along_arcs), flow and jump steps separately.
+//    consecutive samples of the figures' arcs beyond what the data's own
+//    error allows (verification/lyapunov_check.hpp, check_along_arcs; the
+//    allowances of arc_allowances.hpp and moreau_error_estimate.hpp), flow
+//    and jump steps separately.
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <sstream>
@@ -31,6 +34,11 @@ struct CertificateClaim {
   const char* model;
   const char* statement;  // where the paper says what
   const char* expects;    // "holds" or "fails": what the statement implies for the sampled check
+  // What the analysis of the check's set implies, where it differs from the
+  // paper's statement (nullptr: the same), and the derivation.
+  const char* analysis_expects = nullptr;
+  const char* analysis = nullptr;
+  const char* implied() const { return analysis_expects ? analysis_expects : expects; }
 };
 
 // The pairings of check_command.cpp (certificate → models) with the paper's claims.
@@ -44,13 +52,18 @@ struct SampledCheckSettings {
 // Every pairing, through run_check. Appends a table to report.md.
 json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep);
 
-// One along-solution check: the largest relative increase of V between
-// consecutive samples of `arcs` (divided by max V at their initial states),
-// flow and jump steps apart, verdict against `tolerance`.
+// One along-solution check: the largest increase of V between consecutive
+// samples of `arcs`, less what the data's own error allows for that step
+// (allowance), divided by max V at their initial states, flow and jump steps
+// apart, verdict against `tolerance` (V's rounding).
 struct AlongSolutionCheck {
   std::string certificate, figure, model, solver, paper_expects, note;
-  double tolerance = 1e-9;
-  std::size_t first_step = 0;  // steps k -> k + 1 with k < first_step are not checked
+  double tolerance = 1e-12;
+  hybrid::verification::StepAllowance flow_allowance{}, jump_allowance{};
+  std::string allowance;  // how the allowance is derived, for the report
+  // Moreau data: the intervals without a second difference (a single step
+  // between jumps), which get no allowance, counted while the check runs.
+  std::shared_ptr<long> incomparable{};
 };
 
 json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::HybridArc> arcs,

@@ -36,10 +36,15 @@ inline constexpr const char* kCvode = "CVODE BDF, rtol 1e-10, atol 1e-12, max st
 // delta) inside D and pushes the artifact to the rounding level.
 inline constexpr double kMoreauSetTolerance = 1e-15;
 
+// The Moreau options of the figures' time-stepped arcs (the along-solution
+// checks recompute their steps with the same ones).
+inline hybrid::MoreauOptions figure_moreau_options(const Settings& s) {
+  return {.h = s.h, .sample_every = s.every, .set_tolerance = kMoreauSetTolerance};
+}
+
 template <class M>
 hybrid::HybridArc moreau_arc(const M& model, const hybrid::Vec<M::dim>& x0, double T, const Settings& s) {
-  return hybrid::simulate_moreau(model, x0, hybrid::Horizon{.t = T, .j = 1000000},
-                                 {.h = s.h, .sample_every = s.every, .set_tolerance = kMoreauSetTolerance})
+  return hybrid::simulate_moreau(model, x0, hybrid::Horizon{.t = T, .j = 1000000}, figure_moreau_options(s))
       .simulation.arc;
 }
 template <class M>

@@ -80,6 +80,7 @@ void hunting_loops(PaperRun& run, StribeckFigures& f, StribeckSolutions& sol, co
   const double tau0 = 2.0 * run.pa.delta;
   const HybridArc rp = moreau_arc(stribeck_pid(), x0, s.T, s);
   run.rep.add_arc(f.f8, rp, "fig08_" + n + ".csv");
+  sol.pid17.push_back(rp);
   run.rep.add_arc(f.f5, physical(rp, run.pa), "fig05_" + n + ".csv");
   hm::HdeltaCoulomb limit;
   limit.slip_friction_is_Finf = true;

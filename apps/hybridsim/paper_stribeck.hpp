@@ -14,7 +14,7 @@ namespace hybridsim::paper {
 
 // The figures' solutions the Lyapunov checks run along.
 struct StribeckSolutions {
-  std::vector<hybrid::HybridArc> limit23, coulomb_reset38, hdelta44;
+  std::vector<hybrid::HybridArc> pid17, limit23, coulomb_reset38, hdelta44;  // pid17: PID (17), Figs. 5, 8
 };
 
 // (44) starts from the Lemma 7 match (q0, tau0) of lemmas.matched7.

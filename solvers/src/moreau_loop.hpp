@@ -153,7 +153,11 @@ class MoreauRun {
     double last_lambda = kNaN;
     double t = horizon_.t0;
     keep(t, x, kNaN);
-    stepper_.start();
+    if (options_.continues_run) {
+      stepper_.continue_run();
+    } else {
+      stepper_.start();
+    }
     end(TerminationCause::t_reached, "reached the end of TSPAN");
     for (long k = 0;; ++k) {
       // The test inline, the resets out of line: most steps start outside D.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -31,7 +32,7 @@ void expect_finite(const json& v, const std::string& path, const std::string& ke
     EXPECT_TRUE(std::isfinite(v.get<double>())) << path;
   } else if (key == "verdict") {
     ASSERT_TRUE(v.is_string()) << path;
-    EXPECT_TRUE(v == "holds" || v == "fails") << path << " = " << v.dump();
+    EXPECT_TRUE(v == "holds" || v == "fails") << path << " = " << v.dump();  // never undecided or error
   } else {
     EXPECT_FALSE(v.is_null()) << path << " is null";
   }
@@ -86,7 +87,6 @@ void EveryCertificateOfCheckIsReported(const json& numbers_, [[maybe_unused]] co
   std::set<std::string> certificates;
   for (const auto& c : checks) {
     certificates.insert(c["certificate"].get<std::string>());
-    EXPECT_TRUE(c["verdict"] == "holds" || c["verdict"] == "fails") << c.dump();
     EXPECT_TRUE(is_finite_number(c["flow_worst"])) << c.dump();
     EXPECT_TRUE(c["flow_counterexample"].is_array()) << c.dump();
     EXPECT_GT(c["flow_samples"].get<long>(), 0) << c.dump();
@@ -95,22 +95,50 @@ void EveryCertificateOfCheckIsReported(const json& numbers_, [[maybe_unused]] co
     for (const char* k : {"paper_statement", "paper_expects", "agrees_with_paper"}) EXPECT_TRUE(c.contains(k)) << k;
   }
   EXPECT_EQ(certificates, (std::set<std::string>{"V25", "Vbar27", "Vhat35", "Vinf37", "Ve47"}));
-  // The statements the paper proves, on their sets (Props. 1-4), hold; (37)
-  // fails where Section 6.1 says it does.
+  // Every verdict is the one the analysis implies, the failing ones too
+  // (written out here, not read from the program's own expectations):
+  //  - Props. 1-4 prove the conditions on their sets: V (25) on (17), (30);
+  //    Vbar (27) on (23); Vbar_e (47) on (44);
+  //  - with Stribeck friction V (25) rises while slipping (the loops hunt,
+  //    Sections 3.2, 6.2), so its flow condition fails;
+  //  - Vhat (35) on C_stick: <grad Vhat, f> = 2 sigma phihat > 0 where sigma
+  //    phihat > 0, against (35a) (docs/paper_notes.md);
+  //  - Vbar_inf (37) fails when sticking with |phi| in (Finf, Fs) (Section 6.1).
+  const std::map<std::string, std::string> sampled_verdict{{"V25/pid-coulomb", "holds"},
+                                                           {"V25/reset-pid-coulomb", "holds"},
+                                                           {"V25/pid-stribeck", "fails"},
+                                                           {"V25/reset-pid-coulomb-stribeck", "fails"},
+                                                           {"Vbar27/hdelta-coulomb", "holds"},
+                                                           {"Vhat35/hdelta-reset-coulomb-shifted", "fails"},
+                                                           {"Vinf37/hdelta-stribeck-limit", "fails"},
+                                                           {"Ve47/hdelta-reset-stribeck", "holds"}};
+  EXPECT_EQ(checks.size(), sampled_verdict.size());
   for (const auto& c : checks) {
     const std::string name = c["certificate"].get<std::string>() + "/" + c["model"].get<std::string>();
-    if (name == "V25/pid-coulomb" || name == "V25/reset-pid-coulomb" || name == "Vbar27/hdelta-coulomb" ||
-        name == "Ve47/hdelta-reset-stribeck") {
-      EXPECT_EQ(c["verdict"], "holds") << c.dump();
-    }
+    ASSERT_TRUE(sampled_verdict.count(name)) << name;
+    EXPECT_EQ(c["verdict"], sampled_verdict.at(name)) << c.dump();
+    EXPECT_EQ(c["analysis_expects"], sampled_verdict.at(name)) << c.dump();
     if (name == "Vinf37/hdelta-stribeck-limit") {
-      EXPECT_EQ(c["verdict"], "fails") << c.dump();
       EXPECT_TRUE(c["counterexample_in_stated_exception"].get<bool>()) << c.dump();
     }
   }
+  // Along the figures' solutions, beyond the data's own error: the same
+  // statements, and the negative control V (25) along the hunting PID (17)
+  // with Stribeck friction (Fig. 8) fails; Vhat (35) holds along fig16's
+  // solutions (sign sigma = a after a reset, so sigma phihat <= 0 there);
+  // Vbar (27) rises along (44) (Section 6.5).
+  const std::map<std::string, std::string> along_verdict{
+      {"V25/fig10", "holds"},    {"V25/fig10 (theta)", "holds"}, {"V25/fig08", "fails"},    {"Vbar27/fig10", "holds"},
+      {"V25/fig14", "holds"},    {"Vhat35/fig16", "holds"},      {"Vinf37/fig19", "fails"}, {"Vinf37/fig20", "fails"},
+      {"Vbar27/fig24", "fails"}, {"Ve47/fig24", "holds"}};
+  EXPECT_EQ(numbers_["lyapunov_along_solutions"].size(), along_verdict.size());
   for (const auto& c : numbers_["lyapunov_along_solutions"]) {
-    EXPECT_TRUE(c["verdict"] == "holds" || c["verdict"] == "fails") << c.dump();
-    EXPECT_TRUE(c.contains("flow_worst_relative_increase") || c.contains("jump_worst_relative_increase")) << c.dump();
+    const std::string name = c["certificate"].get<std::string>() + "/" + c["figure"].get<std::string>();
+    ASSERT_TRUE(along_verdict.count(name)) << name;
+    EXPECT_EQ(c["verdict"], along_verdict.at(name)) << c.dump();
+    EXPECT_GT(c["flow_steps"].get<long>(), 0) << c.dump();
+    EXPECT_TRUE(c.contains("flow_worst_excess")) << c.dump();
+    EXPECT_FALSE(c["allowance"].get<std::string>().empty()) << c.dump();
   }
   EXPECT_NE(report_.find("## Lyapunov checks on samples"), std::string::npos);
   EXPECT_NE(report_.find("| Ve47 | hdelta-reset-stribeck |"), std::string::npos);

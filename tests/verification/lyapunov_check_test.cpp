@@ -360,6 +360,64 @@ TEST(LyapunovCheck, AlongArcSeparatesFlowAndJumpSteps) {
   EXPECT_NE(v.jump.what.find("vacuous"), std::string::npos);
 }
 
+// The allowance is subtracted from each step's rise before the tolerance:
+// the rise 0.11 of step 1 (V = x², 0.5 → 0.6) with an allowance of 0.1 for
+// it leaves 0.01, and only that step's allowance is used for it.
+TEST(LyapunovCheck, AlongArcSubtractsEachStepsAllowanceFromItsRise) {
+  HybridArc a(1, {"x"});
+  const double xs[] = {1.0, 0.5, 0.6, 0.7};
+  for (int k = 0; k < 4; ++k) a.push_back(0.1 * k, 0, &xs[k]);
+  const StepAllowance allow = [](const HybridArc&, std::size_t k) { return k == 1 ? 0.1 : 0.0; };
+  const auto r = check_along_arc(a, square().V, {.flow_tolerance = 0.02, .flow_allowance = allow});
+  // Step 2 (0.6 → 0.7) rises 0.13 with no allowance: it fails.
+  EXPECT_FALSE(r.holds());
+  EXPECT_NEAR(r.flow.worst, 0.13, 1e-15);
+  EXPECT_EQ(r.flow_at.sample, 2u);
+  EXPECT_NEAR(r.flow_at.rise, 0.13, 1e-15);
+  EXPECT_EQ(r.flow_at.allowance, 0.0);
+  const StepAllowance both = [](const HybridArc&, std::size_t k) { return k == 0 ? 0.0 : 0.12; };
+  const auto ok = check_along_arc(a, square().V, {.flow_tolerance = 0.02, .flow_allowance = both});
+  EXPECT_TRUE(ok.holds());
+  EXPECT_NEAR(ok.flow.worst, 0.01, 1e-15);  // step 2: 0.13 − 0.12
+}
+
+// An allowance that is NaN, infinite or negative would void or tighten the
+// check silently; no step at all is no evidence.
+TEST(LyapunovCheck, AlongArcRefusesABadAllowanceAndIsUndecidedWithoutSteps) {
+  HybridArc a(1, {"x"});
+  const double xs[] = {1.0, 0.5};
+  a.push_back(0.0, 0, &xs[0]);
+  a.push_back(0.1, 0, &xs[1]);
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -1e-3}) {
+    const StepAllowance f = [bad](const HybridArc&, std::size_t) { return bad; };
+    EXPECT_THROW(check_along_arc(a, square().V, {.flow_allowance = f}), InvalidArgument) << bad;
+  }
+  HybridArc single(1, {"x"});
+  single.push_back(0.0, 0, &xs[0]);
+  const auto r = check_along_arc(single, square().V);
+  EXPECT_TRUE(r.undecided());
+  EXPECT_FALSE(r.holds());
+}
+
+// A certificate with several active pieces at every sample gives the
+// gradient check nothing to compare: undecided, never holds.
+TEST(LyapunovCheck, AGradientCheckThatComparedNothingIsUndecided) {
+  const Certificate two_pieces{.name = "|x|",
+                               .V = [](std::span<const double> x) { return std::abs(x[0]); },
+                               .generalized_gradient =
+                                   [](std::span<const double>, std::vector<double>& out) {
+                                     out.push_back(1.0);
+                                     out.push_back(-1.0);
+                                   }};
+  StateSamples s;
+  s.dim = 1;
+  s.x = {0.0, 0.0};
+  const auto r = check_gradient(two_pieces, s, {}, 1e-6);
+  EXPECT_TRUE(r.undecided);
+  EXPECT_FALSE(r.holds);
+  EXPECT_EQ(r.samples, 0);
+}
+
 // --- analytic sanity: the bouncing ball's energy ----------------------------
 
 TEST(LyapunovBouncingBall, EnergyIsConstantInFlowAndScaledByLambdaSquaredAtImpacts) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "gradient_source.hpp"
 #include "hybrid/errors.hpp"
 #include "hybrid/model_error.hpp"
 
@@ -12,17 +13,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// User code (the model's maps and sets, V, its gradient, W): whatever it
-// throws becomes a ModelError, which the checks tell apart from their own
-// InvalidArgument (hybrid/model_error.hpp).
-template <class F>
-decltype(auto) user_code(F&& f) {
-  try {
-    return f();
-  } catch (...) {
-    throw ModelError(current_exception_message());
-  }
-}
+using detail::GradientSource;
+using detail::user_code;
 
 // Running sup / inf of a violation, with NaN counted as +∞ (never passes).
 struct Tally {
@@ -95,51 +87,6 @@ void require_member(const StateSet& set, std::span<const double> x, double tol, 
   os << ") is not in " << set_name << " (tolerance " << tol << "): " << set.describe();
   throw InvalidArgument(os.str());
 }
-
-// The vertices of ∂V(x) (one for a smooth V), dim values each.
-class GradientSource {
- public:
-  GradientSource(const Certificate& c, int dim) : c_(c), dim_(dim), xp_(dim) {
-    if (!c.V) throw InvalidArgument("certificate '" + c.name + "' has no V");
-  }
-  const std::vector<double>& at(std::span<const double> x) {
-    v_.clear();
-    if (c_.generalized_gradient) {
-      user_code([&] { c_.generalized_gradient(x, v_); });
-      if (v_.empty() || v_.size() % static_cast<std::size_t>(dim_) != 0) {
-        throw InvalidArgument("certificate '" + c_.name + "': generalized_gradient gave " + std::to_string(v_.size()) +
-                              " values (need a positive multiple of " + std::to_string(dim_) + ")");
-      }
-      return v_;
-    }
-    v_.assign(static_cast<std::size_t>(dim_), 0.0);
-    if (c_.gradient) {
-      user_code([&] { c_.gradient(x, std::span<double>(v_)); });
-      return v_;
-    }
-    xp_.assign(x.begin(), x.end());
-    for (int i = 0; i < dim_; ++i) {
-      const double h = 1e-6 * (1.0 + std::abs(x[i]));
-      xp_[i] = x[i] + h;
-      const double up = user_code([&] { return c_.V(xp_); });
-      xp_[i] = x[i] - h;
-      const double down = user_code([&] { return c_.V(xp_); });
-      xp_[i] = x[i];
-      v_[i] = (up - down) / (2.0 * h);
-    }
-    return v_;
-  }
-  std::string kind() const {
-    if (c_.generalized_gradient) return "Clarke generalized gradient (max over the active pieces' gradients)";
-    if (c_.gradient) return "analytic gradient";
-    return "gradient by central finite differences, step 1e-6 (1 + |x_i|)";
-  }
-
- private:
-  const Certificate& c_;
-  int dim_;
-  std::vector<double> xp_, v_;
-};
 
 struct FlowData {
   int dim;
@@ -355,9 +302,7 @@ CheckReport check_gradient(const Certificate& V, const StateSamples& samples, co
   what << "gradient of '" << V.name << "' against central differences (relative to 1 + |dV/dx_i|, " << idx.size()
        << " components) on samples [" << samples.source << "]";
   if (skipped > 0) what << "; " << skipped << " samples with several active pieces skipped";
-  CheckReport r = tally.finish(tolerance, what.str());
-  if (r.samples == 0) r.holds = false;  // nothing compared: no evidence
-  return r;
+  return undecided_if_empty(tally.finish(tolerance, what.str()));
 }
 
 CheckReport check_positivity(const Certificate& V, const StateSamples& samples, const StateFunction& distance,
@@ -377,9 +322,22 @@ CheckReport check_positivity(const Certificate& V, const StateSamples& samples, 
   return tally.finish(tolerance, what.str());
 }
 
+// A step's allowance from the caller's function: finite and >= 0, or the
+// check would be about another inequality (NaN or a negative one tightens or
+// voids it silently).
+double allowance_of(const StepAllowance& f, const HybridArc& arc, std::size_t k) {
+  if (!f) return 0.0;
+  const double a = f(arc, k);
+  if (std::isfinite(a) && a >= 0.0) return a;
+  throw InvalidArgument("check_along_arcs: the allowance of step " + std::to_string(k) + " is " + number(a) +
+                        " (must be finite and >= 0)");
+}
+
 ArcCheckReport check_along_arcs(std::span<const HybridArc> arcs, const StateFunction& V, const ArcCheckOptions& o) {
   if (!V) throw InvalidArgument("check_along_arcs: V is required");
-  if (!(o.scale > 0.0)) throw InvalidArgument("check_along_arcs: scale = " + number(o.scale) + " must be > 0");
+  if (!(o.scale > 0.0) || !std::isfinite(o.scale)) {
+    throw InvalidArgument("check_along_arcs: scale = " + number(o.scale) + " must be finite and > 0");
+  }
   require_tolerance(o.flow_tolerance, "check_along_arcs (flow)");
   require_tolerance(o.jump_tolerance, "check_along_arcs (jump)");
   Tally flow, jump;
@@ -391,27 +349,28 @@ ArcCheckReport check_along_arcs(std::span<const HybridArc> arcs, const StateFunc
     double v_prev = V(arc.x(o.first_step));
     for (std::size_t k = o.first_step; k + 1 < arc.size(); ++k) {
       const double v_next = V(arc.x(k + 1));
-      const double rise = (v_next - v_prev) / o.scale;
       const bool is_jump = arc.is_jump(k);
+      const double rise = (v_next - v_prev) / o.scale;
+      const double allowance = allowance_of(is_jump ? o.jump_allowance : o.flow_allowance, arc, k) / o.scale;
       Tally& t = is_jump ? jump : flow;
       const double before = t.r.worst;
       const bool first = t.r.counterexample.empty();
-      t.add(rise, arc.x(k));
+      t.add(rise - allowance, arc.x(k));
       if (first || t.r.worst > before) {
-        (is_jump ? out.jump_at : out.flow_at) = ArcStep{a, k, arc.t(k), arc.j(k)};
+        (is_jump ? out.jump_at : out.flow_at) = ArcStep{a, k, arc.t(k), arc.j(k), rise, allowance};
       }
       v_prev = v_next;
     }
   }
-  auto what = [&](const char* kind, const Tally& t) {
+  auto what = [&](const char* kind, const Tally& t, bool allowed) {
     std::ostringstream os;
-    os << "largest increase of V over " << kind << " steps of " << arcs.size() << " arc(s), divided by "
-       << number(o.scale);
+    os << "largest increase of V over " << kind << " steps of " << arcs.size() << " arc(s)"
+       << (allowed ? ", less the step's error allowance," : "") << " divided by " << number(o.scale);
     if (o.first_step > 0) os << ", steps before sample " << o.first_step << " of each arc skipped";
     if (t.r.samples == 0) os << ": no " << kind << " steps (vacuous)";
     return os.str();
   };
-  const std::string wf = what("flow", flow), wj = what("jump", jump);
+  const std::string wf = what("flow", flow, bool(o.flow_allowance)), wj = what("jump", jump, bool(o.jump_allowance));
   out.flow = flow.finish(o.flow_tolerance, wf);
   out.jump = jump.finish(o.jump_tolerance, wj);
   return out;

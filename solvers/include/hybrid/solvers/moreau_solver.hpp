@@ -76,6 +76,11 @@ struct MoreauOptions {
   // caller that reports only the end of the solution.
   ArcRecording recording = ArcRecording::every_sample;
   ArcWatch recording_watch{};
+  // x0 is a sample of an earlier run of the same scheme, from which this
+  // run recomputes (moreau_error_estimate.hpp): the first step then skips
+  // Algorithm 1's initialization (line 1, s_A[0] = s_A[1] = s_0), whose
+  // running sum the sample's φ already carries. Other variants ignore it.
+  bool continues_run = false;
 
   void validate() const;
 };

@@ -128,7 +128,7 @@ CheckReport check_jump(const ErasedRelayModel& model, const Certificate& V, cons
 // counted) against central differences of V (step 1e-6·(1 + |x_i|)) in the
 // listed components (all when empty; leave out discrete ones, whose partial
 // derivatives the certificate may set to 0): worst = the largest
-// |∂_iV − Δ_iV| / (1 + |∂_iV|) (holds = false if every sample was
+// |∂_iV − Δ_iV| / (1 + |∂_iV|) (undecided, not holds, if every sample was
 // skipped). A flow check with an analytic gradient
 // trusts it; this is what makes that trust checked.
 CheckReport check_gradient(const Certificate& V, const StateSamples& samples, const std::vector<int>& components,
@@ -145,7 +145,14 @@ CheckReport check_jump(int dim, const StateSet& D, const JumpFunction& G, const 
 CheckReport check_positivity(const Certificate& V, const StateSamples& samples, const StateFunction& distance,
                              double c1, double tolerance);
 
+// What the data's own error allows V to rise over one step k → k + 1 of an
+// arc, in V's units (finite, >= 0): the exact solution from x_k would not
+// rise, so a rise within it is the integrator's (arc_allowances.hpp for
+// event-driven data, solvers' moreau_error_estimate.hpp for Moreau data).
+using StepAllowance = std::function<double(const HybridArc& arc, std::size_t k)>;
+
 struct ArcCheckOptions {
+  // On (rise − allowance) / scale: the rounding of V's evaluation.
   double flow_tolerance = 0.0;
   double jump_tolerance = 0.0;
   // Increases are divided by this (e.g. V at the initial state, for a
@@ -154,6 +161,9 @@ struct ArcCheckOptions {
   // Steps k → k + 1 with k < first_step are not checked (e.g. a scheme's
   // initialization step); `what` says how many were skipped.
   std::size_t first_step = 0;
+  // Empty: no allowance (the rise itself is compared with the tolerance).
+  StepAllowance flow_allowance{};
+  StepAllowance jump_allowance{};
 };
 
 // Where an arc report's worst step happened: the sample before it.
@@ -162,14 +172,20 @@ struct ArcStep {
   std::size_t sample = 0;  // sample k of the step k → k + 1
   double t = 0.0;
   long j = 0;
+  double rise = 0.0;       // V(x_{k+1}) − V(x_k) / scale
+  double allowance = 0.0;  // the step's allowance / scale
 };
 
 struct ArcCheckReport {
-  // worst = the largest (V(x_{k+1}) − V(x_k))/scale over flow steps (resp.
-  // jump steps); counterexample = x_k; samples = number of such steps (0:
-  // the report is vacuous, holds = true, and `what` says so).
+  // worst = the largest (V(x_{k+1}) − V(x_k) − allowance_k)/scale over flow
+  // steps (resp. jump steps); counterexample = x_k; samples = number of
+  // such steps. A kind without steps is vacuous: holds, and `what` says so.
   CheckReport flow{}, jump{};
   ArcStep flow_at{}, jump_at{};
+  // The verdict on the arcs: fails if either kind fails, undecided when
+  // there was no step of either kind (nothing compared), else holds.
+  bool holds() const { return flow.holds && jump.holds && !undecided(); }
+  bool undecided() const { return flow.samples == 0 && jump.samples == 0; }
 };
 
 ArcCheckReport check_along_arcs(std::span<const HybridArc> arcs, const StateFunction& V,
