@@ -231,7 +231,11 @@ int run_check(const CheckArguments& a, std::ostream& out) {
   try {
     const Certificate V = bound_certificate(*e, *model, model_name);
     const Sampling s = sampling_of(a, *e, *model, V);
-    const FlowCheckOptions fo{.tolerance = a.tolerance, .rate = s.rate, .relative = true};
+    const FlowCheckOptions fo{
+        .tolerance = a.tolerance,
+        .rate = s.rate,
+        .relative = true,
+        .on_surface = e->along_solutions_on_switching_surface ? SurfaceVelocities::solutions : SurfaceVelocities::all};
     return sample_check_report(a, *model, V, fo, s.box, s.projector, s.rate_text, out);
   } catch (const InvalidArgument&) {
     throw;

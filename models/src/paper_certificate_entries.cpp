@@ -11,8 +11,10 @@
 // V (25) is discontinuous at v = 0 and Proposition 1 is a statement along
 // solutions: on v = 0 the inclusion's set of velocities contains directions
 // no solution takes (in stick the solution keeps v = 0), so its flow check
-// samples v ≠ 0 (the event-driven automaton and the along-solution checks
-// cover stick): `thin_v` is false for it.
+// there takes the solution's velocity (stick with v' = 0 while |φ| ≤ F_s
+// allows it, else the slip it starts) with the gradient of V's piece on that
+// side (along_solutions_on_switching_surface); v = 0 is sampled like the
+// automata's thin sets.
 #include <cmath>
 #include <string>
 
@@ -74,7 +76,8 @@ void register_paper_certificates(plugin::Registrar& r) {
       "V25", {"pid-coulomb", "reset-pid-coulomb", "pid-stribeck", "reset-pid-coulomb-stribeck"}, {},
       [](const auto& m) { return PidLyapunov25{m.p}; });
   v25.label = "V (25)";
-  v25.sampling = paper_sampling<PidLoop, ResetPidLoop>(false);
+  v25.sampling = paper_sampling<PidLoop, ResetPidLoop>(true);
+  v25.along_solutions_on_switching_surface = true;
 
   auto& v27 = r.add_certificate<HdeltaCoulomb>("Vbar27", {"hdelta-coulomb"}, {},
                                                [](const HdeltaCoulomb& m) { return HdeltaLyapunov27{m.p}; });

@@ -243,6 +243,39 @@ TEST(LyapunovCheck, RelaySupportFunctionOnTheSwitchingSurface) {
   EXPECT_EQ(check_flow(erase_relay(drifting), shifted, zero).worst, 1.0);
 }
 
+// SurfaceVelocities::solutions on x' ∈ drift − Sign(x) at x = 0 (F = 1):
+// |drift| ≤ 1 sticks (s* = drift, velocity 0); |drift| > 1 leaves to the
+// side sign(drift) with velocity drift − sign(drift), with the gradient of
+// V's piece on that side. Values by hand.
+TEST(LyapunovCheck, OnTheSwitchingSurfaceTheSolutionsVelocityCanBeCheckedAlone) {
+  const auto zero = line(0, 0, 100);
+  const FlowCheckOptions solutions{.on_surface = SurfaceVelocities::solutions};
+  // V = (x − 1)², ∇V(0) = −2: in stick ⟨−2, 0⟩ = 0 (the support function,
+  // with every velocity, gives 1: RelaySupportFunctionOnTheSwitchingSurface).
+  const Certificate shifted{.name = "(x-1)^2",
+                            .V = [](std::span<const double> x) { return (x[0] - 1) * (x[0] - 1); },
+                            .gradient = [](std::span<const double> x, std::span<double> g) { g[0] = 2 * (x[0] - 1); }};
+  const auto stick = check_flow(erase_relay(Relay{.drift = 0.5}), shifted, zero, solutions);
+  EXPECT_TRUE(stick.holds) << describe(stick);
+  EXPECT_EQ(stick.worst, 0.0);
+  EXPECT_NE(stick.what.find("the solution's velocity"), std::string::npos) << stick.what;
+  // drift 1.5: leaves to x > 0 at velocity 0.5, ⟨−2, 0.5⟩ = −1; drift −1.5:
+  // to x < 0 at −0.5, ⟨−2, −0.5⟩ = 1: fails.
+  EXPECT_NEAR(check_flow(erase_relay(Relay{.drift = 1.5}), shifted, zero, solutions).worst, -1.0, 1e-15);
+  const auto leaves = check_flow(erase_relay(Relay{.drift = -1.5}), shifted, zero, solutions);
+  EXPECT_FALSE(leaves.holds);
+  EXPECT_NEAR(leaves.worst, 1.0, 1e-15);
+  // A V with other pieces on each side (slope 2 for x > 0, −1 for x < 0,
+  // 0 at 0): leaving to x > 0 at 0.5 gives 2·0.5 = 1, to x < 0 at −0.5
+  // gives (−1)(−0.5) = 0.5; the surface's own gradient 0 would give 0.
+  const Certificate kinked{.name = "kinked",
+                           .V = [](std::span<const double> x) { return x[0] > 0 ? 2 * x[0] : -x[0]; },
+                           .gradient = [](std::span<const double> x,
+                                          std::span<double> g) { g[0] = x[0] > 0 ? 2.0 : (x[0] < 0 ? -1.0 : 0.0); }};
+  EXPECT_EQ(check_flow(erase_relay(Relay{.drift = 1.5}), kinked, zero, solutions).worst, 1.0);
+  EXPECT_EQ(check_flow(erase_relay(Relay{.drift = -1.5}), kinked, zero, solutions).worst, 0.5);
+}
+
 TEST(LyapunovCheck, ClarkeDerivativeIsTheMaxOverActivePieces) {
   // V = |x| = max(x, −x): pieces' gradients ±1, both active at 0.
   const Certificate abs_x{.name = "|x|",

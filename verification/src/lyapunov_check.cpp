@@ -102,6 +102,44 @@ struct FlowData {
   void (*timed_flow)(const void*, double, long, const double*, double*) = nullptr;
 };
 
+// On the switching surface, for the velocity of the solution through x
+// (SurfaceVelocities::solutions): sup over ζ of ⟨ζ, f − B F s⟩ + W with s
+// the stick's s* or the side the solution leaves to, ζ from that piece.
+double solution_velocity_violation(const FlowData& m, GradientSource& grad, std::span<const double> x,
+                                   std::vector<double>& f, double W, const FlowCheckOptions& o) {
+  double cf = 0.0, cB = 0.0, y = 0.0;
+  for (int i = 0; i < m.dim; ++i) {
+    cf += m.c[i] * f[i];
+    cB += m.c[i] * m.B[i];
+    y += m.c[i] * x[i];
+  }
+  const bool stick = std::abs(cf) <= m.F * cB;
+  const double s = stick ? cf / (m.F * cB) : (cf > 0.0 ? 1.0 : -1.0);
+  // The side's piece: its gradient just past the surface (cᵀx' = σ times
+  // more than the surface's tolerance), so close that the gradient is its
+  // limit at x to the last bit for any V smooth on that side.
+  std::vector<double> side(x.begin(), x.end());
+  if (!stick) {
+    const double eps = (2.0 * (std::abs(y) + o.relay_zero_tolerance) + 1e-300) / cB;
+    for (int i = 0; i < m.dim; ++i) side[i] += s * eps * m.B[i];
+  }
+  const auto& Z = grad.at(side);
+  double best = -kInf;
+  for (std::size_t z = 0; z < Z.size(); z += static_cast<std::size_t>(m.dim)) {
+    double a = 0.0, mag = 0.0;
+    for (int i = 0; i < m.dim; ++i) {
+      const double vel = f[i] - m.B[i] * m.F * s;
+      a += Z[z + i] * vel;
+      mag += std::abs(Z[z + i] * f[i]) + std::abs(Z[z + i] * m.B[i]) * m.F;
+    }
+    double value = a + W;
+    if (o.relative) value /= 1.0 + mag + std::abs(W);
+    if (std::isnan(value)) value = kInf;
+    best = std::max(best, value);
+  }
+  return best;
+}
+
 // sup over ζ ∈ ∂V(x) and s ∈ Sign(cᵀx) of ⟨ζ, f⟩ − F⟨ζ, B⟩s + W at one
 // sample; `on_surface` counts the samples on the switching surface.
 double flow_violation(const FlowData& m, GradientSource& grad, std::span<const double> x, std::vector<double>& f,
@@ -126,6 +164,8 @@ double flow_violation(const FlowData& m, GradientSource& grad, std::span<const d
     }
   }
   const double W = o.rate ? user_code([&] { return o.rate(x); }) : 0.0;
+  if (set_valued && o.on_surface == SurfaceVelocities::solutions)
+    return solution_velocity_violation(m, grad, x, f, W, o);
   const auto& Z = grad.at(x);
   double best = -kInf;
   for (std::size_t z = 0; z < Z.size(); z += static_cast<std::size_t>(m.dim)) {
@@ -166,7 +206,12 @@ CheckReport flow_check(const FlowData& m, const Certificate& cert, const StateSa
   std::ostringstream what;
   what << "flow condition sup <dV, f> + W <= " << number(o.tolerance) << (o.relative ? " (relative)" : "") << " of '"
        << cert.name << "' on " << kind << " samples [" << samples.source << "]; " << grad.kind();
-  if (m.B) what << "; " << on_surface << " samples on the switching surface (support function over Sign)";
+  if (m.B) {
+    what << "; " << on_surface << " samples on the switching surface ("
+         << (o.on_surface == SurfaceVelocities::all ? "support function over Sign"
+                                                    : "the solution's velocity: stick or the side it leaves to")
+         << ")";
+  }
   return undecided_if_empty(tally.finish(o.tolerance, what.str()));
 }
 

@@ -123,6 +123,13 @@ struct CertificateEntry {
   // V reads the first `dim` components of a longer state (V (25) on the
   // loops with a timer); false: the model's dimension must be `dim`.
   bool leading_components = false;
+  // For a relay inclusion whose V is discontinuous across the switching
+  // surface cᵀx = 0 and whose claim is a decrease along solutions (V (25)
+  // at v = 0, Prop. 1): on the surface the flow check takes only the
+  // velocity of the solution through x, stick or the side it leaves to
+  // (verification SurfaceVelocities::solutions). false: every velocity of
+  // f − B F Sign(0), the strong condition.
+  bool along_solutions_on_switching_surface = false;
   // When set, replaces `domain`: the box, projection and rate from the model
   // and --rate c (negative: the certificate's own c).
   std::function<ModelSampling(const RunnableModel& model, double requested_rate)> sampling{};

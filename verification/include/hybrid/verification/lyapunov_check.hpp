@@ -17,7 +17,8 @@
 //  - {f(x) − B F s : s ∈ Sign(cᵀx)} for an ErasedRelayModel: s = sign(cᵀx)
 //    off the switching surface, and on it (|cᵀx| ≤ relay_zero_tolerance) the
 //    sup over s ∈ [−1, 1] of the linear function ⟨ζ, f⟩ − F⟨ζ, B⟩ s, i.e. its
-//    support function ⟨ζ, f⟩ + F|⟨ζ, B⟩|.
+//    support function ⟨ζ, f⟩ + F|⟨ζ, B⟩| (or only the solution's velocity
+//    there: FlowCheckOptions::on_surface).
 // The gradient ∂V(x) is
 //  - {∇V(x)} from Certificate::gradient, or from central finite differences
 //    when it is empty (step 1e-6·(1 + |x_i|) per component; reports say so);
@@ -89,6 +90,19 @@ struct CheckReport {
   std::string model_error{};
 };
 
+// On the switching surface cᵀx = 0 of a relay model:
+//  all        every velocity f − B F s, s ∈ [−1, 1] (the support function):
+//             the strong condition, for a V continuous across the surface;
+//  solutions  the velocity of the solution through x (Filippov): where
+//             |cᵀf| ≤ F cᵀB it stays on the surface with s* = cᵀf / (F cᵀB)
+//             (stick, ẏ = 0), ζ from ∂V at x (the surface's piece of V);
+//             else it leaves to the side σ = sign(cᵀf) with s = σ, ζ from
+//             the gradient of the piece of V on that side (taken at x moved
+//             along σ B just past the surface's tolerance). For a V that
+//             is discontinuous across the surface, as V (25) at v = 0, and
+//             whose claim is a decrease along solutions (Prop. 1).
+enum class SurfaceVelocities { all, solutions };
+
 struct FlowCheckOptions {
   double tolerance = 0.0;
   // W in ⟨ζ, f⟩ + W(x) ≤ 0 (empty: 0), e.g. c v² for ⟨∇V, f⟩ ≤ −c v².
@@ -99,6 +113,9 @@ struct FlowCheckOptions {
   bool relative = false;
   // Relay models: |cᵀx| ≤ this counts as the switching surface (Sign = [−1, 1]).
   double relay_zero_tolerance = 0.0;
+  // Relay models, on the switching surface: which velocities the condition
+  // is checked for (SurfaceVelocities).
+  SurfaceVelocities on_surface = SurfaceVelocities::all;
   // Every sample must lie in the model's C inflated by this (else
   // InvalidArgument: the check would be about another set). Negative: no test.
   double membership_tolerance = 1e-9;
