@@ -22,34 +22,49 @@ using namespace hybrid::verification;
 
 nlohmann::json vec(const std::vector<double>& v) { return v; }
 
+// How candidates are moved before the membership test: the given
+// projector, then (for a plugin's domain without a declared projection) the
+// thin parts each set's formula shows (thin_parts_of), so {τ = T} or
+// {v = 0 ∧ …} in a user's model is sampled without a projector of its own.
+struct SetProjection {
+  Projector given;
+  bool derive_thin_parts = false;
+  std::vector<int> discrete;  // components drawn from declared values: not thinned
+  Projector of(const StateSet& set, const Box& box) const {
+    if (!derive_thin_parts) return given;
+    return all_of({given, thin_parts_of(set, box, discrete)});
+  }
+};
+
 // Samples C and D in the box, checks the flow and jump conditions of V and
 // prints the verdict as JSON; exit status 0 when V passes, 1 when not (also
 // when the model's or the certificate's code threw: verdict model_error), 3
 // when nothing failed but a condition compared nothing (verdict undecided:
 // every sample of D without a successor).
 int sample_check_report(const CheckArguments& a, const RunnableModel& model, const Certificate& V,
-                        const FlowCheckOptions& fo, const Box& box, const Projector& proj, const nlohmann::json& rate,
-                        std::ostream& out) {
+                        const FlowCheckOptions& fo, const Box& box, const SetProjection& proj,
+                        const nlohmann::json& rate, std::ostream& out) {
   const JumpCheckOptions jo{.tolerance = a.tolerance, .relative = true};
   const SamplerOptions so{.count = a.samples, .seed = a.seed, .membership_tolerance = 0.0, .allow_fewer = true};
 
+  const SamplerOptions jump_so{.count = a.samples, .seed = a.seed + 1, .allow_fewer = true};
+  const auto in = [&](const StateSet& set, const SamplerOptions& o) {
+    return sample_in_set(set, box, o, proj.of(set, box));
+  };
   CheckReport flow, jump;
   bool has_jumps = false;
   if (const auto relay = model.relay()) {
-    const auto cs = sample_in_set(relay->flow_set, box, so, proj);
-    flow = check_flow(*relay, V, cs, fo);
+    flow = check_flow(*relay, V, in(relay->flow_set, so), fo);
     if (!relay->jump_set.is_nothing()) {
       has_jumps = true;
-      jump = check_jump(
-          *relay, V,
-          sample_in_set(relay->jump_set, box, {.count = a.samples, .seed = a.seed + 1, .allow_fewer = true}, proj), jo);
+      jump = check_jump(*relay, V, in(relay->jump_set, jump_so), jo);
     }
   } else {
     const auto e = model.erased();
-    flow = check_flow(e, V, sample_in_set(e.flow_set, box, so, proj), fo);
-    has_jumps = true;
-    jump = check_jump(
-        e, V, sample_in_set(e.jump_set, box, {.count = a.samples, .seed = a.seed + 1, .allow_fewer = true}, proj), jo);
+    flow = check_flow(e, V, in(e.flow_set, so), fo);
+    // D = ∅: no jump condition (sampling ∅ would be refused as empty).
+    has_jumps = !e.jump_set.is_nothing();
+    if (has_jumps) jump = check_jump(e, V, in(e.jump_set, jump_so), jo);
   }
   const bool fails = (!flow.holds && !flow.undecided) || (has_jumps && !jump.holds && !jump.undecided);
   const bool undecided = !fails && (flow.undecided || (has_jumps && jump.undecided));
@@ -130,7 +145,7 @@ Certificate bound_certificate(const plugin::CertificateEntry& e, const RunnableM
 // <grad V, f> <= -c V.
 struct Sampling {
   Box box;
-  Projector projector;
+  SetProjection projector;
   StateFunction rate;
   nlohmann::json rate_text;
 };
@@ -142,7 +157,7 @@ Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e,
     if (s.project) {
       proj = [project = s.project](std::span<double> x, Random& rng) { project(x, [&rng] { return rng.uniform(); }); };
     }
-    return {Box{s.lo, s.hi}, proj, s.rate, s.rate_constant};
+    return {Box{s.lo, s.hi}, SetProjection{.given = proj}, s.rate, s.rate_constant};
   }
   Sampling out{
       Box{e.domain.lo, e.domain.hi}, {}, e.domain.rate, e.domain.rate ? "the plugin's rate" : "0 (non-increase)"};
@@ -151,15 +166,22 @@ Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e,
     out.rate = [c, value = V.V](std::span<const double> x) { return c * value(x); };
     out.rate_text = std::to_string(c) + " V";
   }
-  std::vector<Projector> discrete;
+  std::vector<Projector> given;
   for (const auto& d : e.domain.discrete) {
     if (d.component < 0 || d.component >= e.dim || d.values.empty()) {
       throw InvalidArgument("certificate " + e.name + ": a discrete component needs an index in [0, " +
                             std::to_string(e.dim) + ") and values");
     }
-    discrete.push_back(choose(d.component, d.values));
+    given.push_back(choose(d.component, d.values));
+    out.projector.discrete.push_back(d.component);
   }
-  out.projector = all_of(discrete);
+  if (e.domain.project) {
+    given.push_back([project = e.domain.project](std::span<double> x, Random& rng) {
+      project(x, [&rng] { return rng.uniform(); });
+    });
+  }
+  out.projector.given = all_of(given);
+  out.projector.derive_thin_parts = !e.domain.project;
   return out;
 }
 

@@ -125,6 +125,33 @@ TEST(LyapunovSamplers, AThinSetNeedsAProjectorAndGetsItsEqualitiesExactly) {
   EXPECT_NEAR(plus / 10000.0, 0.5, 0.03);  // ±6 standard deviations
 }
 
+// The same thin set with the projector read from its formula: v and q get
+// their equalities' values with probability ½ each (q one of ±1), so a
+// candidate is accepted with probability ½ · ½ = ¼.
+TEST(LyapunovSamplers, TheThinPartsOfASetAreReadFromItsFormula) {
+  const StateSet thin = equal_to(1, 0.0) && (equal_to(2, 1.0) || equal_to(2, -1.0));
+  const Box box{{-1, -1, -1}, {1, 1, 1}};
+  const auto s = sample_in_set(thin, box, {.count = 10000}, thin_parts_of(thin, box));
+  ASSERT_EQ(s.size(), 10000u);
+  EXPECT_NEAR(10000.0 / static_cast<double>(s.attempts), 0.25, 0.02);  // ±6 standard deviations of the rate
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    EXPECT_EQ(s[k][1], 0.0);
+    EXPECT_TRUE(s[k][2] == 1.0 || s[k][2] == -1.0);
+  }
+  // A bound at the box's edge on its own side leaves only the edge:
+  // {x ≥ 1} on [0, 1] is {x = 1}; {x ≥ 0} on [0, 1] is not thin; a strict
+  // (negated) bound, a fixed or a skipped component are left alone.
+  const Box unit{{0, 0}, {1, 1}};
+  const auto edge = sample_in_set(at_least(0, 1.0) && at_least(1, 0.0), unit, {.count = 1000},
+                                  thin_parts_of(at_least(0, 1.0) && at_least(1, 0.0), unit));
+  for (std::size_t k = 0; k < edge.size(); ++k) EXPECT_EQ(edge[k][0], 1.0);
+  EXPECT_FALSE(thin_parts_of(at_least(1, 0.0), unit));
+  EXPECT_FALSE(thin_parts_of(!at_most(0, 1.0), unit));
+  EXPECT_FALSE(thin_parts_of(equal_to(0, 0.5), Box{{0.5, 0}, {0.5, 1}}));
+  EXPECT_FALSE(thin_parts_of(equal_to(0, 0.5), unit, {0}));
+  EXPECT_FALSE(thin_parts_of(equal_to(0, 2.0), unit));  // outside the box: nothing to sample there
+}
+
 TEST(LyapunovSamplers, TheAttemptCapIsAnError) {
   const StateSet tiny = at_least(0, 0.999);  // acceptance ≈ 5e-4 in [−1, 1]
   EXPECT_THROW(sample_in_set(tiny, {{-1}, {1}}, {.count = 100, .max_attempts = 1000}), InvalidArgument);

@@ -42,6 +42,33 @@ Projector all_of(std::vector<Projector> projectors) {
   };
 }
 
+Projector thin_parts_of(const StateSet& set, const Box& box, const std::vector<int>& skip) {
+  const auto n = static_cast<int>(box.lo.size());
+  std::vector<std::vector<double>> candidates(static_cast<std::size_t>(n));
+  for (int a = 0; a < set.atom_count(); ++a) {
+    StateSet::BoundForm b;
+    if (!set.bound_form(a, b) || b.factor >= 0 || b.negated || b.component >= n) continue;
+    const auto i = static_cast<std::size_t>(b.component);
+    if (std::find(skip.begin(), skip.end(), b.component) != skip.end() || !(box.lo[i] < box.hi[i])) continue;
+    if (b.bound < box.lo[i] || b.bound > box.hi[i]) continue;
+    const bool at_edge = b.upper ? b.bound == box.lo[i] : b.bound == box.hi[i];
+    if (!set.atom_is_thin(a) && !at_edge) continue;
+    auto& c = candidates[i];
+    if (std::find(c.begin(), c.end(), b.bound) == c.end()) c.push_back(b.bound);
+  }
+  std::vector<std::pair<int, std::vector<double>>> thin;
+  for (int i = 0; i < n; ++i) {
+    if (!candidates[static_cast<std::size_t>(i)].empty()) thin.emplace_back(i, candidates[static_cast<std::size_t>(i)]);
+  }
+  if (thin.empty()) return {};
+  return [thin = std::move(thin)](std::span<double> x, Random& rng) {
+    for (const auto& [i, values] : thin) {
+      const double u = rng.uniform();
+      if (u < 0.5) x[static_cast<std::size_t>(i)] = values[static_cast<std::size_t>(2.0 * u * values.size())];
+    }
+  };
+}
+
 StateSamples sample_in_set(const StateSet& set, const Box& box, const SamplerOptions& o, const Projector& projector) {
   const std::size_t n = box.lo.size();
   if (n == 0 || box.hi.size() != n) {

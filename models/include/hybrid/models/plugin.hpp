@@ -85,6 +85,13 @@ struct CertificateDomain {
   std::vector<double> lo{}, hi{};
   std::vector<DiscreteComponent> discrete{};
   std::function<double(std::span<const double> x)> rate{};
+  // Sets components of a candidate drawn in the box before the membership
+  // test, drawing from `uniform` (values in [0, 1)), after `discrete`: for
+  // thin parts of C or D the formula does not show (an atom written as a
+  // general function). Empty: the thin parts are read from the sets'
+  // formulas (equalities, and bounds at the box's edge:
+  // verification::thin_parts_of).
+  std::function<void(std::span<double> x, const std::function<double()>& uniform)> project{};
 };
 
 // V and ∇V of a candidate Lyapunov function (the same fields as

@@ -76,6 +76,18 @@ Projector fold(int component, std::vector<int> by);
 // The projectors in order.
 Projector all_of(std::vector<Projector> projectors);
 
+// The thin parts of `set` within `box`, read from its formula: a component
+// bound x_i ≥ c or x_i ≤ c that is half of an equality (equal_to), or whose
+// c is the box's edge on its side (x_i ≥ hi_i: only x_i = hi_i is left),
+// has the value c as a candidate of component i. The projector sets each
+// such component to one of its candidates (uniformly) with probability ½
+// and leaves the box's draw otherwise, so a set like {τ = T} or {v = 0 ∧ …}
+// gets samples without a projector written for it, and the rest of the set
+// keeps its own. Components in `skip` (drawn from declared values), fixed by
+// the box (lo_i = hi_i), negated bounds (strict: no thin part), product
+// bounds and general atoms are left alone. Empty when there is no candidate.
+Projector thin_parts_of(const StateSet& set, const Box& box, const std::vector<int>& skip = {});
+
 struct SamplerOptions {
   long count = 100000;  // samples wanted
   std::uint64_t seed = 1;
