@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "hybrid/errors.hpp"
@@ -11,6 +12,7 @@
 #include "hybrid/models/registry.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
 #include "hybrid/verification/state_samplers.hpp"
+#include "hybridsim/check_refinement.hpp"
 #include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
@@ -21,6 +23,18 @@ using namespace hybrid;
 using namespace hybrid::verification;
 
 nlohmann::json vec(const std::vector<double>& v) { return v; }
+
+// The component a relay's output reads alone (c = e_i), held by refinement
+// on the switching surface; −1 for any other c.
+int relay_output_component(const ErasedRelayModel& m) {
+  int idx = -1;
+  for (std::size_t i = 0; i < m.c.size(); ++i) {
+    if (m.c[i] == 0.0) continue;
+    if (idx >= 0) return -1;
+    idx = static_cast<int>(i);
+  }
+  return idx;
+}
 
 // How candidates are moved before the membership test: the given
 // projector, then (for a plugin's domain without a declared projection) the
@@ -53,20 +67,38 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   };
   CheckReport flow, jump;
   bool has_jumps = false;
+  nlohmann::json flow_refined, jump_refined;
+  double flow_refined_value = -std::numeric_limits<double>::infinity(), jump_refined_value = flow_refined_value;
+  const auto names = model.component_names();
+  const auto refine = [&](const CheckReport& r, const ViolationFunction& f, const StateSet& set, int surface,
+                          double& value) {
+    if (a.no_refine) return nlohmann::json(nullptr);
+    return refined_counterexample(r, {f, set, box, proj.discrete, surface, names}, value);
+  };
   if (const auto relay = model.relay()) {
     flow = check_flow(*relay, V, in(relay->flow_set, so), fo);
+    flow_refined = refine(flow, flow_violation_function(*relay, V, fo), relay->flow_set, relay_output_component(*relay),
+                          flow_refined_value);
     if (!relay->jump_set.is_nothing()) {
       has_jumps = true;
       jump = check_jump(*relay, V, in(relay->jump_set, jump_so), jo);
+      jump_refined = refine(jump, jump_violation_function(*relay, V, jo), relay->jump_set, -1, jump_refined_value);
     }
   } else {
     const auto e = model.erased();
     flow = check_flow(e, V, in(e.flow_set, so), fo);
+    flow_refined = refine(flow, flow_violation_function(e, V, fo), e.flow_set, -1, flow_refined_value);
     // D = ∅: no jump condition (sampling ∅ would be refused as empty).
     has_jumps = !e.jump_set.is_nothing();
-    if (has_jumps) jump = check_jump(e, V, in(e.jump_set, jump_so), jo);
+    if (has_jumps) {
+      jump = check_jump(e, V, in(e.jump_set, jump_so), jo);
+      jump_refined = refine(jump, jump_violation_function(e, V, jo), e.jump_set, -1, jump_refined_value);
+    }
   }
-  const bool fails = (!flow.holds && !flow.undecided) || (has_jumps && !jump.holds && !jump.undecided);
+  // A refined point is in the set exactly: a violation there beyond the
+  // tolerance is a counterexample like a sample's.
+  const bool refined_fails = flow_refined_value > a.tolerance || (has_jumps && jump_refined_value > a.tolerance);
+  const bool fails = refined_fails || (!flow.holds && !flow.undecided) || (has_jumps && !jump.holds && !jump.undecided);
   const bool undecided = !fails && (flow.undecided || (has_jumps && jump.undecided));
   nlohmann::json j;
   j["model"] = model.name();  // the canonical name, also when an alias was given
@@ -84,7 +116,12 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   j["samples"] = flow.samples + (has_jumps ? jump.samples : 0);
   // A certificate or model that threw at a sample: no verdict on V, the
   // message and the sample (flow_counterexample / jump_counterexample).
-  const std::string& fault = !flow.model_error.empty() ? flow.model_error : jump.model_error;
+  if (!flow_refined.is_null()) j["flow_refined"] = flow_refined;
+  if (!jump_refined.is_null()) j["jump_refined"] = jump_refined;
+  std::string fault = !flow.model_error.empty() ? flow.model_error : jump.model_error;
+  for (const auto* r : {&flow_refined, &jump_refined}) {
+    if (fault.empty() && r->is_object() && r->contains("model_error")) fault = (*r)["model_error"];
+  }
   if (!fault.empty()) j["model_error"] = fault;
   j["verdict"] = !fault.empty() ? "model_error" : fails ? "fails" : undecided ? "undecided" : "holds";
   out << json_text(j) << "\n";
@@ -157,7 +194,7 @@ Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e,
     if (s.project) {
       proj = [project = s.project](std::span<double> x, Random& rng) { project(x, [&rng] { return rng.uniform(); }); };
     }
-    return {Box{s.lo, s.hi}, SetProjection{.given = proj}, s.rate, s.rate_constant};
+    return {Box{s.lo, s.hi}, SetProjection{.given = proj, .discrete = s.discrete}, s.rate, s.rate_constant};
   }
   Sampling out{
       Box{e.domain.lo, e.domain.hi}, {}, e.domain.rate, e.domain.rate ? "the plugin's rate" : "0 (non-increase)"};
@@ -222,6 +259,8 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
                          "rate function (default: the certificate's own c; 0: non-increase)");
   add_nonnegative_option(*c, "--tolerance", a.tolerance,
                          "relative tolerance >= 0 of the verdict, finite (default 1e-9)");
+  add_boolean_flag(*c, "--no-refine", a.no_refine,
+                   "report the samples' worst violations only, without the local search from them in the set");
   add_memory_budget_option(*c, a.memory_budget);
   return c;
 }

@@ -19,8 +19,11 @@ struct CheckArguments {
   std::vector<std::string> params;
   long samples = 100000;
   unsigned long seed = 1;
-  double rate = -1.0;       // c in ⟨∇V, f⟩ ≤ −c v²; negative: 2 (kp kd − ki), the paper's c
+  double rate = -1.0;       // c in ⟨∇V, f⟩ ≤ −c w(x); negative: the certificate's own c
   double tolerance = 1e-9;  // relative to the size of the terms that cancel
+  // --no-refine: the samples alone, without the local search from the worst
+  // of them in the set (check_refinement.hpp).
+  bool no_refine = false;
   std::uint64_t memory_budget = kDefaultMemoryBudget;  // the samples of C and D, held at once
 };
 

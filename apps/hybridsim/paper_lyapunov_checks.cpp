@@ -26,13 +26,14 @@ void sampled_table_header(const SampledCheckSettings& s, std::ostringstream& md)
      << "Each row is `hybridsim check MODEL --lyapunov NAME --samples " << s.samples << " --seed " << s.seed
      << "` (flow: sup of (<dV, f> + c v^2) / (1 + sum |terms|) on samples of C, c = 2 (kp kd - ki) = 30.4; jump: sup "
         "of "
-        "(V(g) - V(x)) / (1 + |V(x)|) on samples of D, jump samples with seed + 1; verdict: both <= 1e-9). Parameters "
+        "(V(g) - V(x)) / (1 + |V(x)|) on samples of D, jump samples with seed + 1; flow refined: the largest "
+        "violation a local search in C from the worst samples finds; verdict: all <= 1e-9). Parameters "
         "of "
         "Table 1, delta = 0.01. 'paper' is what the paper's statement implies for that check, with the analysis of the "
         "set where it differs (below the table).\n\n"
-     << "| certificate | model | paper | verdict | flow worst | at (state) | jump worst | at (state) | samples | "
-        "agrees |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| certificate | model | paper | verdict | flow worst | at (state) | flow refined | jump worst | at (state) "
+        "| samples | agrees |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 // Runs `hybridsim check` for one pairing into e (the row of numbers.json)
@@ -54,6 +55,11 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
   e["jump_worst"] = r.at("jump_max");
   e["jump_counterexample"] = r.at("jump_counterexample");
   e["jump_samples"] = r.at("jump_samples");
+  // The local search from the worst samples (check_refinement.hpp).
+  for (const char* k : {"flow", "jump"}) {
+    const std::string key = std::string(k) + "_refined";
+    if (r.contains(key)) e[key] = {{"worst", r[key]["value"]}, {"state", r[key]["state"]}, {"mode", r[key]["mode"]}};
+  }
   if (r["jump_samples"].get<long>() == 0) {  // no jump set: nothing to report
     e.erase("jump_worst");
     e.erase("jump_counterexample");
@@ -71,7 +77,10 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
       c.analysis_expects ? std::string(c.expects) + " (analysis: " + c.analysis_expects + ")" : c.expects;
   md << "| " << c.certificate << " | " << c.model << " | " << expected << " | **" << verdict << "** | "
      << fmt3_or_dash(r["flow_max"]) << " | " << fmt_json_vec(r["flow_counterexample"]) << " | "
-     << fmt3_or_dash(r["jump_max"]) << " | " << fmt_json_vec(r["jump_counterexample"]) << " | "
+     << (r.contains("flow_refined")
+             ? fmt3_or_dash(r["flow_refined"]["value"]) + " at " + fmt_json_vec(r["flow_refined"]["state"])
+             : std::string("—"))
+     << " | " << fmt3_or_dash(r["jump_max"]) << " | " << fmt_json_vec(r["jump_counterexample"]) << " | "
      << r["flow_samples"].dump() << " + " << r["jump_samples"].dump() << " | " << (agrees ? "yes" : "**no**") << " |\n";
 }
 

@@ -53,10 +53,12 @@ std::function<plugin::ModelSampling(const RunnableModel&, double)> paper_samplin
     const FrictionPidParameters& p = parameters_of<Ms...>(model);
     const std::vector<std::string> names = model.component_names();
     plugin::ModelSampling s;
-    for (const auto& n : names) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string& n = names[i];
       const double hi = n == "tau" ? 2.0 * p.delta : 3.0;
       s.lo.push_back(n == "tau" ? 0.0 : -hi);
       s.hi.push_back(hi);
+      if (n == "q" || n == "a" || n == "b") s.discrete.push_back(static_cast<int>(i));
     }
     s.project = [names, thin_v](std::span<double> x, const std::function<double()>& uniform) {
       project_paper_components(names, thin_v, x, uniform);

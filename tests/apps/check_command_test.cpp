@@ -55,3 +55,33 @@ TEST(CheckCommand, BadInputIsStatus2) {
 }
 
 }  // namespace
+
+namespace {
+
+// (35a) on C_stick of (33): v = 0, q = 0, so ⟨∇V̂, f⟩ = 2 σ φ̂ and the
+// relative violation is 2σφ̂ / (1 + |2σφ̂|), largest at a corner of the box
+// (σ = φ̂ = ±3 with σφ̂ > 0): 18/19. The samples come close; the search from
+// them reaches the corner within its final step (1e-9 of the box width),
+// and holds the mode (q, a) and the stick's v = 0 fixed.
+TEST(CheckCommand, TheRefinedCounterexampleOfVhatOnCStickIsTheBoxCorner) {
+  const auto r = check({"check", "hdelta-reset-coulomb-shifted", "--lyapunov", "Vhat35", "--samples", "5000"});
+  ASSERT_EQ(r.status, 1) << r.err;
+  const auto& f = r.json["flow_refined"];
+  ASSERT_TRUE(f.is_object()) << r.json.dump();
+  EXPECT_NEAR(f["value"].get<double>(), 18.0 / 19.0, 1e-8);
+  EXPECT_GE(f["value"].get<double>(), r.json["flow_max"].get<double>());
+  EXPECT_EQ(f["mode"]["q"], 0.0);
+  EXPECT_EQ(f["mode"]["v"], 0.0);
+  EXPECT_NEAR(std::abs(f["state"][0].get<double>()), 3.0, 1e-7);
+  EXPECT_NEAR(std::abs(f["state"][1].get<double>()), 3.0, 1e-7);
+  bool v_active = false;
+  for (const auto& a : f["active_atoms"]) v_active |= a == "v <= 0";
+  EXPECT_TRUE(v_active) << f.dump();
+  // --no-refine: the samples alone.
+  const auto plain =
+      check({"check", "hdelta-reset-coulomb-shifted", "--lyapunov", "Vhat35", "--samples", "5000", "--no-refine"});
+  EXPECT_FALSE(plain.json.contains("flow_refined"));
+  EXPECT_EQ(plain.json["flow_max"], r.json["flow_max"]);
+}
+
+}  // namespace

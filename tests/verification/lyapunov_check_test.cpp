@@ -13,6 +13,7 @@
 
 #include "hybrid/models/bouncing_ball.hpp"
 #include "hybrid/simulate_with.hpp"
+#include "hybrid/verification/counterexample_refinement.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
 #include "hybrid/verification/state_samplers.hpp"
 
@@ -518,6 +519,51 @@ TEST(LyapunovBouncingBall, EnergyIsConstantInFlowAndScaledByLambdaSquaredAtImpac
   EXPECT_LE(worst_ratio_error, 1e-15);
   std::cout << "  bouncing ball: flow worst " << flow.worst << " least " << flow.least << "; jump worst " << jump.worst
             << " least " << jump.least << "; |E(g)/E(x) - lambda^2|/lambda^2 <= " << worst_ratio_error << "\n";
+}
+
+// --- counterexample refinement ----------------------------------------------
+
+TEST(CounterexampleRefinement, ClimbsToTheMaximumInsideTheSet) {
+  // −(x − 0.3)² − (y + 0.2)² on {y ≤ 0} ∩ [−1, 1]²: maximum 0 at (0.3, −0.2).
+  const auto f = [](std::span<const double> x) { return -(x[0] - 0.3) * (x[0] - 0.3) - (x[1] + 0.2) * (x[1] + 0.2); };
+  const StateSet lower = at_most(1, 0.0);
+  const Box box{{-1, -1}, {1, 1}};
+  const auto r = refine_counterexample(f, lower, box, std::vector<double>{-0.5, -0.9}, {});
+  EXPECT_NEAR(r.x[0], 0.3, 1e-8);
+  EXPECT_NEAR(r.x[1], -0.2, 1e-8);
+  EXPECT_GE(r.value, -1e-15);
+  EXPECT_LT(r.start_value, r.value);
+  // x + y on {x ≤ 0.2}: the maximum 1.2 on the set's boundary (0.2, 1),
+  // never beyond it (membership is exact).
+  const auto g = [](std::span<const double> x) { return x[0] + x[1]; };
+  const auto b = refine_counterexample(g, at_most(0, 0.2), box, std::vector<double>{-0.9, -0.9}, {});
+  EXPECT_LE(b.x[0], 0.2);
+  EXPECT_NEAR(b.value, 1.2, 1e-8);
+  const auto atoms = atoms_at(at_most(0, 0.2), b.x, {"x", "y"});
+  ASSERT_EQ(atoms.size(), 1u);
+  EXPECT_TRUE(atoms[0].holds);
+  EXPECT_TRUE(atoms[0].active);
+  EXPECT_EQ(atoms[0].name, "x <= 0.2");
+}
+
+TEST(CounterexampleRefinement, HoldsTheThinPartsAndModesOfItsStart) {
+  // On {y = 0} ∪ {x ≥ 0.9}, from (0, 0): y is held at its thin value, so
+  // x + y climbs along y = 0 to x = 1 (value 1); a start off the thin part
+  // moves both.
+  const StateSet set = equal_to(1, 0.0) || at_least(0, 0.9);
+  const Box box{{-1, -1}, {1, 1}};
+  const auto g = [](std::span<const double> x) { return x[0] + x[1]; };
+  const std::vector<double> on_line{0.0, 0.0};
+  EXPECT_EQ(held_components(set, box, on_line), std::vector<int>{1});
+  const auto r = refine_counterexample(g, set, box, std::vector<std::vector<double>>{on_line}, {});
+  EXPECT_EQ(r.x[1], 0.0);
+  EXPECT_NEAR(r.value, 1.0, 1e-8);
+  const std::vector<double> off{0.95, 0.5};
+  EXPECT_TRUE(held_components(set, box, off).empty());
+  EXPECT_NEAR(refine_counterexample(g, set, box, off, {}).value, 2.0, 1e-8);
+  // A declared mode is held whatever its value; a start outside the set is refused.
+  EXPECT_EQ(held_components(set, box, off, {0}), std::vector<int>{0});
+  EXPECT_THROW(refine_counterexample(g, set, box, std::vector<double>{0.0, 0.5}, {}), InvalidArgument);
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 #include "hybrid/verification/lyapunov_check.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "gradient_source.hpp"
@@ -16,9 +20,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using detail::GradientSource;
 using detail::user_code;
 
-// Running sup / inf of a violation, with NaN counted as +∞ (never passes).
+// Running sup / inf of a violation, with NaN counted as +∞ (never passes),
+// and the kWorstKept largest violations with their samples.
+constexpr std::size_t kWorstKept = 8;
 struct Tally {
   CheckReport r;
+  std::vector<double> top;  // the violations of r.worst_samples, largest first
   void add(double violation, std::span<const double> x) {
     if (std::isnan(violation)) violation = kInf;
     ++r.samples;
@@ -27,6 +34,18 @@ struct Tally {
       r.counterexample.assign(x.begin(), x.end());
     }
     r.least = std::min(r.least, violation);
+    if (top.size() < kWorstKept || violation > top.back()) keep(violation, x);
+  }
+  void keep(double violation, std::span<const double> x) {
+    const auto at =
+        static_cast<std::size_t>(std::upper_bound(top.begin(), top.end(), violation, std::greater<>()) - top.begin());
+    top.insert(top.begin() + static_cast<std::ptrdiff_t>(at), violation);
+    r.worst_samples.insert(r.worst_samples.begin() + static_cast<std::ptrdiff_t>(at),
+                           std::vector<double>(x.begin(), x.end()));
+    if (top.size() > kWorstKept) {
+      top.pop_back();
+      r.worst_samples.pop_back();
+    }
   }
   // User code threw at sample x: no verdict but a failing one, at x.
   void fault(const ModelError& e, std::span<const double> x) {
@@ -221,6 +240,25 @@ struct JumpData {
   std::function<void(const double*, std::vector<double>&)> jump;
 };
 
+// sup over g ∈ G(x) of V(g) − V(x) (relative: / (1 + |V(x)|)); nullopt
+// when x has no successor. `succ` is scratch (the successors on return).
+std::optional<double> jump_violation(const JumpData& m, const Certificate& cert, std::span<const double> x,
+                                     std::vector<double>& succ, const JumpCheckOptions& o) {
+  const auto n = static_cast<std::size_t>(m.dim);
+  succ.clear();
+  user_code([&] { m.jump(x.data(), succ); });
+  if (succ.empty()) return std::nullopt;
+  const double Vx = user_code([&] { return cert.V(x); });
+  double best = -kInf;
+  for (std::size_t s = 0; s + n <= succ.size(); s += n) {
+    double value = user_code([&] { return cert.V(std::span<const double>(succ.data() + s, n)); }) - Vx;
+    if (o.relative) value /= 1.0 + std::abs(Vx);
+    if (std::isnan(value)) value = kInf;
+    best = std::max(best, value);
+  }
+  return best;
+}
+
 CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSamples& samples,
                        const JumpCheckOptions& o) {
   require_samples(samples, m.dim, "check_jump");
@@ -234,22 +272,13 @@ CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSa
     const auto x = samples[k];
     try {
       require_member(*m.D, x, o.membership_tolerance, k, "check_jump", "D");
-      succ.clear();
-      user_code([&] { m.jump(x.data(), succ); });
-      if (succ.empty()) {
+      const auto value = jump_violation(m, cert, x, succ, o);
+      if (!value) {
         ++without;
         continue;
       }
-      const double Vx = user_code([&] { return cert.V(x); });
-      double best = -kInf;
-      for (std::size_t s = 0; s + n <= succ.size(); s += n) {
-        ++successors;
-        double value = user_code([&] { return cert.V(std::span<const double>(succ.data() + s, n)); }) - Vx;
-        if (o.relative) value /= 1.0 + std::abs(Vx);
-        if (std::isnan(value)) value = kInf;
-        best = std::max(best, value);
-      }
-      tally.add(best, x);
+      successors += static_cast<long>(succ.size() / n);
+      tally.add(*value, x);
     } catch (const ModelError& e) {
       tally.fault(e, x);  // the samples after it are not checked
       break;
@@ -296,6 +325,64 @@ CheckReport check_jump(const ErasedRelayModel& model, const Certificate& V, cons
   if (!model.jump) throw InvalidArgument("check_jump: the relay model has no jump map");
   auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
   return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
+}
+
+namespace {
+
+// The data a violation function keeps alive: the model's erasure is the
+// caller's (it must outlive the function), the rest is copied.
+ViolationFunction flow_function(const FlowData& d, const Certificate& V, const FlowCheckOptions& o) {
+  struct State {
+    FlowData d;
+    Certificate V;
+    FlowCheckOptions o;
+    std::unique_ptr<GradientSource> grad;
+    std::vector<double> f;
+    long on_surface = 0;
+  };
+  auto st = std::make_shared<State>(State{d, V, o, nullptr, std::vector<double>(static_cast<std::size_t>(d.dim)), 0});
+  st->grad = std::make_unique<GradientSource>(st->V, d.dim);
+  return [st](std::span<const double> x) { return flow_violation(st->d, *st->grad, x, st->f, st->o, st->on_surface); };
+}
+
+ViolationFunction jump_function(JumpData d, const Certificate& V, const JumpCheckOptions& o) {
+  if (!V.V) throw InvalidArgument("certificate '" + V.name + "' has no V");
+  auto succ = std::make_shared<std::vector<double>>();
+  return [d = std::move(d), V, o, succ](std::span<const double> x) {
+    return jump_violation(d, V, x, *succ, o).value_or(-kInf);
+  };
+}
+
+}  // namespace
+
+ViolationFunction flow_violation_function(const ErasedModel& model, const Certificate& V,
+                                          const FlowCheckOptions& options) {
+  if (!model.flow) throw InvalidArgument("flow_violation_function: the model has no flow map");
+  return flow_function(
+      {.dim = model.dim, .C = &model.flow_set, .context = model.context, .flow = nullptr, .timed_flow = model.flow}, V,
+      options);
+}
+
+ViolationFunction flow_violation_function(const ErasedRelayModel& model, const Certificate& V,
+                                          const FlowCheckOptions& options) {
+  if (!model.smooth_flow) throw InvalidArgument("flow_violation_function: the relay model has no smooth flow");
+  return flow_function(
+      {model.dim, &model.flow_set, model.context, model.smooth_flow, model.B.data(), model.c.data(), model.F}, V,
+      options);
+}
+
+ViolationFunction jump_violation_function(const ErasedModel& model, const Certificate& V,
+                                          const JumpCheckOptions& options) {
+  if (!model.jump) throw InvalidArgument("jump_violation_function: the model has no jump map");
+  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
+  return jump_function({model.dim, &model.jump_set, G}, V, options);
+}
+
+ViolationFunction jump_violation_function(const ErasedRelayModel& model, const Certificate& V,
+                                          const JumpCheckOptions& options) {
+  if (!model.jump) throw InvalidArgument("jump_violation_function: the relay model has no jump map");
+  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
+  return jump_function({model.dim, &model.jump_set, G}, V, options);
 }
 
 CheckReport check_jump(int dim, const StateSet& D, const JumpFunction& G, const Certificate& V,

@@ -42,7 +42,7 @@ Projector all_of(std::vector<Projector> projectors) {
   };
 }
 
-Projector thin_parts_of(const StateSet& set, const Box& box, const std::vector<int>& skip) {
+std::vector<std::vector<double>> thin_values_of(const StateSet& set, const Box& box, const std::vector<int>& skip) {
   const auto n = static_cast<int>(box.lo.size());
   std::vector<std::vector<double>> candidates(static_cast<std::size_t>(n));
   for (int a = 0; a < set.atom_count(); ++a) {
@@ -56,6 +56,12 @@ Projector thin_parts_of(const StateSet& set, const Box& box, const std::vector<i
     auto& c = candidates[i];
     if (std::find(c.begin(), c.end(), b.bound) == c.end()) c.push_back(b.bound);
   }
+  return candidates;
+}
+
+Projector thin_parts_of(const StateSet& set, const Box& box, const std::vector<int>& skip) {
+  const auto n = static_cast<int>(box.lo.size());
+  const auto candidates = thin_values_of(set, box, skip);
   std::vector<std::pair<int, std::vector<double>>> thin;
   for (int i = 0; i < n; ++i) {
     if (!candidates[static_cast<std::size_t>(i)].empty()) thin.emplace_back(i, candidates[static_cast<std::size_t>(i)]);

@@ -29,6 +29,7 @@ struct FrictionPidParameters {
   double m = 1.0;       // mass (only Algorithm 1's physical coordinates use it)
 
   double continuous_L2() const { return kappa * (Fs - Finf) / (1.0 + kappa * eps_v); }
+  bool operator==(const FrictionPidParameters&) const = default;
 
   // Throws InvalidArgument naming the inequality that fails (Assumption 1:
   // A Hurwitz ⇔ k_p > 0, k_i > 0, k_p k_d > k_i).

@@ -31,6 +31,7 @@
 // regardless.
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <string_view>
 #include <vector>
 #include "hybrid/simulation_options.hpp"
@@ -293,12 +294,26 @@ struct HdeltaResetStribeck {
   std::vector<Vec<6>> jump(const Vec<6>& x) const {
     std::vector<Vec<6>> out;
     const double* d = x.data();
-    if (d_sigma().contains(d, kJumpTolerance)) out.push_back({x[sigma], -x[phi], x[v], -x[b], x[q], x[tau]});
-    if (d_v().contains(d, kJumpTolerance)) out.push_back({x[sigma], kpki() * x[sigma], x[v], -x[b], x[q], x[tau]});
-    if (d_0().contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], 0.0, x[tau]});
-    if (d_1().contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], 1.0, 0.0});
-    if (d_m1().contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], -1.0, 0.0});
+    const JumpBranches& D = branches();
+    if (D.sigma.contains(d, kJumpTolerance)) out.push_back({x[sigma], -x[phi], x[v], -x[b], x[q], x[tau]});
+    if (D.v.contains(d, kJumpTolerance)) out.push_back({x[sigma], kpki() * x[sigma], x[v], -x[b], x[q], x[tau]});
+    if (D.zero.contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], 0.0, x[tau]});
+    if (D.one.contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], 1.0, 0.0});
+    if (D.minus_one.contains(d, kJumpTolerance)) out.push_back({x[sigma], x[phi], x[v], x[b], -1.0, 0.0});
     return out;
+  }
+  // The five D_p, built once per thread and parameter set: a sampled check
+  // evaluates G at every sample of D, and building the sets (their names,
+  // compiled programs) costs far more than testing them. They depend on p
+  // alone, so one cache serves every instance with the same parameters.
+  struct JumpBranches {
+    FrictionPidParameters p;
+    StateSet sigma, v, zero, one, minus_one;
+  };
+  const JumpBranches& branches() const {
+    thread_local std::optional<JumpBranches> cache;
+    if (!cache || !(cache->p == p)) cache.emplace(JumpBranches{p, d_sigma(), d_v(), d_0(), d_1(), d_m1()});
+    return *cache;
   }
   StateSet xi(bool initial = false) const {  // (44a)
     using namespace automaton_sets;
@@ -338,7 +353,8 @@ struct HdeltaResetStribeck {
   // The resets of (39) happen at once (as in (39), whose C = Ξ leaves no
   // choice); the stick/slip changes D₀, D₁, D₋₁ only when flow cannot go on.
   bool prefers_jump(const Vec<6>& x) const {
-    return d_sigma().contains(x.data(), kJumpTolerance) || d_v().contains(x.data(), kJumpTolerance);
+    const JumpBranches& D = branches();
+    return D.sigma.contains(x.data(), kJumpTolerance) || D.v.contains(x.data(), kJumpTolerance);
   }
   void check_initial_state(const Vec<6>& x) const {
     automaton_sets::require_in(xi(true), x.data(), dim, "hdelta-reset-stribeck");

@@ -114,6 +114,9 @@ struct CertificateFunctions {
 struct ModelSampling {
   std::vector<double> lo{}, hi{};
   std::function<void(std::span<double> x, const std::function<double()>& uniform)> project{};
+  // Components `project` draws from a finite set (modes such as q): held by
+  // counterexample refinement.
+  std::vector<int> discrete{};
   std::function<double(std::span<const double> x)> rate{};
   double rate_constant = 0.0;
 };

@@ -77,6 +77,9 @@ struct CheckReport {
   double least = std::numeric_limits<double>::infinity();
   // The sample where worst was attained (a violation when !holds).
   std::vector<double> counterexample{};
+  // The samples of the 8 largest violations, largest first (the starts of
+  // counterexample refinement).
+  std::vector<std::vector<double>> worst_samples{};
   long samples = 0;
   double tolerance = 0.0;
   bool holds = false;  // worst ≤ tolerance, on at least one compared sample
@@ -139,6 +142,22 @@ CheckReport check_jump(const ErasedModel& model, const Certificate& V, const Sta
                        const JumpCheckOptions& options = {});
 CheckReport check_jump(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
                        const JumpCheckOptions& options = {});
+
+// The violation a check compares at one state, as a function of the state
+// (for counterexample refinement, counterexample_refinement.hpp): the flow
+// check's sup over ∂V and F(x), the jump check's sup over G(x) (−∞ where x
+// has no successor), with the same options (relative, rate, surface mode).
+// No membership test: the caller keeps x in the set. The model must outlive
+// the function; user code's exceptions become ModelError.
+using ViolationFunction = std::function<double(std::span<const double> x)>;
+ViolationFunction flow_violation_function(const ErasedModel& model, const Certificate& V,
+                                          const FlowCheckOptions& options = {});
+ViolationFunction flow_violation_function(const ErasedRelayModel& model, const Certificate& V,
+                                          const FlowCheckOptions& options = {});
+ViolationFunction jump_violation_function(const ErasedModel& model, const Certificate& V,
+                                          const JumpCheckOptions& options = {});
+ViolationFunction jump_violation_function(const ErasedRelayModel& model, const Certificate& V,
+                                          const JumpCheckOptions& options = {});
 
 // The certificate's own gradient (or each single vertex of its generalized
 // gradient; samples where several pieces are active are skipped and

@@ -87,6 +87,8 @@ Projector all_of(std::vector<Projector> projectors);
 // the box (lo_i = hi_i), negated bounds (strict: no thin part), product
 // bounds and general atoms are left alone. Empty when there is no candidate.
 Projector thin_parts_of(const StateSet& set, const Box& box, const std::vector<int>& skip = {});
+// The candidates themselves, per component (empty: none).
+std::vector<std::vector<double>> thin_values_of(const StateSet& set, const Box& box, const std::vector<int>& skip = {});
 
 struct SamplerOptions {
   long count = 100000;  // samples wanted
