@@ -191,7 +191,8 @@ json along_solution_check(const AlongSolutionCheck& c, std::span<const hybrid::H
 void along_solution_table(const json& checks, std::ostringstream& md) {
   md << "## Lyapunov checks along the figures' solutions\n\n"
      << "Largest increase of V between consecutive samples beyond what the data's own error allows for that step "
-        "(the allowance: from rtol and atol for CVODE data, by step doubling for Moreau data; docs/numerics.md), "
+        "(the allowance: from rtol and atol for CVODE data, from the recomputed steps' second differences for Moreau "
+        "data; docs/numerics.md), "
         "divided by the largest V at the initial states (verification `check_along_arcs`), flow steps and jump "
         "steps apart; verdict: both <= tolerance (V's rounding).\n\n"
      << "| certificate | figure | model, solver | paper | verdict | flow excess | rise, allowance | at (IC, t, state) "

@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/models/hdelta_automata.hpp"
 #include "hybrid/models/paper_certificates.hpp"
 #include "hybrid/models/pid_loops.hpp"
+#include "hybrid/simulate.hpp"
 #include "hybrid/solvers/moreau_error_estimate.hpp"
 #include "hybrid/verification/arc_allowances.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
@@ -135,6 +137,37 @@ TEST(MoreauAllowance, TheLocalErrorOfAStepIsTheLargerOfItsSecondDifferences) {
   EXPECT_NEAR(d[2], 0.01, 1e-15);
   // One step with nothing before or after: no second difference.
   EXPECT_TRUE(moreau_local_errors({.dim = 1, .steps = 1, .before = 0, .states = {0.0, 1.0}}).empty());
+}
+
+// Event-driven data at a loose tolerance: Vbar (27) along (23) (Prop. 2)
+// with rtol 1e-6, atol 1e-8, from states other than the paper's. With the
+// local error test's allowance the check holds; Vbar_inf (37) along the
+// Stribeck limit automaton (23)+(36) rises while sticking with |phi| in
+// (Finf, Fs) (Section 6.1) and still fails with the same allowance.
+TEST(IntegrationErrorAllowance, HoldsAlongTheCoulombAutomatonAndFailsAlongTheStribeckLimit) {
+  const SimulationOptions o{.priority = Priority::model, .rtol = 1e-6, .atol = 1e-8, .max_step = 1e-2};
+  for (bool limit : {false, true}) {
+    hm::HdeltaCoulomb m;
+    m.slip_friction_is_Finf = limit;
+    const hv::Certificate V = hv::certificate_from(hm::HdeltaLyapunov27{m.p, limit}, limit ? "(37)" : "(27)");
+    for (const Vec<5>& x0 : {Vec<5>(1.3, 0.4, 0.7, 1.0, 0.0), Vec<5>(-2.2, 1.8, 0.0, 0.0, 0.02)}) {
+      const auto arc = simulate(m, x0, Horizon{.t = 20.0}, o).arc;
+      const auto allowance = hv::integration_error_allowance(V, o.rtol, o.atol);
+      const auto r = hv::check_along_arc(arc, V.V,
+                                         {.flow_tolerance = 1e-12,
+                                          .jump_tolerance = 1e-12,
+                                          .scale = V.V(arc.x(0)),
+                                          .flow_allowance = allowance,
+                                          .jump_allowance = allowance});
+      EXPECT_GT(r.flow.samples, 10);
+      if (limit) {
+        EXPECT_FALSE(r.holds()) << hv::describe(r.flow);
+        EXPECT_GT(r.flow.worst, 1e-6) << hv::describe(r.flow);
+      } else {
+        EXPECT_TRUE(r.holds()) << hv::describe(r.flow) << "; " << hv::describe(r.jump);
+      }
+    }
+  }
 }
 
 // V = x² over a step from x = 1 to 2: max |V'| = 4, w = rtol·2 + atol, n = 1,
