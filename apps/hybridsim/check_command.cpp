@@ -12,7 +12,10 @@
 #include "hybrid/models/registry.hpp"
 #include "hybrid/verification/lyapunov_check.hpp"
 #include "hybrid/verification/state_samplers.hpp"
+#include "hybridsim/check_along.hpp"
 #include "hybridsim/check_refinement.hpp"
+#include "hybridsim/cli_values.hpp"
+#include "hybridsim/run_option_schema.hpp"
 #include "hybridsim/strict_options.hpp"
 
 namespace hybridsim {
@@ -261,12 +264,21 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
                          "relative tolerance >= 0 of the verdict, finite (default 1e-9)");
   add_boolean_flag(*c, "--no-refine", a.no_refine,
                    "report the samples' worst violations only, without the local search from them in the set");
+  c->add_option("--along", a.along,
+                "check along the solutions from this initial state (repeatable) instead of on samples of C and D");
+  c->add_option("--tspan", a.tspan, "--along: T0,T1 (default 0,20)");
+  add_value_option(*c, "--dt", a.dt, "--along, relay inclusions: Moreau step (default 1e-3)");
+  c->add_option("--moreau-variant", a.moreau_variant, "--along, relay inclusions: algorithm1, prox or theta")
+      ->check(CLI::IsMember(declared_choices("--moreau-variant")));  // run's choices (run_option_schema.hpp)
+  add_nonnegative_option(*c, "--rtol", a.rtol, "--along, other models: CVODE rtol (default 1e-10)");
+  add_nonnegative_option(*c, "--atol", a.atol, "--along, other models: CVODE atol (default 1e-12)");
   add_memory_budget_option(*c, a.memory_budget);
   return c;
 }
 
 int run_check(const CheckArguments& a, std::ostream& out) {
   if (a.samples <= 0) throw InvalidArgument("--samples must be > 0");
+  parse_time_span(a.tspan);  // refused here too when --along does not read it
   const plugin::CertificateEntry* e = models::find_certificate(a.lyapunov);
   if (!e) throw InvalidArgument("unknown certificate '" + a.lyapunov + "' (known: " + known_certificates() + ")");
   const std::string model_name = models::canonical_model_name(a.model);
@@ -291,6 +303,7 @@ int run_check(const CheckArguments& a, std::ostream& out) {
   // checked (a throw at a sample is check_flow's and check_jump's own).
   try {
     const Certificate V = bound_certificate(*e, *model, model_name);
+    if (!a.along.empty()) return along_check_report(a, *model, V, out);
     const Sampling s = sampling_of(a, *e, *model, V);
     const FlowCheckOptions fo{
         .tolerance = a.tolerance,

@@ -24,6 +24,15 @@ struct CheckArguments {
   // --no-refine: the samples alone, without the local search from the worst
   // of them in the set (check_refinement.hpp).
   bool no_refine = false;
+  // --along X0 (repeatable): check along the solutions from these initial
+  // states instead of on samples (check_along.hpp), over --tspan, with
+  // Moreau (--dt, --moreau-variant) for a relay inclusion, CVODE (--rtol,
+  // --atol) for the other models.
+  std::vector<std::string> along;
+  std::string tspan = "0,20";
+  double dt = 1e-3;
+  std::string moreau_variant = "prox";
+  double rtol = 1e-10, atol = 1e-12;
   std::uint64_t memory_budget = kDefaultMemoryBudget;  // the samples of C and D, held at once
 };
 

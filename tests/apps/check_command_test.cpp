@@ -85,3 +85,34 @@ TEST(CheckCommand, TheRefinedCounterexampleOfVhatOnCStickIsTheBoxCorner) {
 }
 
 }  // namespace
+
+namespace {
+
+// --along: the certificate along solutions, each step's rise against the
+// data's own error. Prop. 1 (V (25) along (17), Moreau) and Prop. 2 (Vbar
+// (27) along (23), CVODE) hold; with Stribeck friction the PID loop hunts
+// and V (25) rises while it slips (Section 3.2): fails. Initial states other
+// than the paper's.
+TEST(CheckCommand, AlongSolutionsHoldWhereThePaperProvesAndFailWhereItHunts) {
+  const auto coulomb = check({"check", "pid-coulomb", "--lyapunov", "V25", "--along", "1.2,-2,0.5", "--along",
+                              "0.4,1.7,0", "--tspan", "0,10"});
+  ASSERT_EQ(coulomb.status, 0) << coulomb.err;
+  EXPECT_EQ(coulomb.json["verdict"], "holds");
+  EXPECT_EQ(coulomb.json["flow_steps"], 20000);  // 2 × 10/1e-3 Moreau steps
+  EXPECT_EQ(coulomb.json["solver"]["name"], "moreau");
+  const auto hunting =
+      check({"check", "pid-stribeck", "--lyapunov", "V25", "--along", "1.2,-2,0.5", "--tspan", "0,10"});
+  ASSERT_EQ(hunting.status, 1) << hunting.err;
+  EXPECT_EQ(hunting.json["verdict"], "fails");
+  EXPECT_GT(hunting.json["flow_worst_excess"].get<double>(), 1e-6);
+  EXPECT_GT(hunting.json["flow_where"]["rise"].get<double>(), hunting.json["flow_where"]["allowance"].get<double>());
+  const auto automaton =
+      check({"check", "hdelta-coulomb", "--lyapunov", "Vbar27", "--along", "1.3,0.4,0.7,1,0", "--rtol", "1e-8"});
+  ASSERT_EQ(automaton.status, 0) << automaton.err;
+  EXPECT_EQ(automaton.json["solver"]["name"], "cvode");
+  EXPECT_GT(automaton.json["jump_steps"].get<long>(), 0);
+  // An initial state of the wrong size is bad input.
+  EXPECT_EQ(check({"check", "pid-coulomb", "--lyapunov", "V25", "--along", "1,2"}).status, 2);
+}
+
+}  // namespace

@@ -4,6 +4,7 @@
 // accepted; and it still fails where the certificate fails.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -56,6 +57,27 @@ TEST(ThinSetPlugin, AnEqualityOfTheFlowSetIsSampled) {
   EXPECT_EQ(j["flow_samples"], 4000);
   EXPECT_EQ(j["jump_samples"], 0);
   EXPECT_TRUE(j["jump_max"].is_null());
+}
+
+// --along on a plugin model (CVODE): z halves at every τ = T = 1, V = z²
+// decreases in flow and at the jumps (holds; jumps at t = 1, ..., 4 before
+// t = 4.5). With gain 2 the first jump raises V from z(1)² to 4 z(1)², z(1)
+// = 1.5 e^{-1}, by 3 (1.5 e^{-1})² = 3 e^{-2} V(x0): fails at the jump steps,
+// the largest excess that one (the next ones start from a larger z but
+// z(2)² = 4 e^{-2} z(1)² < z(1)²), to CVODE's accuracy.
+TEST(ThinSetPlugin, AlongSolutionsOfAPluginModel) {
+  const auto ok = thin({"check", "test-timer-halving", "--lyapunov", "Vtimer", "--along", "1.5,0", "--tspan", "0,4.5"});
+  ASSERT_EQ(ok.status, 0) << ok.err << ok.out;
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(j["verdict"], "holds");
+  EXPECT_EQ(j["jump_steps"], 4);
+  const auto bad = thin({"check", "test-timer-halving", "--lyapunov", "Vtimer", "--along", "1.5,0", "--tspan", "0,3",
+                         "--param", "gain=2"});
+  EXPECT_EQ(bad.status, 1) << bad.err << bad.out;
+  const auto b = nlohmann::json::parse(bad.out);
+  EXPECT_EQ(b["verdict"], "fails");
+  EXPECT_NEAR(b["jump_worst_excess"].get<double>(), 3.0 * std::exp(-2.0), 1e-6);
+  EXPECT_EQ(b["jump_where"]["t"], 1.0);
 }
 
 }  // namespace

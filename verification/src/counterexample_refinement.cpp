@@ -122,8 +122,8 @@ RefinedCounterexample refine_counterexample(const ViolationFunction& violation, 
   return best;
 }
 
-std::vector<AtomAt> atoms_at(const StateSet& set, std::span<const double> x,
-                             const std::vector<std::string>& components, double active_tolerance) {
+std::vector<AtomAt> atoms_at(const StateSet& set, std::span<const double> x, const std::vector<std::string>& components,
+                             double active_tolerance) {
   double size = 0.0;
   for (const double v : x) size = std::max(size, std::abs(v));
   std::vector<AtomAt> out;
