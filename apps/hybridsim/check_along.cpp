@@ -17,40 +17,6 @@ namespace {
 
 namespace hv = hybrid::verification;
 
-// ∇V for the Moreau allowance: the certificate's gradient, the largest
-// |component| over the vertices of a generalized one, or (neither given)
-// central differences, which the report says.
-hybrid::StateGradient gradient_of(const hv::Certificate& V, int dim, std::string& kind) {
-  if (V.gradient) {
-    kind = "analytic gradient";
-    return V.gradient;
-  }
-  if (V.generalized_gradient) {
-    kind = "largest |component| over the generalized gradient's vertices";
-    return [V, dim](std::span<const double> x, std::span<double> g) {
-      std::vector<double> vertices;
-      V.generalized_gradient(x, vertices);
-      std::fill(g.begin(), g.end(), 0.0);
-      for (std::size_t z = 0; z < vertices.size(); ++z) {
-        const std::size_t i = z % static_cast<std::size_t>(dim);
-        g[i] = std::max(g[i], std::abs(vertices[z]));
-      }
-    };
-  }
-  kind = "gradient by central differences, step 1e-6 (1 + |x_i|)";
-  return [V](std::span<const double> x, std::span<double> g) {
-    std::vector<double> y(x.begin(), x.end());
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      const double h = 1e-6 * (1.0 + std::abs(x[i]));
-      y[i] = x[i] + h;
-      const double up = V.V(y);
-      y[i] = x[i] - h;
-      g[i] = (up - V.V(y)) / (2.0 * h);
-      y[i] = x[i];
-    }
-  };
-}
-
 nlohmann::json where(const hv::CheckReport& r, const hv::ArcStep& at) {
   if (r.samples == 0) return nullptr;
   return {{"initial_condition", at.arc + 1}, {"t", at.t},       {"j", at.j},
@@ -80,7 +46,7 @@ int along_check_report(const CheckArguments& a, const hybrid::RunnableModel& mod
       arcs.push_back(hybrid::simulate_moreau(*relay, x0, horizon, mo).simulation.arc);
     }
     const hybrid::MoreauAllowance m =
-        hybrid::moreau_error_allowance(*relay, mo, gradient_of(V, model.dim(), gradient_kind));
+        hybrid::moreau_error_allowance(*relay, mo, hv::gradient_magnitudes(V, model.dim(), &gradient_kind));
     flow_allowance = m.flow_allowance;
     without_estimate = m.without_estimate;
     solver = {{"name", "moreau"}, {"dt", a.dt}, {"variant", a.moreau_variant}};
@@ -96,7 +62,7 @@ int along_check_report(const CheckArguments& a, const hybrid::RunnableModel& mod
     }
     flow_allowance = hv::integration_error_allowance(V, a.rtol, a.atol);
     jump_allowance = flow_allowance;
-    gradient_kind = V.gradient ? "analytic gradient" : "the certificate's gradient source";
+    hv::gradient_magnitudes(V, model.dim(), &gradient_kind);
     solver = {{"name", "cvode"}, {"rtol", a.rtol}, {"atol", a.atol}};
   }
   double scale = 0.0;
@@ -115,10 +81,11 @@ int along_check_report(const CheckArguments& a, const hybrid::RunnableModel& mod
   j["along"] = a.along;
   j["tspan"] = {t0, T};
   j["solver"] = solver;
-  j["allowance"] = solver["name"] == "moreau" ? "Moreau: 2 sum over the steps of |grad V| . max |second difference| "
-                                                "of the recomputed states (" +
-                                                    gradient_kind + ")"
-                                              : "CVODE: 10 sqrt(n) sum_i |dV/dx_i| (rtol |x_i| + atol)";
+  j["allowance"] = solver["name"] == "moreau"
+                       ? "Moreau: 2 sum over the steps of |grad V| . max |second difference| "
+                         "of the recomputed states (" +
+                             gradient_kind + ")"
+                       : "CVODE: 10 sqrt(n) sum_i |dV/dx_i| (rtol |x_i| + atol) (" + gradient_kind + ")";
   j["scale"] = scale;
   j["tolerance"] = 1e-12;
   j["flow_steps"] = r.flow.samples;

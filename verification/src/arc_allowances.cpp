@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "gradient_source.hpp"
+#include "hybrid/errors.hpp"
 
 namespace hybrid::verification {
 
@@ -19,33 +19,33 @@ StepAllowance integration_error_allowance(const Certificate& V, double rtol, dou
     throw InvalidArgument(os.str());
   }
   if (!V.V) throw InvalidArgument("integration_error_allowance: certificate '" + V.name + "' has no V");
-  // One gradient source per allowance function; the function is called
-  // from one check at a time (check_along_arcs is sequential).
+  // One scratch per allowance function; the function is called from one
+  // check at a time (check_along_arcs is sequential).
   struct State {
-    Certificate V;
-    std::unique_ptr<detail::GradientSource> source;
+    GradientFunction magnitudes;
     int dim = 0;
+    std::vector<double> dV, g;
   };
   auto state = std::make_shared<State>();
-  state->V = V;
-  return [state, rtol, atol, kappa](const HybridArc& arc, std::size_t k) {
+  return [state, V, rtol, atol, kappa](const HybridArc& arc, std::size_t k) {
     if (k + 1 >= arc.size()) throw InvalidArgument("integration_error_allowance: step beyond the arc");
     const int n = arc.dim();
-    if (!state->source || state->dim != n) {
-      state->source = std::make_unique<detail::GradientSource>(state->V, n);
+    const auto size = static_cast<std::size_t>(n);
+    if (!state->magnitudes || state->dim != n) {
+      state->magnitudes = gradient_magnitudes(V, n);
       state->dim = n;
+      state->dV.resize(size);
+      state->g.resize(size);
     }
     const auto x0 = arc.x(k), x1 = arc.x(k + 1);
-    // The gradients at both ends (for a jump step, of x_k only: x_{k+1} is
-    // g's value, exact given x_k).
+    // |∂V| at both ends (for a jump step, at x_k only: x_{k+1} is g's
+    // value, exact given x_k).
     const bool jump = arc.is_jump(k);
-    const auto size = static_cast<std::size_t>(n);
-    std::vector<double> dV(size, 0.0);
+    auto& dV = state->dV;
+    std::fill(dV.begin(), dV.end(), 0.0);
     for (const auto x : {x0, x1}) {
-      const std::vector<double>& Z = state->source->at(x);
-      for (std::size_t z = 0; z < Z.size(); z += size) {
-        for (std::size_t i = 0; i < size; ++i) dV[i] = std::max(dV[i], std::abs(Z[z + i]));
-      }
+      state->magnitudes(x, state->g);
+      for (std::size_t i = 0; i < size; ++i) dV[i] = std::max(dV[i], state->g[i]);
       if (jump) break;
     }
     double sum = 0.0;

@@ -394,6 +394,20 @@ CheckReport check_jump(int dim, const StateSet& D, const JumpFunction& G, const 
   return jump_check({dim, &D, g}, V, samples, options);
 }
 
+GradientFunction gradient_magnitudes(const Certificate& V, int dim, std::string* kind) {
+  auto held = std::make_shared<std::pair<Certificate, std::unique_ptr<GradientSource>>>(V, nullptr);
+  held->second = std::make_unique<GradientSource>(held->first, dim);
+  if (kind) *kind = held->second->kind();
+  return [held, dim](std::span<const double> x, std::span<double> g) {
+    const std::vector<double>& Z = held->second->at(x);
+    std::fill(g.begin(), g.end(), 0.0);
+    for (std::size_t z = 0; z < Z.size(); ++z) {
+      double& gi = g[z % static_cast<std::size_t>(dim)];
+      gi = std::max(gi, std::abs(Z[z]));
+    }
+  };
+}
+
 CheckReport check_gradient(const Certificate& V, const StateSamples& samples, const std::vector<int>& components,
                            double tolerance) {
   if (samples.size() == 0) throw InvalidArgument("check_gradient: no samples");

@@ -159,6 +159,13 @@ ViolationFunction jump_violation_function(const ErasedModel& model, const Certif
 ViolationFunction jump_violation_function(const ErasedRelayModel& model, const Certificate& V,
                                           const JumpCheckOptions& options = {});
 
+// |∂_iV(x)| per component, for error allowances (arc_allowances.hpp, and the
+// Moreau allowance's gradient argument): of the certificate's gradient, the
+// largest over the vertices of a generalized gradient, or of central
+// differences (step 1e-6 (1 + |x_i|)) when it has neither. Not thread-safe
+// (it keeps scratch); `kind` (if given) says which.
+GradientFunction gradient_magnitudes(const Certificate& V, int dim, std::string* kind = nullptr);
+
 // The certificate's own gradient (or each single vertex of its generalized
 // gradient; samples where several pieces are active are skipped and
 // counted) against central differences of V (step 1e-6·(1 + |x_i|)) in the
