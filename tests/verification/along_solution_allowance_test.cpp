@@ -9,7 +9,10 @@
 // the paper report's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -37,16 +40,29 @@ struct Certificate25 {
   }
 };
 
+struct MoreauCheck {
+  hv::ArcCheckReport report;
+  // The largest rise / allowance over the steps that rise by more than V's
+  // rounding (1e-12 V(x0)): how close the allowance comes to being used up.
+  double largest_ratio = 0.0;
+};
+
 // The check of the paper report: (rise − allowance) / V(x0) <= 1e-12, the
 // rounding of V's evaluation (V's terms are within 1e3 of V(x0) here).
-hv::ArcCheckReport check_moreau(const hm::PidLoop& loop, const Vec<3>& x0, const MoreauOptions& o, double T) {
+MoreauCheck check_moreau(const hm::PidLoop& loop, const Vec<3>& x0, const MoreauOptions& o, double T) {
   const auto arc = simulate_moreau(loop, x0, Horizon{.t = T}, o).simulation.arc;
   const Certificate25 V{hm::PidLyapunov25{loop.p}};
   const ErasedRelayModel erased = erase_relay(loop);
   const MoreauAllowance a =
       moreau_error_allowance(erased, o, [&V](std::span<const double> x, std::span<double> g) { V.gradient(x, g); });
-  return hv::check_along_arc(arc, V,
-                             {.flow_tolerance = 1e-12, .scale = V(arc.x(0)), .flow_allowance = a.flow_allowance});
+  MoreauCheck c;
+  c.report =
+      hv::check_along_arc(arc, V, {.flow_tolerance = 1e-12, .scale = V(arc.x(0)), .flow_allowance = a.flow_allowance});
+  for (std::size_t k = 0; k + 1 < arc.size(); ++k) {
+    const double rise = V(arc.x(k + 1)) - V(arc.x(k));
+    if (rise > 1e-12 * V(arc.x(0))) c.largest_ratio = std::max(c.largest_ratio, rise / a.flow_allowance(arc, k));
+  }
+  return c;
 }
 
 std::vector<hm::FrictionPidParameters> gains() {
@@ -84,27 +100,39 @@ void for_each_case(Body body) {
 }
 
 TEST(MoreauAllowance, V25HoldsAlongTheCoulombPidLoopForEveryVariantStepAndSampling) {
-  for_each_case([](const hm::FrictionPidParameters& p, const MoreauOptions& o, const Vec<3>& x0) {
+  double largest = 0.0;
+  for_each_case([&largest](const hm::FrictionPidParameters& p, const MoreauOptions& o, const Vec<3>& x0) {
     hm::PidLoop loop;
     loop.p = p;
-    const auto r = check_moreau(loop, x0, o, 15.0);
+    const auto c = check_moreau(loop, x0, o, 15.0);
+    const auto& r = c.report;
     EXPECT_TRUE(r.holds()) << label(o.variant, o.h, o.sample_every, x0, p) << ": " << hv::describe(r.flow) << "; rise "
                            << r.flow_at.rise << ", allowance " << r.flow_at.allowance << " at t = " << r.flow_at.t;
     EXPECT_GT(r.flow.samples, 100);
+    largest = std::max(largest, c.largest_ratio);
   });
+  // docs/numerics.md quotes this: the margin the factor κ = 2 leaves.
+  std::cout << "  Coulomb PID: largest rise / allowance over 96 runs = " << largest << "\n";
+  EXPECT_LT(largest, 1.0);
 }
 
 // The hunting rises are O(h) per step (the slip's own dV/dt > 0), the
-// allowance O(h^2): the excess must be far above the rounding tolerance.
+// allowance O(h^2): the excess must be far above the rounding tolerance,
+// and some step of every run must rise far beyond its allowance.
 TEST(MoreauAllowance, V25FailsAlongTheHuntingStribeckPidLoop) {
-  for_each_case([](const hm::FrictionPidParameters& p, const MoreauOptions& o, const Vec<3>& x0) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for_each_case([&smallest](const hm::FrictionPidParameters& p, const MoreauOptions& o, const Vec<3>& x0) {
     if (p.kp != hm::FrictionPidParameters{}.kp) return;  // Table 1's Stribeck curve (15) is stated for Table 1
     hm::PidLoop loop;
     loop.stribeck = true;
-    const auto r = check_moreau(loop, x0, o, 15.0);
-    EXPECT_FALSE(r.holds()) << label(o.variant, o.h, o.sample_every, x0, p);
-    EXPECT_GT(r.flow.worst, 1e-6) << label(o.variant, o.h, o.sample_every, x0, p) << ": " << hv::describe(r.flow);
+    const auto c = check_moreau(loop, x0, o, 15.0);
+    EXPECT_FALSE(c.report.holds()) << label(o.variant, o.h, o.sample_every, x0, p);
+    EXPECT_GT(c.report.flow.worst, 1e-6) << label(o.variant, o.h, o.sample_every, x0, p) << ": "
+                                         << hv::describe(c.report.flow);
+    smallest = std::min(smallest, c.largest_ratio);
   });
+  std::cout << "  Stribeck PID: smallest over 48 runs of the largest rise / allowance = " << smallest << "\n";
+  EXPECT_GT(smallest, 10.0);
 }
 
 TEST(MoreauAllowance, AnArcOfOtherOptionsIsRefused) {
