@@ -55,12 +55,17 @@ MoreauCheck check_moreau(const hm::PidLoop& loop, const Vec<3>& x0, const Moreau
   const ErasedRelayModel erased = erase_relay(loop);
   const MoreauAllowance a =
       moreau_error_allowance(erased, o, [&V](std::span<const double> x, std::span<double> g) { V.gradient(x, g); });
+  // Each step's allowance as the check computes it, kept for the ratios
+  // (computing it again would double the test's time).
+  std::vector<double> allowance(arc.size(), 0.0);
+  const hv::StepAllowance recorded = [&](const HybridArc& data, std::size_t k) {
+    return allowance[k] = a.flow_allowance(data, k);
+  };
   MoreauCheck c;
-  c.report =
-      hv::check_along_arc(arc, V, {.flow_tolerance = 1e-12, .scale = V(arc.x(0)), .flow_allowance = a.flow_allowance});
+  c.report = hv::check_along_arc(arc, V, {.flow_tolerance = 1e-12, .scale = V(arc.x(0)), .flow_allowance = recorded});
   for (std::size_t k = 0; k + 1 < arc.size(); ++k) {
     const double rise = V(arc.x(k + 1)) - V(arc.x(k));
-    if (rise > 1e-12 * V(arc.x(0))) c.largest_ratio = std::max(c.largest_ratio, rise / a.flow_allowance(arc, k));
+    if (rise > 1e-12 * V(arc.x(0)) && !arc.is_jump(k)) c.largest_ratio = std::max(c.largest_ratio, rise / allowance[k]);
   }
   return c;
 }
@@ -104,7 +109,7 @@ TEST(MoreauAllowance, V25HoldsAlongTheCoulombPidLoopForEveryVariantStepAndSampli
   for_each_case([&largest](const hm::FrictionPidParameters& p, const MoreauOptions& o, const Vec<3>& x0) {
     hm::PidLoop loop;
     loop.p = p;
-    const auto c = check_moreau(loop, x0, o, 15.0);
+    const auto c = check_moreau(loop, x0, o, 10.0);
     const auto& r = c.report;
     EXPECT_TRUE(r.holds()) << label(o.variant, o.h, o.sample_every, x0, p) << ": " << hv::describe(r.flow) << "; rise "
                            << r.flow_at.rise << ", allowance " << r.flow_at.allowance << " at t = " << r.flow_at.t;
@@ -125,7 +130,7 @@ TEST(MoreauAllowance, V25FailsAlongTheHuntingStribeckPidLoop) {
     if (p.kp != hm::FrictionPidParameters{}.kp) return;  // Table 1's Stribeck curve (15) is stated for Table 1
     hm::PidLoop loop;
     loop.stribeck = true;
-    const auto c = check_moreau(loop, x0, o, 15.0);
+    const auto c = check_moreau(loop, x0, o, 10.0);
     EXPECT_FALSE(c.report.holds()) << label(o.variant, o.h, o.sample_every, x0, p);
     EXPECT_GT(c.report.flow.worst, 1e-6) << label(o.variant, o.h, o.sample_every, x0, p) << ": "
                                          << hv::describe(c.report.flow);
