@@ -117,10 +117,11 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   j["jump_samples"] = has_jumps ? jump.samples : 0;
   if (has_jumps) j["jump"] = describe(jump);
   j["samples"] = flow.samples + (has_jumps ? jump.samples : 0);
-  // A certificate or model that threw at a sample: no verdict on V, the
-  // message and the sample (flow_counterexample / jump_counterexample).
   if (!flow_refined.is_null()) j["flow_refined"] = flow_refined;
   if (!jump_refined.is_null()) j["jump_refined"] = jump_refined;
+  // A certificate or model that threw at a sample or during the refinement:
+  // no verdict on V, the message and the point (flow_counterexample /
+  // jump_counterexample, or the refined state), exit status 1.
   std::string fault = !flow.model_error.empty() ? flow.model_error : jump.model_error;
   for (const auto* r : {&flow_refined, &jump_refined}) {
     if (fault.empty() && r->is_object() && r->contains("model_error")) fault = (*r)["model_error"];
@@ -128,7 +129,7 @@ int sample_check_report(const CheckArguments& a, const RunnableModel& model, con
   if (!fault.empty()) j["model_error"] = fault;
   j["verdict"] = !fault.empty() ? "model_error" : fails ? "fails" : undecided ? "undecided" : "holds";
   out << json_text(j) << "\n";
-  return fails ? 1 : undecided ? 3 : 0;
+  return !fault.empty() || fails ? 1 : undecided ? 3 : 0;
 }
 
 // The report when user code threw before any sample was checked: no

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <random>
 
+#include "hybrid/model_error.hpp"
 #include "hybrid/models/bouncing_ball.hpp"
 #include "hybrid/simulate_with.hpp"
 #include "hybrid/verification/counterexample_refinement.hpp"
@@ -544,6 +545,19 @@ TEST(CounterexampleRefinement, ClimbsToTheMaximumInsideTheSet) {
   EXPECT_TRUE(atoms[0].holds);
   EXPECT_TRUE(atoms[0].active);
   EXPECT_EQ(atoms[0].name, "x <= 0.2");
+}
+
+// User code that throws during the search ends it with the message and
+// the best point before the throw (hybridsim check: verdict model_error).
+TEST(CounterexampleRefinement, AThrowDuringTheSearchIsReportedWithTheLastPoint) {
+  const auto f = [](std::span<const double> x) {
+    if (x[0] > 0.5) throw ModelError("V threw");
+    return x[0];
+  };
+  const auto r = refine_counterexample(f, everywhere(), Box{{-1}, {1}}, std::vector<double>{0.0}, {});
+  EXPECT_EQ(r.model_error, "V threw");
+  EXPECT_LE(r.x[0], 0.5);
+  EXPECT_GE(r.value, 0.0);
 }
 
 TEST(CounterexampleRefinement, HoldsTheThinPartsAndModesOfItsStart) {
