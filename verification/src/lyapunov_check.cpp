@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 
 #include "gradient_source.hpp"
 #include "hybrid/errors.hpp"
@@ -291,43 +292,35 @@ CheckReport jump_check(const JumpData& m, const Certificate& cert, const StateSa
   return undecided_if_empty(tally.finish(o.tolerance, what.str()));
 }
 
-}  // namespace
-
-CheckReport check_flow(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
-                       const FlowCheckOptions& options) {
-  if (!model.flow) throw InvalidArgument("check_flow: the model has no flow map");
-  if (model.sets_read_hybrid_time) throw InvalidArgument("check_flow: the model's sets depend on hybrid time (t, j)");
-  const FlowData d{
-      .dim = model.dim, .C = &model.flow_set, .context = model.context, .flow = nullptr, .timed_flow = model.flow};
-  return flow_check(d, V, samples, options, "C");
+// The model's flow and jump data for a check or a violation function
+// (`who` names it in refusals): one place for the refusals both need.
+FlowData flow_data(const ErasedModel& model, const std::string& who) {
+  if (!model.flow) throw InvalidArgument(who + ": the model has no flow map");
+  if (model.sets_read_hybrid_time) throw InvalidArgument(who + ": the model's sets depend on hybrid time (t, j)");
+  return {.dim = model.dim, .C = &model.flow_set, .context = model.context, .flow = nullptr, .timed_flow = model.flow};
 }
 
-CheckReport check_flow(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
-                       const FlowCheckOptions& options) {
-  if (!model.smooth_flow) throw InvalidArgument("check_flow: the relay model has no smooth flow");
+FlowData flow_data(const ErasedRelayModel& model, const std::string& who) {
+  if (!model.smooth_flow) throw InvalidArgument(who + ": the relay model has no smooth flow");
   if (model.B.size() != static_cast<std::size_t>(model.dim) || model.c.size() != static_cast<std::size_t>(model.dim)) {
-    throw InvalidArgument("check_flow: relay model B and c must have dim entries");
+    throw InvalidArgument(who + ": relay model B and c must have dim entries");
   }
-  FlowData d{model.dim, &model.flow_set, model.context, model.smooth_flow, model.B.data(), model.c.data(), model.F};
-  return flow_check(d, V, samples, options, "C (relay inclusion f - B F Sign(c'x))");
+  return {model.dim, &model.flow_set, model.context, model.smooth_flow, model.B.data(), model.c.data(), model.F};
 }
 
-CheckReport check_jump(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
-                       const JumpCheckOptions& options) {
-  if (!model.jump) throw InvalidArgument("check_jump: the model has no jump map");
-  if (model.sets_read_hybrid_time) throw InvalidArgument("check_jump: the model's sets depend on hybrid time (t, j)");
+// G(x) at (t, j) = (0, 0): the samples are states without hybrid time.
+template <class Erased>
+JumpData jump_data(const Erased& model, const std::string& who) {
+  if (!model.jump) {
+    throw InvalidArgument(who + (std::is_same_v<Erased, ErasedRelayModel> ? ": the relay model has no jump map"
+                                                                          : ": the model has no jump map"));
+  }
+  if constexpr (std::is_same_v<Erased, ErasedModel>) {
+    if (model.sets_read_hybrid_time) throw InvalidArgument(who + ": the model's sets depend on hybrid time (t, j)");
+  }
   auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
-  return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
+  return {model.dim, &model.jump_set, G};
 }
-
-CheckReport check_jump(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
-                       const JumpCheckOptions& options) {
-  if (!model.jump) throw InvalidArgument("check_jump: the relay model has no jump map");
-  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
-  return jump_check({model.dim, &model.jump_set, G}, V, samples, options);
-}
-
-namespace {
 
 // The data a violation function keeps alive: the model's erasure is the
 // caller's (it must outlive the function), the rest is copied.
@@ -355,34 +348,44 @@ ViolationFunction jump_function(JumpData d, const Certificate& V, const JumpChec
 
 }  // namespace
 
+CheckReport check_flow(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
+                       const FlowCheckOptions& options) {
+  return flow_check(flow_data(model, "check_flow"), V, samples, options, "C");
+}
+
+CheckReport check_flow(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
+                       const FlowCheckOptions& options) {
+  return flow_check(flow_data(model, "check_flow"), V, samples, options, "C (relay inclusion f - B F Sign(c'x))");
+}
+
+CheckReport check_jump(const ErasedModel& model, const Certificate& V, const StateSamples& samples,
+                       const JumpCheckOptions& options) {
+  return jump_check(jump_data(model, "check_jump"), V, samples, options);
+}
+
+CheckReport check_jump(const ErasedRelayModel& model, const Certificate& V, const StateSamples& samples,
+                       const JumpCheckOptions& options) {
+  return jump_check(jump_data(model, "check_jump"), V, samples, options);
+}
+
 ViolationFunction flow_violation_function(const ErasedModel& model, const Certificate& V,
                                           const FlowCheckOptions& options) {
-  if (!model.flow) throw InvalidArgument("flow_violation_function: the model has no flow map");
-  return flow_function(
-      {.dim = model.dim, .C = &model.flow_set, .context = model.context, .flow = nullptr, .timed_flow = model.flow}, V,
-      options);
+  return flow_function(flow_data(model, "flow_violation_function"), V, options);
 }
 
 ViolationFunction flow_violation_function(const ErasedRelayModel& model, const Certificate& V,
                                           const FlowCheckOptions& options) {
-  if (!model.smooth_flow) throw InvalidArgument("flow_violation_function: the relay model has no smooth flow");
-  return flow_function(
-      {model.dim, &model.flow_set, model.context, model.smooth_flow, model.B.data(), model.c.data(), model.F}, V,
-      options);
+  return flow_function(flow_data(model, "flow_violation_function"), V, options);
 }
 
 ViolationFunction jump_violation_function(const ErasedModel& model, const Certificate& V,
                                           const JumpCheckOptions& options) {
-  if (!model.jump) throw InvalidArgument("jump_violation_function: the model has no jump map");
-  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
-  return jump_function({model.dim, &model.jump_set, G}, V, options);
+  return jump_function(jump_data(model, "jump_violation_function"), V, options);
 }
 
 ViolationFunction jump_violation_function(const ErasedRelayModel& model, const Certificate& V,
                                           const JumpCheckOptions& options) {
-  if (!model.jump) throw InvalidArgument("jump_violation_function: the relay model has no jump map");
-  auto G = [&model](const double* x, std::vector<double>& out) { model.jump(model.context, 0.0, 0, x, out); };
-  return jump_function({model.dim, &model.jump_set, G}, V, options);
+  return jump_function(jump_data(model, "jump_violation_function"), V, options);
 }
 
 CheckReport check_jump(int dim, const StateSet& D, const JumpFunction& G, const Certificate& V,
