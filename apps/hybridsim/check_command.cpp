@@ -13,6 +13,7 @@
 #include "hybrid/verification/lyapunov_check.hpp"
 #include "hybrid/verification/state_samplers.hpp"
 #include "hybridsim/check_along.hpp"
+#include "hybridsim/check_prove.hpp"
 #include "hybridsim/check_refinement.hpp"
 #include "hybridsim/cli_values.hpp"
 #include "hybridsim/run_option_schema.hpp"
@@ -189,6 +190,7 @@ struct Sampling {
   SetProjection projector;
   StateFunction rate;
   nlohmann::json rate_text;
+  ProofRate proof_rate{};  // the rate for --prove
 };
 Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e, const RunnableModel& model,
                      const Certificate& V) {
@@ -198,14 +200,19 @@ Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e,
     if (s.project) {
       proj = [project = s.project](std::span<double> x, Random& rng) { project(x, [&rng] { return rng.uniform(); }); };
     }
-    return {Box{s.lo, s.hi}, SetProjection{.given = proj, .discrete = s.discrete}, s.rate, s.rate_constant};
+    return {Box{s.lo, s.hi}, SetProjection{.given = proj, .discrete = s.discrete}, s.rate, s.rate_constant,
+            ProofRate{s.rate_form}};
   }
-  Sampling out{
-      Box{e.domain.lo, e.domain.hi}, {}, e.domain.rate, e.domain.rate ? "the plugin's rate" : "0 (non-increase)"};
+  Sampling out{Box{e.domain.lo, e.domain.hi},
+               {},
+               e.domain.rate,
+               e.domain.rate ? "the plugin's rate" : "0 (non-increase)",
+               ProofRate{e.domain.rate_form}};
   if (a.rate >= 0.0) {
     const double c = a.rate;
     out.rate = [c, value = V.V](std::span<const double> x) { return c * value(x); };
     out.rate_text = std::to_string(c) + " V";
+    out.proof_rate = ProofRate{std::nullopt, c};
   }
   std::vector<Projector> given;
   for (const auto& d : e.domain.discrete) {
@@ -245,7 +252,9 @@ CLI::Option* add_nonnegative_option(CLI::App& app, const std::string& flag, doub
 
 CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
   auto* c = app.add_subcommand(
-      "check", "check a registered Lyapunov certificate (the paper's or a plugin's) on samples of C and D");
+      "check",
+      "check a registered Lyapunov certificate (the paper's or a plugin's) on samples of C and D, along "
+      "solutions (--along), or on all of C and D (--prove)");
   c->add_option("model", a.model, "model name")->required();
   c->add_option("--lyapunov", a.lyapunov, "V25, Vbar27, Vhat35, Vinf37, Ve47, or a plugin's certificate")
       ->required()
@@ -273,12 +282,20 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
       ->check(CLI::IsMember(declared_choices("--moreau-variant")));  // run's choices (run_option_schema.hpp)
   add_nonnegative_option(*c, "--rtol", a.rtol, "--along, other models: CVODE rtol (default 1e-10)");
   add_nonnegative_option(*c, "--atol", a.atol, "--along, other models: CVODE atol (default 1e-12)");
+  add_boolean_flag(*c, "--prove", a.prove,
+                   "decide the conditions on all of C and D in the box with rigorous arithmetic, from the model's "
+                   "declared piecewise-affine data (verdict proved, fails or undecided; --tolerance is absolute)");
+  add_value_option(*c, "--prove-boxes", a.prove_boxes,
+                   "--prove: cells examined per region before it is left undecided (default 400000)");
   add_memory_budget_option(*c, a.memory_budget);
   return c;
 }
 
 int run_check(const CheckArguments& a, std::ostream& out) {
   if (a.samples <= 0) throw InvalidArgument("--samples must be > 0");
+  if (a.prove_boxes <= 0) throw InvalidArgument("--prove-boxes must be > 0");
+  if (a.prove && !a.along.empty())
+    throw InvalidArgument("--prove decides the conditions on C and D, not along solutions: not with --along");
   parse_time_span(a.tspan);  // refused here too when --along does not read it
   const plugin::CertificateEntry* e = models::find_certificate(a.lyapunov);
   if (!e) throw InvalidArgument("unknown certificate '" + a.lyapunov + "' (known: " + known_certificates() + ")");
@@ -306,11 +323,24 @@ int run_check(const CheckArguments& a, std::ostream& out) {
     const Certificate V = bound_certificate(*e, *model, model_name);
     if (!a.along.empty()) return along_check_report(a, *model, V, out);
     const Sampling s = sampling_of(a, *e, *model, V);
-    const FlowCheckOptions fo{
-        .tolerance = a.tolerance,
-        .rate = s.rate,
-        .relative = true,
-        .on_surface = e->along_solutions_on_switching_surface ? SurfaceVelocities::solutions : SurfaceVelocities::all};
+    const SurfaceVelocities on_surface =
+        e->along_solutions_on_switching_surface ? SurfaceVelocities::solutions : SurfaceVelocities::all;
+    if (a.prove) {
+      FlowCheckOptions absolute;
+      absolute.tolerance = a.tolerance;
+      absolute.rate = s.rate;
+      absolute.on_surface = on_surface;
+      const ProveSetting ps{.entry = *e,
+                            .V = V,
+                            .box = s.box,
+                            .projection = [&s](const StateSet& set) { return s.projector.of(set, s.box); },
+                            .rate = s.proof_rate,
+                            .rate_undeclared = s.rate && !s.proof_rate.form && s.proof_rate.times_V == 0.0,
+                            .flow_options = absolute,
+                            .rate_text = s.rate_text};
+      return prove_check_report(a, *model, ps, out);
+    }
+    const FlowCheckOptions fo{.tolerance = a.tolerance, .rate = s.rate, .relative = true, .on_surface = on_surface};
     return sample_check_report(a, *model, V, fo, s.box, s.projector, s.rate_text, out);
   } catch (const InvalidArgument&) {
     throw;

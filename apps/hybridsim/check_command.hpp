@@ -2,7 +2,8 @@
 // `hybridsim check MODEL --lyapunov NAME [--samples N] [--seed S] [--rate c]`:
 // the paper's named certificates (V25, Vbar27, Vhat35, Vinf37, Ve47) checked
 // on seeded samples of the model's C and D (verification/lyapunov_check.hpp).
-// JSON on stdout; exit 0 when the certificate holds, 1 when it fails.
+// JSON on stdout; exit 0 when the certificate holds, 1 when it fails, 3
+// when undecided. With --prove, a proof on whole regions (check_prove.hpp).
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -33,6 +34,10 @@ struct CheckArguments {
   double dt = 1e-3;
   std::string moreau_variant = "prox";
   double rtol = 1e-10, atol = 1e-12;
+  // --prove: decide the conditions on all of C ∩ box and D ∩ box
+  // (check_prove.hpp), examining at most --prove-boxes cells per region.
+  bool prove = false;
+  long prove_boxes = 400000;
   std::uint64_t memory_budget = kDefaultMemoryBudget;  // the samples of C and D, held at once
 };
 

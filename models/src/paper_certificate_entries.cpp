@@ -67,6 +67,8 @@ std::function<plugin::ModelSampling(const RunnableModel&, double)> paper_samplin
     const int v = static_cast<int>(std::find(names.begin(), names.end(), "v") - names.begin());
     s.rate = [c, v](std::span<const double> x) { return c * x[v] * x[v]; };
     s.rate_constant = c;
+    s.rate_form = QuadraticForm::zero(static_cast<int>(names.size()));
+    s.rate_form->H(v, v) = c;
     return s;
   };
 }

@@ -5,7 +5,8 @@
 // test-timer-halving: z' = −z, τ' = 1 on C = {τ ≤ T}; at D = {τ ≥ T}
 //   z⁺ = gain·z, τ⁺ = 0. On the domain box τ ∈ [0, T], D is {τ = T}.
 //   V = z²: ⟨∇V, f⟩ = −2z² ≤ 0 on C; V(g) − V = (gain² − 1) z² on D, ≤ 0
-//   for |gain| ≤ 1 and > 0 (where z ≠ 0) for |gain| > 1.
+//   for |gain| ≤ 1 and > 0 (where z ≠ 0) for |gain| > 1. It declares its
+//   piecewise-affine data and V's quadratic form, for `check --prove`.
 // test-sliding-line: x' = −x, y' = −1 on C = {y = 0} ∪ {x ≥ 1} (an
 //   equality: thin whatever the box), no jumps. V = x²: −2x² ≤ 0 on C.
 #include "hybrid/models/plugin.hpp"
@@ -21,6 +22,16 @@ struct TimerHalving {
   hybrid::Vec<2> jump(const hybrid::Vec<2>& x) const { return {gain * x[z], 0.0}; }
   hybrid::Set<2> flow_set() const { return hybrid::at_most<dim>(tau, T); }
   hybrid::Set<2> jump_set() const { return hybrid::at_least<dim>(tau, T); }
+  // For `check --prove`: one affine flow on C, one affine jump on D.
+  std::optional<hybrid::PiecewiseAffine> piecewise_affine() const {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2, 2), R = Eigen::MatrixXd::Zero(2, 2);
+    A(z, z) = -1.0;
+    R(z, z) = gain;
+    return hybrid::PiecewiseAffine{2,
+                                   {{"C", hybrid::Region(2).at_most(tau, T), A, Eigen::Vector2d(0.0, 1.0)}},
+                                   {{"D", hybrid::Region(2).at_least(tau, T), R, Eigen::Vector2d::Zero()}},
+                                   {}};
+  }
 };
 
 struct SlidingLine {
@@ -36,6 +47,11 @@ struct FirstSquared {  // V = x_0²
   static constexpr int dim = 2;
   double value(const hybrid::Vec<2>& x) const { return x[0] * x[0]; }
   hybrid::Vec<2> gradient(const hybrid::Vec<2>& x) const { return {2.0 * x[0], 0.0}; }
+  hybrid::PiecewiseQuadratic quadratic_pieces() const {
+    hybrid::QuadraticForm f = hybrid::QuadraticForm::zero(2);
+    f.H(0, 0) = 1.0;
+    return {2, {{"all", hybrid::Region(2), f}}};
+  }
 };
 
 }  // namespace

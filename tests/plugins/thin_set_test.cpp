@@ -80,4 +80,28 @@ TEST(ThinSetPlugin, AlongSolutionsOfAPluginModel) {
   EXPECT_EQ(b["jump_where"]["t"], 1.0);
 }
 
+// --prove on a plugin model that declares its piecewise-affine data: with
+// gain 0.5 both conditions hold on the whole box (⟨∇V, f⟩ = −2z², V(g) − V =
+// −0.75 z²); with gain 2 the jump condition fails by 3 z² at a state of D
+// (τ = T), and the model without a declaration (test-sliding-line) is refused.
+TEST(ThinSetPlugin, APluginModelIsProvedFromItsDeclaration) {
+  const auto ok = thin({"check", "test-timer-halving", "--lyapunov", "Vtimer", "--prove", "--samples", "2000"});
+  ASSERT_EQ(ok.status, 0) << ok.err << ok.out;
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(j["verdict"], "proved");
+  EXPECT_EQ(j["jump"]["verdict"], "proved");
+  const auto bad = thin(
+      {"check", "test-timer-halving", "--lyapunov", "Vtimer", "--prove", "--param", "gain=2", "--samples", "2000"});
+  ASSERT_EQ(bad.status, 1) << bad.err << bad.out;
+  const auto b = nlohmann::json::parse(bad.out);
+  EXPECT_EQ(b["flow"]["verdict"], "proved");
+  const auto& c = b["jump"]["counterexample"];
+  const auto x = c["state"].get<std::vector<double>>();
+  EXPECT_EQ(x[1], 1.0);  // τ = T
+  EXPECT_NEAR(c["checked_value"].get<double>(), 3.0 * x[0] * x[0], 1e-12);
+  const auto none = thin({"check", "test-sliding-line", "--lyapunov", "Vline", "--prove", "--samples", "2000"});
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("declares no piecewise-affine structure"), std::string::npos) << none.err;
+}
+
 }  // namespace

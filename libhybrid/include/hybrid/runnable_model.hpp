@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/piecewise_affine.hpp"
 #include "hybrid/relay_model.hpp"
 #include "hybrid/simulate_with.hpp"
 
@@ -101,6 +102,10 @@ class RunnableModel {
   virtual std::optional<Priority> default_priority() const { return std::nullopt; }
   // |x|_A when the model has a stated attractor (the paper's closed loops).
   virtual std::optional<double> distance_to_attractor(std::span<const double>) const { return std::nullopt; }
+  // Its flow and jump maps as affine maps on polyhedra, when the model
+  // declares them (`piecewise_affine()` on the struct): what `hybridsim
+  // check --prove` proves certificates on (piecewise_affine.hpp).
+  virtual std::optional<PiecewiseAffine> piecewise_affine() const { return std::nullopt; }
 };
 
 // A parameter of model M: a double data member, or any double reachable
@@ -205,6 +210,15 @@ class CatalogueModel : public RunnableModel {
     model_ = candidate;
   }
   std::vector<double> default_initial_state() const override { return x0_; }
+  std::optional<PiecewiseAffine> piecewise_affine() const override {
+    if constexpr (requires(const M& m) {
+                    { m.piecewise_affine() } -> std::convertible_to<std::optional<PiecewiseAffine>>;
+                  }) {
+      return model_.piecewise_affine();
+    } else {
+      return std::nullopt;
+    }
+  }
   const M& model() const { return model_; }
 
  private:

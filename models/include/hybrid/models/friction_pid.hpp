@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "hybrid/errors.hpp"
 #include "hybrid/relay_model.hpp"
@@ -88,6 +89,9 @@ struct FrictionPidParameters {
   // σ_o = m σ = −k̄_i e, φ_o = m φ = −k̄_p e − k̄_i x_c.
   std::array<double, 2> measurable(double e, double xc) const { return {-m * ki * e, -m * kp * e - m * ki * xc}; }
 };
+
+// [min, max] of |ψ(v)| over v ∈ [lo, hi], rounded outward (paper_piecewise_affine.cpp).
+std::pair<double, double> stribeck_magnitude_range(const FrictionPidParameters& p, double lo, double hi);
 
 // |x|_A of (19): A = {σ = v = 0, |φ| ≤ F_s}.
 inline double deadzone(double phi, double Fs) { return std::max(0.0, std::abs(phi) - Fs); }

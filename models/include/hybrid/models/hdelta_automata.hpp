@@ -39,6 +39,7 @@
 #include "hybrid/errors.hpp"
 #include "hybrid/models/friction_pid.hpp"
 #include "hybrid/models/pid_loops.hpp"
+#include "hybrid/piecewise_affine.hpp"
 #include "hybrid/state_set.hpp"
 
 namespace hybrid::models {
@@ -157,6 +158,8 @@ struct HdeltaCoulomb {
     automaton_sets::require_in(xi(true), x.data(), dim,
                                slip_friction_is_Finf ? "hdelta-stribeck-limit" : "hdelta-coulomb");
   }
+  // Its piecewise-affine data for `check --prove` (paper_piecewise_affine.cpp).
+  std::optional<PiecewiseAffine> piecewise_affine() const;
   void validate() const { p.validate(); }
 };
 
@@ -269,6 +272,8 @@ struct HdeltaResetCoulombShifted {
   void check_initial_state(const Vec<6>& x) const {
     automaton_sets::require_in(xi(true), x.data(), dim, "hdelta-reset-coulomb-shifted");
   }
+  // Its piecewise-affine data for `check --prove` (paper_piecewise_affine.cpp).
+  std::optional<PiecewiseAffine> piecewise_affine() const;
   void validate() const { p.validate(); }
 };
 
@@ -360,6 +365,8 @@ struct HdeltaResetStribeck {
     automaton_sets::require_in(xi(true), x.data(), dim, "hdelta-reset-stribeck");
   }
   void validate() const { p.validate(); }
+  // Its piecewise-affine data for `check --prove` (paper_piecewise_affine.cpp).
+  std::optional<PiecewiseAffine> piecewise_affine() const;
 };
 
 }  // namespace hybrid::models

@@ -39,6 +39,7 @@
 #include <Eigen/Core>
 
 #include "hybrid/models/friction_pid.hpp"
+#include "hybrid/piecewise_affine.hpp"
 #include "hybrid/vec.hpp"
 
 namespace hybrid::models {
@@ -100,6 +101,8 @@ struct PidLyapunov25 {
   double distance_to_attractor(const Vec<3>& x) const {
     return models::distance_to_attractor(x[sigma], x[phi], x[v], p.Fs);
   }
+  // V as quadratic pieces for `check --prove` (paper_certificate_pieces.cpp).
+  PiecewiseQuadratic quadratic_pieces() const;
 };
 
 struct HdeltaLyapunov27 {
@@ -122,6 +125,8 @@ struct HdeltaLyapunov27 {
     g[v] = quadratic_sigma_v_dv(p, x[sigma], x[v]);
     return g;
   }
+  // V as quadratic pieces for `check --prove` (paper_certificate_pieces.cpp).
+  PiecewiseQuadratic quadratic_pieces() const;
   // |x̄|_Ā, Ā = {σ = v = 0, φ ∈ F Sign(q)}.
   double distance_to_attractor(const Vec<5>& x) const {
     const double F = level();
@@ -143,6 +148,8 @@ struct ShiftedLyapunov35 {
     g[v] = quadratic_sigma_v_dv(p, x[sigma], x[v]);
     return g;
   }
+  // V as quadratic pieces for `check --prove` (paper_certificate_pieces.cpp).
+  PiecewiseQuadratic quadratic_pieces() const;
   // Distance to the origin of (σ, φ̂, v).
   double distance_to_attractor(const Vec<6>& x) const {
     return std::sqrt(x[sigma] * x[sigma] + x[phihat] * x[phihat] + x[v] * x[v]);
@@ -178,6 +185,8 @@ struct ResetStribeckLyapunov47 {
     if (x[sigma] < 0.0) return {piece_gradient(x, -1.0)};
     return {piece_gradient(x, 1.0), piece_gradient(x, -1.0)};
   }
+  // V as quadratic pieces for `check --prove` (paper_certificate_pieces.cpp).
+  PiecewiseQuadratic quadratic_pieces() const;
   // |ξ̄|_Āₑ, Āₑ = {σ = v = 0, φ ∈ F_s Sign(b q)} (46).
   double distance_to_attractor(const Vec<6>& x) const {
     const double bq = x[b] * x[q];

@@ -20,9 +20,11 @@
 //                     C = {σφ − (k_p/k_i)σ² ≥ 0} ∪ {τ ∈ [0, δ]}
 //                     g(x, τ) = (σ, (k_p/k_i)σ, v, 0)
 #include <array>
+#include <optional>
 #include <string_view>
 
 #include "hybrid/models/friction_pid.hpp"
+#include "hybrid/piecewise_affine.hpp"
 #include "hybrid/state_set.hpp"
 
 namespace hybrid::models {
@@ -51,6 +53,8 @@ struct PidLoop : FrictionLoopBase<3> {
   Vec<3> jump(const Vec<3>& x) const { return x; }
   StateSet flow_set() const { return everywhere(); }
   StateSet jump_set() const { return nowhere(); }
+  // Its piecewise-affine data for `check --prove` (Coulomb only; paper_piecewise_affine.cpp).
+  std::optional<PiecewiseAffine> piecewise_affine() const;
 };
 
 struct ResetPidLoop : FrictionLoopBase<4> {
@@ -70,6 +74,8 @@ struct ResetPidLoop : FrictionLoopBase<4> {
     return product_at_most<dim>(1, 0, 0.0, "phi sigma <= 0") && product_at_most<dim>(1, 2, 0.0, "phi v <= 0") &&
            at_least<dim>(3, p.delta) && at_most<dim>(3, 2.0 * p.delta);
   }
+  // Its piecewise-affine data for `check --prove` (Coulomb only; paper_piecewise_affine.cpp).
+  std::optional<PiecewiseAffine> piecewise_affine() const;
 };
 
 struct TwoStepResetPid : FrictionLoopBase<4> {

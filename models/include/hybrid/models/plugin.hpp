@@ -35,6 +35,7 @@
 #include <tuple>
 #include <vector>
 
+#include "hybrid/piecewise_affine.hpp"
 #include "hybrid/runnable_interconnection.hpp"
 #include "hybrid/runnable_model.hpp"
 #include "hybrid/runnable_relay_model.hpp"
@@ -50,7 +51,9 @@ namespace hybrid::plugin {
 // 5: RunnableModel::set_parameters (a whole set, validated once), and
 // TerminationCause::model_error: a plugin's models run in the plugin's own
 // copy of the engine, which must contain their faults (model_error.hpp).
-inline constexpr int kPluginAbiVersion = 5;
+// 6: RunnableModel::piecewise_affine, CertificateFunctions::pieces, the
+// rate forms of CertificateDomain and ModelSampling (check --prove).
+inline constexpr int kPluginAbiVersion = 6;
 
 struct ModelEntry {
   std::string name;
@@ -85,6 +88,9 @@ struct CertificateDomain {
   std::vector<double> lo{}, hi{};
   std::vector<DiscreteComponent> discrete{};
   std::function<double(std::span<const double> x)> rate{};
+  // `rate` as a quadratic form W(x) = xᵀHx + hᵀx + h0, for --prove (which
+  // refuses a rate it cannot see as one).
+  std::optional<QuadraticForm> rate_form{};
   // Sets components of a candidate drawn in the box before the membership
   // test, drawing from `uniform` (values in [0, 1)), after `discrete`: for
   // thin parts of C or D the formula does not show (an atom written as a
@@ -103,6 +109,9 @@ struct CertificateFunctions {
   // A Lipschitz V: the gradients of the pieces active at x, appended to `out`
   // one after the other (verification::Certificate::generalized_gradient).
   std::function<void(std::span<const double> x, std::vector<double>& out)> generalized_gradient{};
+  // V as quadratic pieces (piecewise_affine.hpp), for --prove: from the
+  // struct's `quadratic_pieces()` when it has one.
+  std::function<PiecewiseQuadratic()> pieces{};
 };
 
 // Sampling that depends on the model as configured (the paper's
@@ -119,6 +128,7 @@ struct ModelSampling {
   std::vector<int> discrete{};
   std::function<double(std::span<const double> x)> rate{};
   double rate_constant = 0.0;
+  std::optional<QuadraticForm> rate_form{};  // `rate` as a quadratic form, for --prove
 };
 
 struct CertificateEntry {
@@ -160,6 +170,11 @@ CertificateFunctions certificate_functions(const C& certificate) {
     f.gradient = [certificate](std::span<const double> x, std::span<double> g) {
       Eigen::Map<X>(g.data()) = certificate.gradient(X(Eigen::Map<const X>(x.data())));
     };
+  }
+  if constexpr (requires(const C& c) {
+                  { c.quadratic_pieces() } -> std::convertible_to<PiecewiseQuadratic>;
+                }) {
+    f.pieces = [certificate] { return static_cast<PiecewiseQuadratic>(certificate.quadratic_pieces()); };
   }
   if constexpr (requires(const C& c, const X& x) { c.generalized_gradient(x); }) {
     f.generalized_gradient = [certificate](std::span<const double> x, std::vector<double>& out) {
