@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "hybrid/errors.hpp"
+
 #include "hybridsim/check_command.hpp"
 #include "hybridsim/paper_format.hpp"
 
@@ -30,10 +32,57 @@ void sampled_table_header(const SampledCheckSettings& s, std::ostringstream& md)
         "violation a local search in C from the worst samples finds; verdict: all <= 1e-9). Parameters "
         "of "
         "Table 1, delta = 0.01. 'paper' is what the paper's statement implies for that check, with the analysis of the "
-        "set where it differs (below the table).\n\n"
+        "set where it differs (below the table). 'proof': `hybridsim check MODEL --lyapunov NAME --prove`, the same "
+        "conditions decided on all of C and D in the box [-3, 3] (tau in [0, 2 delta], modes enumerated) with "
+        "rigorous arithmetic (absolute tolerance 1e-9), with the counterexample's value and state where it "
+        "fails.\n\n"
      << "| certificate | model | paper | verdict | flow worst | at (state) | flow refined | jump worst | at (state) "
-        "| samples | agrees |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| samples | agrees | proof on the whole box |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+// `hybridsim check MODEL --lyapunov NAME --prove`: proved, fails (with the
+// counterexample), undecided, or not available (the model declares no
+// piecewise-affine data: the Stribeck loops). The declaration is compared
+// with the model on `samples` samples of each set first.
+json proof_of(const CertificateClaim& c, long samples) {
+  CheckArguments a;
+  a.model = c.model;
+  a.lyapunov = c.certificate;
+  a.samples = samples;
+  a.prove = true;
+  std::ostringstream out;
+  try {
+    run_check(a, out);
+  } catch (const hybrid::InvalidArgument& e) {
+    return {{"result", "not available"}, {"reason", e.what()}};
+  }
+  const json r = json::parse(out.str());
+  json p{{"result", r.at("verdict")}, {"tolerance", r.at("tolerance")}};
+  for (const char* k : {"flow", "jump"}) {
+    if (r.at(k).is_null()) continue;
+    const json& q = r.at(k);
+    json cond{{"result", q.at("verdict")}, {"boxes", q.at("boxes")}, {"undecided_volume", q.at("undecided_volume")}};
+    if (q.contains("counterexample")) {
+      cond["counterexample"] = q["counterexample"]["state"];
+      cond["value"] = q["counterexample"]["value"];
+    }
+    p[k] = cond;
+  }
+  return p;
+}
+
+std::string proof_cell(const json& p) {
+  const std::string result = p.at("result").get<std::string>();
+  if (result == "not available") return "not available (no piecewise-affine data)";
+  std::string cell = "**" + result + "**";
+  for (const char* k : {"flow", "jump"}) {
+    if (p.contains(k) && p[k].contains("counterexample")) {
+      cell +=
+          ", " + std::string(k) + " " + fmt3_or_dash(p[k]["value"][0]) + " at " + fmt_json_vec(p[k]["counterexample"]);
+    }
+  }
+  return cell;
 }
 
 // Runs `hybridsim check` for one pairing into e (the row of numbers.json)
@@ -73,6 +122,7 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
   e["agrees_with_analysis"] = verdict == c.implied();
   if (std::string(c.certificate) == "Vinf37")
     e["counterexample_in_stated_exception"] = in_stated_exception(c, r["flow_counterexample"]);
+  e["proof"] = proof_of(c, std::min<long>(s.samples, 20000));
   const std::string expected =
       c.analysis_expects ? std::string(c.expects) + " (analysis: " + c.analysis_expects + ")" : c.expects;
   md << "| " << c.certificate << " | " << c.model << " | " << expected << " | **" << verdict << "** | "
@@ -81,7 +131,8 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
              ? fmt3_or_dash(r["flow_refined"]["value"]) + " at " + fmt_json_vec(r["flow_refined"]["state"])
              : std::string("—"))
      << " | " << fmt3_or_dash(r["jump_max"]) << " | " << fmt_json_vec(r["jump_counterexample"]) << " | "
-     << r["flow_samples"].dump() << " + " << r["jump_samples"].dump() << " | " << (agrees ? "yes" : "**no**") << " |\n";
+     << r["flow_samples"].dump() << " + " << r["jump_samples"].dump() << " | " << (agrees ? "yes" : "**no**") << " | "
+     << proof_cell(e["proof"]) << " |\n";
 }
 
 }  // namespace
@@ -125,7 +176,7 @@ json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep) {
       e["agrees_with_paper"] = false;
       e["agrees_with_analysis"] = false;
       md << "| " << c.certificate << " | " << c.model << " | " << c.expects << " | error: " << ex.what()
-         << " | | | | | | no |\n";
+         << " | | | | | | no | |\n";
     }
     all.push_back(e);
   }

@@ -121,6 +121,17 @@ void EveryCertificateOfCheckIsReported(const json& numbers_, [[maybe_unused]] co
     if (name == "Vinf37/hdelta-stribeck-limit") {
       EXPECT_TRUE(c["counterexample_in_stated_exception"].get<bool>()) << c.dump();
     }
+    // The proof on the whole box: the same verdicts where the data are
+    // piecewise affine (proved for Props. 1-4; a counterexample of the flow
+    // condition for Vhat (35) and Vbar_inf (37)); the Stribeck loops'
+    // nonlinear flow is not declared, so no proof is offered there.
+    const std::string proof = sampled_verdict.at(name) == "holds" ? "proved"
+                              : name.find("stribeck") != std::string::npos && name.rfind("V25", 0) == 0
+                                  ? "not available"
+                                  : "fails";
+    ASSERT_TRUE(c.contains("proof")) << name;
+    EXPECT_EQ(c["proof"]["result"], proof) << c["proof"].dump();
+    if (proof == "fails") EXPECT_TRUE(c["proof"]["flow"].contains("counterexample")) << c["proof"].dump();
   }
   // Along the figures' solutions, beyond the data's own error: the same
   // statements, and the negative control V (25) along the hunting PID (17)
