@@ -13,6 +13,7 @@ HYBRID_DEBIAN_PACKAGES=(
   libgtest-dev         # GoogleTest
   libbenchmark-dev     # Google Benchmark
   libcli11-dev         # CLI11: hybridsim command-line parsing
+  coinor-csdp          # CSDP: the SDP solver of hybridsim certify
   nlohmann-json3-dev   # nlohmann/json: summary JSON output, run --config FILE.json
   libtomlplusplus-dev  # toml++ 3: run --config FILE.toml
   python3-matplotlib   # hybridsim plot / paper figures

@@ -239,15 +239,6 @@ std::string known_certificates() {
   return known;
 }
 
-// A finite number ≥ 0: an infinite tolerance would turn every failing
-// sample into "holds", a negative one fail every sample, and a negative
-// rate is the "not given" of CheckArguments (the certificate's own c).
-CLI::Option* add_nonnegative_option(CLI::App& app, const std::string& flag, double& value, const std::string& help) {
-  return add_checked_value_option(app, flag, value, help, [flag](double v, const std::string& text) {
-    if (!std::isfinite(v) || v < 0.0) throw hybrid::InvalidArgument(flag + " = " + text + ": must be finite and >= 0");
-  });
-}
-
 }  // namespace
 
 CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {

@@ -37,4 +37,25 @@ struct ProveSetting {
 int prove_check_report(const CheckArguments& a, const hybrid::RunnableModel& model, const ProveSetting& s,
                        std::ostream& out);
 
+// What one proof is about, for `check --prove` and `certify`: the model's
+// declared data, V's pieces and V as a function (the sampled check's, for
+// the comparison of the declaration and the confirmation of a
+// counterexample), on the box.
+struct ProofSubject {
+  const hybrid::RunnableModel& model;
+  const hybrid::PiecewiseAffine& data;
+  const hybrid::PiecewiseQuadratic& pieces;
+  const hybrid::verification::Certificate& V;
+  hybrid::verification::ProofRate rate;
+  hybrid::verification::Box box;
+  std::function<hybrid::verification::Projector(const hybrid::StateSet&)> projection;
+  hybrid::verification::FlowCheckOptions flow_options;
+};
+
+// The declaration checked on a.samples samples of C and D (a disagreement
+// is refused: InvalidArgument), then both conditions proved with
+// a.tolerance and a.prove_boxes. JSON fields declaration_check, flow, jump,
+// verdict ("proved", "fails", "undecided"); `status` 0, 1, 3.
+nlohmann::json prove_subject(const CheckArguments& a, const ProofSubject& s, int& status);
+
 }  // namespace hybridsim

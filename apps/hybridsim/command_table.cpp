@@ -6,6 +6,7 @@
 #include "hybrid/errors.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybridsim/arc_command.hpp"
+#include "hybridsim/certify_command.hpp"
 #include "hybridsim/check_command.hpp"
 #include "hybridsim/compare_command.hpp"
 #include "hybridsim/describe_command.hpp"
@@ -90,6 +91,7 @@ constexpr CommandSpec kCommands[] = {
     {"describe", &add_describe},
     {"run", &add_run},
     {"check", &add_simple<CheckArguments, &add_check_command, &run_check>},
+    {"certify", &add_simple<CertifyArguments, &add_certify_command, &run_certify>},
     {"compare", &add_simple<CompareArguments, &add_compare_command, &run_compare>},
     {"plot", &add_simple<PlotArguments, &add_plot_command, &run_plot>},
     {"paper", &add_simple<PaperArguments, &add_paper_command, &run_paper>},

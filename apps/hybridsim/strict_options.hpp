@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 // Every option of every command is bound through these, so that CLI11
 // never converts a value itself: its conversions differ from ours (strtold
 // then a cast turns 1e400 into inf, an unsigned option wraps 2^64 around,
@@ -70,6 +71,16 @@ CLI::Option* add_value_option(CLI::App& app, const std::string& flag, T& value, 
                               bool nan_to_the_check = false) {
   return add_checked_value_option(
       app, flag, value, help, [](const T&, const std::string&) {}, nan_to_the_check);
+}
+
+// A finite number ≥ 0: an infinite tolerance would turn every failing
+// sample into "holds", a negative one fail every sample, and a negative
+// rate is the "not given" of CheckArguments (the certificate's own c).
+inline CLI::Option* add_nonnegative_option(CLI::App& app, const std::string& flag, double& value,
+                                           const std::string& help) {
+  return add_checked_value_option(app, flag, value, help, [flag](double v, const std::string& text) {
+    if (!std::isfinite(v) || v < 0.0) throw hybrid::InvalidArgument(flag + " = " + text + ": must be finite and >= 0");
+  });
 }
 
 // A file or folder name: the empty name is refused.

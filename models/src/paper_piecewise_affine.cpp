@@ -76,6 +76,35 @@ std::string signed_name(const char* what, double value) {
   return std::string(what) + (value > 0 ? " = 1" : value < 0 ? " = -1" : " = 0");
 }
 
+// The box of the paper's certificates: ±3 for σ, φ, v, the modes' values,
+// τ ∈ [0, 2δ].
+void paper_box(CertificateSearch& s, int n, const std::vector<int>& modes, int tau, double delta) {
+  s.lo.assign(n, -3.0);
+  s.hi.assign(n, 3.0);
+  for (int m : modes) s.lo[m] = -1.0, s.hi[m] = 1.0;
+  s.lo[tau] = 0.0;
+  s.hi[tau] = 2.0 * delta;
+}
+
+// The decay asked by certify: ⟨∇V, f⟩ ≤ −v² (V's scale is free; V (25)
+// and (27) decay at c v², c = 2 (k_p k_d − k_i)).
+QuadraticForm velocity_squared(int n) {
+  QuadraticForm w = QuadraticForm::zero(n);
+  w.H(kV, kV) = 1.0;
+  return w;
+}
+
+// The regions of a mode split at the breakpoints `levels` of φ (sorted).
+void add_phi_bands(CertificateSearch& s, const std::string& mode, const Region& base, const std::vector<double>& levels) {
+  for (std::size_t k = 0; k <= levels.size(); ++k) {
+    Region r = base;
+    std::string name = mode;
+    if (k > 0) r.at_least(kPhi, levels[k - 1]), name += ", phi >= " + std::to_string(levels[k - 1]);
+    if (k < levels.size()) r.at_most(kPhi, levels[k]), name += ", phi <= " + std::to_string(levels[k]);
+    s.partition.emplace_back(name, r);
+  }
+}
+
 }  // namespace
 
 std::optional<PiecewiseAffine> PidLoop::piecewise_affine() const {
@@ -134,6 +163,20 @@ std::optional<PiecewiseAffine> HdeltaCoulomb::piecewise_affine() const {
       jump_piece("D0 (23j), q = 1", xi().equal(q, 1.0).equal(v, 0.0).at_most(phi, p.Fs), n, {{q, 0.0}}));
   out.jumps.push_back(
       jump_piece("D0 (23j), q = -1", xi().equal(q, -1.0).equal(v, 0.0).at_least(phi, -p.Fs), n, {{q, 0.0}}));
+  // certify: V a quadratic of (σ, φ, v) per q; in stick split at ±F_s (the
+  // stick band) and, for (36), at ±F_∞ too (the slip level).
+  CertificateSearch search{{sigma, phi, v}, {}, velocity_squared(n), {}, {}};
+  for (double qv : {1.0, -1.0}) search.partition.emplace_back(signed_name("q", qv), Region(n).equal(q, qv));
+  std::vector<double> levels{-p.Fs, p.Fs};
+  if (F < p.Fs) levels = {-p.Fs, -F, F, p.Fs};
+  add_phi_bands(search, "q = 0", Region(n).equal(q, 0.0), levels);
+  // Ā of (27): σ = v = 0 with φ = q F in slip, |φ| ≤ F in stick (F the
+  // slip level).
+  const auto at_rest = [&] { return Region(n).equal(sigma, 0.0).equal(v, 0.0); };
+  for (double qv : {1.0, -1.0}) search.attractor.emplace_back(signed_name("q", qv), at_rest().equal(q, qv).equal(phi, qv * F));
+  search.attractor.emplace_back("q = 0", at_rest().equal(q, 0.0).at_most(phi, F).at_least(phi, -F));
+  paper_box(search, n, {q}, tau, dwell());
+  out.search = std::move(search);
   return out;
 }
 
@@ -265,6 +308,28 @@ std::optional<PiecewiseAffine> HdeltaResetStribeck::piecewise_affine() const {
       }
     }
   }
+  // certify: V a quadratic of (σ, φ, v) per (b, q) in slip; in stick (any
+  // b) split at φ = ±F_s and σ = 0 (the family of (47)).
+  CertificateSearch search{{sigma, phi, v}, {}, velocity_squared(n), {}, {}};
+  for (double bv : {1.0, -1.0}) {
+    for (double qv : {1.0, -1.0}) {
+      search.partition.emplace_back(signed_name("b", bv) + ", " + signed_name("q", qv),
+                                    Region(n).equal(b, bv).equal(q, qv));
+    }
+  }
+  add_phi_bands(search, "q = 0, sigma >= 0", Region(n).equal(q, 0.0).at_least(sigma, 0.0), {-p.Fs, p.Fs});
+  add_phi_bands(search, "q = 0, sigma <= 0", Region(n).equal(q, 0.0).at_most(sigma, 0.0), {-p.Fs, p.Fs});
+  // Āₑ of (46): σ = v = 0, φ ∈ F_s Sign(b q).
+  const auto at_rest = [&] { return Region(n).equal(sigma, 0.0).equal(v, 0.0); };
+  for (double bv : {1.0, -1.0}) {
+    for (double qv : {1.0, -1.0}) {
+      search.attractor.emplace_back(signed_name("b", bv) + ", " + signed_name("q", qv),
+                                    at_rest().equal(b, bv).equal(q, qv).equal(phi, bv * qv * p.Fs));
+    }
+  }
+  search.attractor.emplace_back("q = 0", at_rest().equal(q, 0.0).at_most(phi, p.Fs).at_least(phi, -p.Fs));
+  paper_box(search, n, {b, q}, tau, dwell());
+  out.search = std::move(search);
   return out;
 }
 

@@ -6,7 +6,10 @@
 //   z⁺ = gain·z, τ⁺ = 0. On the domain box τ ∈ [0, T], D is {τ = T}.
 //   V = z²: ⟨∇V, f⟩ = −2z² ≤ 0 on C; V(g) − V = (gain² − 1) z² on D, ≤ 0
 //   for |gain| ≤ 1 and > 0 (where z ≠ 0) for |gain| > 1. It declares its
-//   piecewise-affine data and V's quadratic form, for `check --prove`.
+//   piecewise-affine data and V's quadratic form, for `check --prove`, and
+//   a certificate search for `certify`: p z² decays at rate z² for p ≥ 1/2
+//   and does not grow at jumps iff gain² ≤ 1, so a certificate exists for
+//   |gain| ≤ 1 and none for |gain| > 1.
 // test-sliding-line: x' = −x, y' = −1 on C = {y = 0} ∪ {x ≥ 1} (an
 //   equality: thin whatever the box), no jumps. V = x²: −2x² ≤ 0 on C.
 #include "hybrid/models/plugin.hpp"
@@ -27,10 +30,16 @@ struct TimerHalving {
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2, 2), R = Eigen::MatrixXd::Zero(2, 2);
     A(z, z) = -1.0;
     R(z, z) = gain;
-    return hybrid::PiecewiseAffine{2,
-                                   {{"C", hybrid::Region(2).at_most(tau, T), A, Eigen::Vector2d(0.0, 1.0)}},
-                                   {{"D", hybrid::Region(2).at_least(tau, T), R, Eigen::Vector2d::Zero()}},
-                                   {}};
+    hybrid::PiecewiseAffine data{2,
+                                 {{"C", hybrid::Region(2).at_most(tau, T), A, Eigen::Vector2d(0.0, 1.0)}},
+                                 {{"D", hybrid::Region(2).at_least(tau, T), R, Eigen::Vector2d::Zero()}},
+                                 {}};
+    // certify: V = p z² + r z + s with ⟨∇V, f⟩ ≤ −z², V(0) = 0, on τ ∈ [0, T].
+    hybrid::QuadraticForm decay = hybrid::QuadraticForm::zero(2);
+    decay.H(z, z) = 1.0;
+    data.search = hybrid::CertificateSearch{{z}, {{"all", hybrid::Region(2)}}, decay, {-2.0, 0.0}, {2.0, T}, {}};
+    data.search->attractor.emplace_back("z = 0", hybrid::Region(2).equal(z, 0.0));
+    return data;
   }
 };
 

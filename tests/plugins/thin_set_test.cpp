@@ -104,4 +104,20 @@ TEST(ThinSetPlugin, APluginModelIsProvedFromItsDeclaration) {
   EXPECT_NE(none.err.find("declares no piecewise-affine structure"), std::string::npos) << none.err;
 }
 
+// certify on a plugin model: with gain 0.5 the least certificate of the
+// family is V = z²/2 (⟨∇V, f⟩ = −z² exactly; V(g) − V = −3z²/8 ≤ 0), found
+// and proved; with gain 2 every V = p z² grows at jumps (by 3 p z²), so the
+// search is infeasible.
+TEST(ThinSetPlugin, APluginModelIsCertified) {
+  const auto ok = thin({"certify", "test-timer-halving"});
+  ASSERT_EQ(ok.status, 0) << ok.err << ok.out;
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(j["verdict"], "found");
+  EXPECT_TRUE(j["proved"].get<bool>());
+  EXPECT_NEAR(j["certificate"][0]["H"][0][0].get<double>(), 0.5, 1e-6);
+  const auto bad = thin({"certify", "test-timer-halving", "--param", "gain=2"});
+  ASSERT_EQ(bad.status, 1) << bad.err << bad.out;
+  EXPECT_EQ(nlohmann::json::parse(bad.out)["verdict"], "infeasible");
+}
+
 }  // namespace

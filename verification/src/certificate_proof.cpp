@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "hybrid/errors.hpp"
@@ -237,6 +238,28 @@ double declared_V(const PiecewiseQuadratic& V, std::span<const double> x, const 
 }
 
 }  // namespace
+
+Certificate certificate_of_pieces(const PiecewiseQuadratic& V, std::string name) {
+  Certificate c;
+  c.name = std::move(name);
+  c.V = [V](std::span<const double> x) {
+    const QuadraticPiece* p = nullptr;
+    const double v = declared_V(V, x, p);
+    return p ? v : std::numeric_limits<double>::quiet_NaN();
+  };
+  c.generalized_gradient = [V](std::span<const double> x, std::vector<double>& out) {
+    const Eigen::Map<const Eigen::VectorXd> v(x.data(), static_cast<Eigen::Index>(x.size()));
+    bool any = false;
+    for (const auto& p : V.pieces) {
+      if (!p.region.contains(x, kSlack)) continue;
+      const Eigen::VectorXd g = 2.0 * p.form.H * v + p.form.h;
+      out.insert(out.end(), g.data(), g.data() + g.size());
+      any = true;
+    }
+    if (!any) out.insert(out.end(), x.size(), std::numeric_limits<double>::quiet_NaN());
+  };
+  return c;
+}
 
 void validate_declaration(const PiecewiseAffine& model, const PiecewiseQuadratic& V) {
   const int n = model.dim;

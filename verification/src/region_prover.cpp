@@ -296,27 +296,6 @@ Status status(const IntervalConstraint& k, const std::vector<double>& lo, const 
   return Status::unknown;
 }
 
-// Constraints on one component with exact coefficients narrow the box:
-// x_i ≤ β/a_i, x_i ≥ β/a_i, x_i = β/a_i (rounded outward). False: empty.
-bool tighten(std::vector<double>& lo, std::vector<double>& hi, const std::vector<IntervalConstraint>& region) {
-  for (const auto& k : region) {
-    int idx = -1, nonzero = 0;
-    for (std::size_t i = 0; i < k.a.size(); ++i) {
-      if (k.a[i].lo != 0.0 || k.a[i].hi != 0.0) {
-        idx = static_cast<int>(i);
-        ++nonzero;
-      }
-    }
-    if (nonzero != 1 || k.a[idx].lo != k.a[idx].hi) continue;
-    const Interval bound = iv(k.beta) / Interval(k.a[idx].lo);
-    const bool upper_side = k.a[idx].lo > 0.0;  // a x ≤ β ⇔ x ≤ β/a for a > 0
-    if (k.kind == Kind::equal || upper_side) hi[idx] = std::min(hi[idx], bound.upper());
-    if (k.kind == Kind::equal || !upper_side) lo[idx] = std::max(lo[idx], bound.lower());
-    if (lo[idx] > hi[idx]) return false;
-  }
-  return true;
-}
-
 double free_volume(const std::vector<double>& lo, const std::vector<double>& hi) {
   double v = 1.0;
   for (std::size_t i = 0; i < lo.size(); ++i) {
@@ -347,6 +326,27 @@ void validate(const ConditionOnRegion& c) {
 
 }  // namespace
 
+// Constraints on one component with exact coefficients narrow the box:
+// x_i ≤ β/a_i, x_i ≥ β/a_i, x_i = β/a_i (rounded outward). False: empty.
+bool tighten_box(std::vector<double>& lo, std::vector<double>& hi, const std::vector<IntervalConstraint>& region) {
+  for (const auto& k : region) {
+    int idx = -1, nonzero = 0;
+    for (std::size_t i = 0; i < k.a.size(); ++i) {
+      if (k.a[i].lo != 0.0 || k.a[i].hi != 0.0) {
+        idx = static_cast<int>(i);
+        ++nonzero;
+      }
+    }
+    if (nonzero != 1 || k.a[idx].lo != k.a[idx].hi) continue;
+    const Interval bound = iv(k.beta) / Interval(k.a[idx].lo);
+    const bool upper_side = k.a[idx].lo > 0.0;  // a x ≤ β ⇔ x ≤ β/a for a > 0
+    if (k.kind == Kind::equal || upper_side) hi[idx] = std::min(hi[idx], bound.upper());
+    if (k.kind == Kind::equal || !upper_side) lo[idx] = std::max(lo[idx], bound.lower());
+    if (lo[idx] > hi[idx]) return false;
+  }
+  return true;
+}
+
 IntervalConstraint exact_constraint(const LinearConstraint& c) {
   IntervalConstraint k;
   for (double v : c.a) k.a.push_back({v, v});
@@ -369,7 +369,7 @@ RegionProofResult prove_at_most(const ConditionOnRegion& condition, const Region
   RegionProofResult out;
   const int n = condition.value.dim;
   Cell root{condition.lo, condition.hi, std::vector<char>(condition.region.size(), 1)};
-  if (!tighten(root.lo, root.hi, condition.region)) {
+  if (!tighten_box(root.lo, root.hi, condition.region)) {
     out.verdict = RegionProofResult::Verdict::proved;
     out.empty = true;
     return out;

@@ -24,6 +24,7 @@
 //    contain x, the condition is proved for each (on a V with kinks, as
 //    V̄ₑ (47) at σ = 0, these are the extreme points of Clarke's gradient).
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -102,12 +103,7 @@ struct AffineJumpPiece {
   Eigen::VectorXd s;  // dim
 };
 
-struct PiecewiseAffine {
-  int dim = 0;
-  std::vector<AffineFlowPiece> flows{};
-  std::vector<AffineJumpPiece> jumps{};
-  std::vector<BoundedInput> inputs{};
-};
+
 
 // xᵀ H x + hᵀ x + h0, H symmetric.
 struct QuadraticForm {
@@ -128,6 +124,29 @@ struct QuadraticPiece {
 struct PiecewiseQuadratic {
   int dim = 0;
   std::vector<QuadraticPiece> pieces{};
+};
+
+// What `hybridsim certify` searches a certificate in (certificate_synthesis.hpp):
+// V a quadratic in `components` on each region of `partition`, V ≥ 0,
+// decreasing at the rate ⟨∇V, f⟩ ≤ −decay(x), not increasing at jumps, 0
+// on the attractor; the proof of what it finds is on the box [lo, hi].
+struct CertificateSearch {
+  std::vector<int> components{};
+  std::vector<std::pair<std::string, Region>> partition{};
+  QuadraticForm decay{};
+  std::vector<double> lo{}, hi{};
+  // The attractor: V ≤ 0 asked on each of these regions (with V ≥ 0 on
+  // the partition, V = 0 there), so what is found vanishes where the
+  // solutions converge to, as (25), (27), (47) do.
+  std::vector<std::pair<std::string, Region>> attractor{};
+};
+
+struct PiecewiseAffine {
+  int dim = 0;
+  std::vector<AffineFlowPiece> flows{};
+  std::vector<AffineJumpPiece> jumps{};
+  std::vector<BoundedInput> inputs{};
+  std::optional<CertificateSearch> search{};  // empty: certify refuses the model
 };
 
 // The pieces of a V of the first q.dim components, on states of `dim`

@@ -62,6 +62,12 @@ struct ConditionProof {
 // code, floating point) exceeds the tolerance: `value` gets it.
 using Confirmation = std::function<bool(std::span<const double> x, double& value)>;
 
+// V as a function of the state from its pieces: the value and gradient of
+// the first piece containing x (membership slack 1e-9), the gradients of
+// all of them as the generalized gradient (what the proof takes at a
+// state in several pieces); NaN outside every piece.
+Certificate certificate_of_pieces(const PiecewiseQuadratic& V, std::string name);
+
 // Throws InvalidArgument for data of the wrong sizes, non-finite entries,
 // or V's and the model's dimensions that differ.
 void validate_declaration(const PiecewiseAffine& model, const PiecewiseQuadratic& V);

@@ -62,6 +62,10 @@ struct IntervalConstraint {
 
 IntervalConstraint exact_constraint(const LinearConstraint& c);
 
+// Narrows [lo, hi] by the constraints on one component with exact
+// coefficients (x_i ≤ β/a_i, ≥, =; rounded outward). False: empty.
+bool tighten_box(std::vector<double>& lo, std::vector<double>& hi, const std::vector<IntervalConstraint>& region);
+
 struct ConditionOnRegion {
   std::vector<double> lo{}, hi{};  // the box; lo_i == hi_i fixes component i
   std::vector<IntervalConstraint> region{};
