@@ -11,8 +11,8 @@
 #include "hybrid/verification/state_samplers.hpp"
 #include "hybridsim/check_command.hpp"
 #include "hybridsim/check_prove.hpp"
-#include "hybridsim/csdp_solver.hpp"
 #include "hybridsim/cli_values.hpp"
+#include "hybridsim/csdp_solver.hpp"
 #include "hybridsim/json_text.hpp"
 #include "hybridsim/run_option_schema.hpp"
 #include "hybridsim/strict_options.hpp"
@@ -80,13 +80,15 @@ CLI::App* add_certify_command(CLI::App& app, CertifyArguments& a) {
                                "declared piecewise-affine data, and prove what it finds");
   c->add_option("model", a.model, "model name")->required();
   c->add_option("--param", a.params, "NAME=VALUE (repeatable)");
-  c->add_option("--family", a.family, "quadratic (one per mode) or piecewise-quadratic (default: per mode, with "
-                                      "hinges at the partition's breakpoints)")
+  c->add_option("--family", a.family,
+                "quadratic (one per mode) or piecewise-quadratic (default: per mode, with "
+                "hinges at the partition's breakpoints)")
       ->check(CLI::IsMember({"quadratic", "piecewise-quadratic"}));
   add_nonnegative_option(*c, "--tolerance", a.tolerance,
                          "absolute tolerance >= 0 of the proof of what was found, finite (default 1e-6: the SDP's "
                          "accuracy)");
-  add_value_option(*c, "--samples", a.samples, "samples per set comparing the declaration with the model (default 2e4)");
+  add_value_option(*c, "--samples", a.samples,
+                   "samples per set comparing the declaration with the model (default 2e4)");
   add_value_option(*c, "--seed", a.seed, "sampler seed");
   add_value_option(*c, "--prove-boxes", a.prove_boxes, "cells examined per region of the proof (default 400000)");
   return c;
@@ -150,7 +152,8 @@ int run_certify(const CertifyArguments& a, std::ostream& out) {
     const PiecewiseQuadratic pieces = certificate_from_solution(sdp, sol.y);
     nlohmann::json cert = nlohmann::json::array();
     for (const auto& p : pieces.pieces) {
-      cert.push_back({{"region", p.name}, {"H", matrix_json(p.form.H)}, {"h", matrix_json(p.form.h)}, {"h0", p.form.h0}});
+      cert.push_back(
+          {{"region", p.name}, {"H", matrix_json(p.form.H)}, {"h", matrix_json(p.form.h)}, {"h0", p.form.h0}});
     }
     j["certificate"] = cert;
     const Certificate V = certificate_of_pieces(pieces, "found by certify");

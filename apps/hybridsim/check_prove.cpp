@@ -113,8 +113,7 @@ nlohmann::json prove_subject(const CheckArguments& a, const ProofSubject& s, int
       return value > tol;
     };
   };
-  const ConditionProof flow =
-      prove_flow_condition(s.data, s.pieces, s.rate, s.box, confirm_in(m.flow_set, m.flow), ro);
+  const ConditionProof flow = prove_flow_condition(s.data, s.pieces, s.rate, s.box, confirm_in(m.flow_set, m.flow), ro);
   std::optional<ConditionProof> jump;
   if (has_jumps) jump = prove_jump_condition(s.data, s.pieces, s.box, confirm_in(m.jump_set, m.jump), ro);
 

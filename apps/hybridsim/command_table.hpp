@@ -36,7 +36,7 @@ struct CommandSpec {
 // In the order the messages list them.
 std::span<const CommandSpec> command_table();
 
-// "list, describe, run, check, compare, plot, paper, arc".
+// "list, describe, run, check, certify, compare, plot, paper, arc".
 std::string command_names();
 
 bool is_command(std::string_view word);

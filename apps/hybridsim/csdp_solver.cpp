@@ -113,8 +113,8 @@ SdpSolution solve_with_csdp(const SdpProblem& problem) {
   double v = 0.0;
   while (ys >> v) s.y.push_back(v);
   if (s.code == 0 || s.code == 3) {  // 3: partial success, the proof decides
-    s.status = static_cast<int>(s.y.size()) == problem.variables ? SdpSolution::Status::solved
-                                                                 : SdpSolution::Status::failed;
+    s.status =
+        static_cast<int>(s.y.size()) == problem.variables ? SdpSolution::Status::solved : SdpSolution::Status::failed;
     if (s.status == SdpSolution::Status::failed) s.message = "CSDP's solution has the wrong number of values";
   } else if (s.code == 2) {
     check_farkas(problem, primal_blocks(f, problem), s);

@@ -6,6 +6,7 @@
 
 #include "hybrid/errors.hpp"
 
+#include "hybridsim/certify_command.hpp"
 #include "hybridsim/check_command.hpp"
 #include "hybridsim/paper_format.hpp"
 
@@ -35,10 +36,12 @@ void sampled_table_header(const SampledCheckSettings& s, std::ostringstream& md)
         "set where it differs (below the table). 'proof': `hybridsim check MODEL --lyapunov NAME --prove`, the same "
         "conditions decided on all of C and D in the box [-3, 3] (tau in [0, 2 delta], modes enumerated) with "
         "rigorous arithmetic (absolute tolerance 1e-9), with the counterexample's value and state where it "
-        "fails.\n\n"
+        "fails. 'synthesised': `hybridsim certify MODEL`, a certificate of the model searched by semidefinite "
+        "programming (CSDP) in the piecewise-quadratic family and proved (found), or none in the family "
+        "(infeasible, with the residual of CSDP's Farkas certificate).\n\n"
      << "| certificate | model | paper | verdict | flow worst | at (state) | flow refined | jump worst | at (state) "
-        "| samples | agrees | proof on the whole box |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| samples | agrees | proof on the whole box | certificate synthesised for the model |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 // `hybridsim check MODEL --lyapunov NAME --prove`: proved, fails (with the
@@ -70,6 +73,35 @@ json proof_of(const CertificateClaim& c, long samples) {
     p[k] = cond;
   }
   return p;
+}
+
+// `hybridsim certify MODEL`: a certificate of the model searched by SDP and
+// proved (found), none in the family (infeasible), or not available (the
+// model declares no certificate search: the relay loops, (33), the
+// Stribeck loops).
+json synthesis_of(const CertificateClaim& c) {
+  CertifyArguments a;
+  a.model = c.model;
+  std::ostringstream out;
+  try {
+    run_certify(a, out);
+  } catch (const hybrid::InvalidArgument& e) {
+    return {{"result", "not available"}, {"reason", e.what()}};
+  }
+  const json r = json::parse(out.str());
+  json s{{"result", r.at("verdict")}, {"family", r.at("family")}, {"csdp_status", r["sdp"].at("csdp_status")}};
+  if (r.contains("proved")) s["proved"] = r["proved"];
+  if (r["sdp"].contains("farkas_residual")) s["farkas_residual"] = r["sdp"]["farkas_residual"];
+  if (r["sdp"].contains("relaxation")) s["relaxation"] = r["sdp"]["relaxation"];
+  return s;
+}
+
+std::string synthesis_cell(const json& s) {
+  const std::string result = s.at("result").get<std::string>();
+  if (result == "not available") return "not available (no certificate search declared)";
+  if (result == "found") return "**found**, " + std::string(s.value("proved", false) ? "proved" : "not proved");
+  if (result == "infeasible") return "**infeasible** (Farkas residual " + fmt3_or_dash(s["farkas_residual"]) + ")";
+  return "**" + result + "**";
 }
 
 std::string proof_cell(const json& p) {
@@ -123,6 +155,7 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
   if (std::string(c.certificate) == "Vinf37")
     e["counterexample_in_stated_exception"] = in_stated_exception(c, r["flow_counterexample"]);
   e["proof"] = proof_of(c, std::min<long>(s.samples, 20000));
+  e["synthesis"] = synthesis_of(c);
   const std::string expected =
       c.analysis_expects ? std::string(c.expects) + " (analysis: " + c.analysis_expects + ")" : c.expects;
   md << "| " << c.certificate << " | " << c.model << " | " << expected << " | **" << verdict << "** | "
@@ -132,7 +165,7 @@ void sampled_check(const CertificateClaim& c, const SampledCheckSettings& s, jso
              : std::string("—"))
      << " | " << fmt3_or_dash(r["jump_max"]) << " | " << fmt_json_vec(r["jump_counterexample"]) << " | "
      << r["flow_samples"].dump() << " + " << r["jump_samples"].dump() << " | " << (agrees ? "yes" : "**no**") << " | "
-     << proof_cell(e["proof"]) << " |\n";
+     << proof_cell(e["proof"]) << " | " << synthesis_cell(e["synthesis"]) << " |\n";
 }
 
 }  // namespace
@@ -176,7 +209,7 @@ json sampled_lyapunov_checks(const SampledCheckSettings& s, Report& rep) {
       e["agrees_with_paper"] = false;
       e["agrees_with_analysis"] = false;
       md << "| " << c.certificate << " | " << c.model << " | " << c.expects << " | error: " << ex.what()
-         << " | | | | | | no | |\n";
+         << " | | | | | | no | | |\n";
     }
     all.push_back(e);
   }

@@ -95,7 +95,8 @@ QuadraticForm velocity_squared(int n) {
 }
 
 // The regions of a mode split at the breakpoints `levels` of φ (sorted).
-void add_phi_bands(CertificateSearch& s, const std::string& mode, const Region& base, const std::vector<double>& levels) {
+void add_phi_bands(CertificateSearch& s, const std::string& mode, const Region& base,
+                   const std::vector<double>& levels) {
   for (std::size_t k = 0; k <= levels.size(); ++k) {
     Region r = base;
     std::string name = mode;
@@ -173,7 +174,8 @@ std::optional<PiecewiseAffine> HdeltaCoulomb::piecewise_affine() const {
   // Ā of (27): σ = v = 0 with φ = q F in slip, |φ| ≤ F in stick (F the
   // slip level).
   const auto at_rest = [&] { return Region(n).equal(sigma, 0.0).equal(v, 0.0); };
-  for (double qv : {1.0, -1.0}) search.attractor.emplace_back(signed_name("q", qv), at_rest().equal(q, qv).equal(phi, qv * F));
+  for (double qv : {1.0, -1.0})
+    search.attractor.emplace_back(signed_name("q", qv), at_rest().equal(q, qv).equal(phi, qv * F));
   search.attractor.emplace_back("q = 0", at_rest().equal(q, 0.0).at_most(phi, F).at_least(phi, -F));
   paper_box(search, n, {q}, tau, dwell());
   out.search = std::move(search);

@@ -91,8 +91,8 @@ TEST(Certify, OneQuadraticPerModeCannotCertifyTheStickMode) {
 }
 
 TEST(Certify, BadInputIsStatus2) {
-  EXPECT_EQ(certify({"pid-stribeck"}).status, 2);   // no piecewise-affine data
-  EXPECT_EQ(certify({"pid-coulomb"}).status, 2);    // no certificate search
+  EXPECT_EQ(certify({"pid-stribeck"}).status, 2);  // no piecewise-affine data
+  EXPECT_EQ(certify({"pid-coulomb"}).status, 2);   // no certificate search
   EXPECT_EQ(certify({"hdelta-coulomb", "--family", "cubic"}).status, 2);
   EXPECT_EQ(certify({"hdelta-coulomb", "--tolerance", "inf"}).status, 2);
   EXPECT_EQ(certify({"hdelta-coulomb", "--samples", "0"}).status, 2);

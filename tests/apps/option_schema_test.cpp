@@ -123,7 +123,7 @@ TEST(SolverRegistry, NamesKindsAndHelp) {
 }
 
 TEST(CommandTable, NamesInTheMessagesOrder) {
-  EXPECT_EQ(hybridsim::command_names(), "list, describe, run, check, compare, plot, paper, arc");
+  EXPECT_EQ(hybridsim::command_names(), "list, describe, run, check, certify, compare, plot, paper, arc");
   EXPECT_TRUE(hybridsim::is_command("paper"));
   EXPECT_FALSE(hybridsim::is_command("frobnicate"));
 }

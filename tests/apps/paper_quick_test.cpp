@@ -132,6 +132,16 @@ void EveryCertificateOfCheckIsReported(const json& numbers_, [[maybe_unused]] co
     ASSERT_TRUE(c.contains("proof")) << name;
     EXPECT_EQ(c["proof"]["result"], proof) << c["proof"].dump();
     if (proof == "fails") EXPECT_TRUE(c["proof"]["flow"].contains("counterexample")) << c["proof"].dump();
+    // The certificate searched by SDP for the model: found and proved for
+    // (23) and (44) (Props. 2, 4), none for (23)+(36) (it hunts: Section
+    // 6.1); the other models declare no search.
+    const std::map<std::string, std::string> synthesised{
+        {"hdelta-coulomb", "found"}, {"hdelta-reset-stribeck", "found"}, {"hdelta-stribeck-limit", "infeasible"}};
+    const std::string model = c["model"].get<std::string>();
+    ASSERT_TRUE(c.contains("synthesis")) << name;
+    EXPECT_EQ(c["synthesis"]["result"], synthesised.count(model) ? synthesised.at(model) : "not available")
+        << c["synthesis"].dump();
+    if (c["synthesis"]["result"] == "found") EXPECT_TRUE(c["synthesis"]["proved"].get<bool>());
   }
   // Along the figures' solutions, beyond the data's own error: the same
   // statements, and the negative control V (25) along the hunting PID (17)

@@ -25,8 +25,10 @@ struct AffineMatrix {
   explicit AffineMatrix(Eigen::Index rows, Eigen::Index cols) : constant(Matrix::Zero(rows, cols)) {}
   void add(int variable, const Matrix& m) {
     auto it = terms.find(variable);
-    if (it == terms.end()) terms.emplace(variable, m);
-    else it->second += m;
+    if (it == terms.end())
+      terms.emplace(variable, m);
+    else
+      it->second += m;
   }
   void add(const AffineMatrix& o, double scale = 1.0) {
     constant += scale * o.constant;
@@ -92,8 +94,8 @@ struct Builder {
   const PiecewiseAffine& model;
   const CertificateSearch& search;
   CertificateSdp out;
-  int n = 0, nv = 0;  // state dimension, V's components
-  Matrix J;           // ẑ = J x̂
+  int n = 0, nv = 0;            // state dimension, V's components
+  Matrix J;                     // ẑ = J x̂
   std::vector<AffineMatrix> Z;  // per piece, (nv + 1)²
   std::set<std::string> seen_conditions;
   int relaxation = 0;  // the variable t, when relaxed
@@ -153,7 +155,7 @@ struct Builder {
       for (std::size_t j = 0; j < keep.size(); ++j) r(static_cast<Eigen::Index>(j)) = l(keep[j]);
       if (r.size() == 1 || r.head(r.size() - 1).cwiseAbs().maxCoeff() == 0.0) {
         if (r(r.size() - 1) < 0.0) return false;  // 0 ≥ a positive constant: empty
-        continue;                                  // always true
+        continue;                                 // always true
       }
       r /= r.cwiseAbs().maxCoeff();  // the same constraint twice (Ξ̄ and the partition) counts once
       bool seen = false;
@@ -333,8 +335,9 @@ CertificateSdp certificate_sdp(const PiecewiseAffine& model, CertificateFamily f
           if (bd->upper && bd->value <= value) minus = true;
         }
         if (plus == minus) {
-          throw InvalidArgument("certify: partition region " + search.partition[p].first + " straddles the breakpoint " +
-                                "x_" + std::to_string(comp) + " = " + std::to_string(value) + " of its mode");
+          throw InvalidArgument("certify: partition region " + search.partition[p].first +
+                                " straddles the breakpoint " + "x_" + std::to_string(comp) + " = " +
+                                std::to_string(value) + " of its mode");
         }
         if (!plus) continue;
         for (int j = 0; j <= nv; ++j) b.Z[p].add(m_vars[j], sym(ell, Vector::Unit(nv + 1, j)));

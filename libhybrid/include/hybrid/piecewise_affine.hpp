@@ -103,8 +103,6 @@ struct AffineJumpPiece {
   Eigen::VectorXd s;  // dim
 };
 
-
-
 // xᵀ H x + hᵀ x + h0, H symmetric.
 struct QuadraticForm {
   Eigen::MatrixXd H;

@@ -19,8 +19,8 @@ struct SdpProblem {
   std::vector<double> objective{};  // a, one per variable
   std::vector<int> blocks{};
   struct Entry {
-    int matrix;  // 0: F_0, i: F_i (1-based, as in SDPA)
-    int block;   // 1-based
+    int matrix;    // 0: F_0, i: F_i (1-based, as in SDPA)
+    int block;     // 1-based
     int row, col;  // 1-based, row ≤ col
     double value;
   };
