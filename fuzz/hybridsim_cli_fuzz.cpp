@@ -77,14 +77,15 @@ bool span(const std::string& v, double& a, double& b) {
 bool affordable(const std::vector<std::string>& w) {
   // `paper` computes the paper's figures (minutes) and `plot` runs a Python
   // script in a child process: not for a fuzzer, wherever the word appears.
+  // `certify` runs the SDP solver in a child process too (seconds).
   for (const auto& word : w) {
-    if (word == "paper" || word == "plot") return false;
+    if (word == "paper" || word == "plot" || word == "certify") return false;
   }
   const bool compare = !w.empty() && w[0] == "compare";
   const bool check = !w.empty() && w[0] == "check";
   bool few_samples = false;
   const double max_span = compare ? 5.0 : 50.0;
-  bool explore = false;
+  bool explore = false, prove = false, few_boxes = false;
   double jspan_end = 1000.0;
   for (std::size_t k = 0; k < w.size(); ++k) {
     std::string v;
@@ -107,6 +108,9 @@ bool affordable(const std::vector<std::string>& w) {
     if (option_value(w, k, "--interior-samples", v) && number(v) > 20) return false;
     if (option_value(w, k, "--max-solutions", v) && number(v) > 64) return false;
     if ((option_value(w, k, "--rtol", v) || option_value(w, k, "--atol", v)) && number(v) < 1e-13) return false;
+    // --prove examines up to 400000 cells per region by default.
+    if (w[k] == "--prove" || w[k].rfind("--prove=", 0) == 0) prove = true;
+    if (option_value(w, k, "--prove-boxes", v) && number(v) <= 1000) few_boxes = true;
     if (option_value(w, k, "--samples", v)) {
       if (number(v) > 2000) return false;
       few_samples = true;
@@ -114,6 +118,7 @@ bool affordable(const std::vector<std::string>& w) {
   }
   if (explore && jspan_end > 30) return false;
   if (check && !few_samples) return false;  // the default is 100000 samples
+  if (prove && !few_boxes) return false;
   return true;
 }
 
@@ -135,7 +140,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fprintf(stderr, "bad input reported as an internal error:\n%s", err.str().c_str());
     std::abort();
   }
-  if (status != 0 && status != 1 && status != 2 && status != 130) {
+  // 3: a check that decided nothing (undecided), a documented outcome.
+  if (status != 0 && status != 1 && status != 2 && status != 3 && status != 130) {
     std::fprintf(stderr, "unexpected exit status %d\n", status);
     std::abort();
   }

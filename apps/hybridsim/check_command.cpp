@@ -233,6 +233,28 @@ Sampling sampling_of(const CheckArguments& a, const plugin::CertificateEntry& e,
   return out;
 }
 
+// --box NAME=LO,HI: finite LO <= HI, NAME a component of the model.
+void apply_box_overrides(const std::vector<std::string>& texts, const std::vector<std::string>& names, Box& box) {
+  for (const std::string& t : texts) {
+    const auto eq = t.find('='), comma = t.find(',', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || comma == std::string::npos) {
+      throw InvalidArgument("--box " + t + ": must be NAME=LO,HI");
+    }
+    const std::string name = t.substr(0, eq);
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw InvalidArgument("--box " + t + ": the model has no component '" + name + "'");
+    const double lo = option_value<double>(t.substr(eq + 1, comma - eq - 1), "--box " + name);
+    const double hi = option_value<double>(t.substr(comma + 1), "--box " + name);
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) {
+      throw InvalidArgument("--box " + t + ": LO and HI must be finite with LO <= HI");
+    }
+    const auto i = static_cast<std::size_t>(it - names.begin());
+    if (i >= box.lo.size()) throw InvalidArgument("--box " + t + ": the certificate's box has no such component");
+    box.lo[i] = lo;
+    box.hi[i] = hi;
+  }
+}
+
 std::string known_certificates() {
   std::string known;
   for (const auto& e : models::certificates()) known += (known.empty() ? "" : ", ") + e.name;
@@ -273,6 +295,9 @@ CLI::App* add_check_command(CLI::App& app, CheckArguments& a) {
       ->check(CLI::IsMember(declared_choices("--moreau-variant")));  // run's choices (run_option_schema.hpp)
   add_nonnegative_option(*c, "--rtol", a.rtol, "--along, other models: CVODE rtol (default 1e-10)");
   add_nonnegative_option(*c, "--atol", a.atol, "--along, other models: CVODE atol (default 1e-12)");
+  c->add_option("--box", a.box,
+                "NAME=LO,HI (repeatable): the box of that component for the samples and the proof, in place of the "
+                "certificate's");
   add_boolean_flag(*c, "--prove", a.prove,
                    "decide the conditions on all of C and D in the box with rigorous arithmetic, from the model's "
                    "declared piecewise-affine data (verdict proved, fails or undecided; --tolerance is absolute)");
@@ -300,6 +325,9 @@ int run_check(const CheckArguments& a, std::ostream& out) {
   }
   auto model = models::make_model(model_name);
   model->set_parameters(parameter_assignments(a.params, "--param"));  // all, then one validation
+  Box box_check{std::vector<double>(static_cast<std::size_t>(model->dim())),
+                std::vector<double>(static_cast<std::size_t>(model->dim()))};
+  apply_box_overrides(a.box, model->component_names(), box_check);  // refused here too with --along
   // The samples of C and of D are held at once, dim doubles each, before
   // the sampler reserves them (and before 1000 · samples, its attempt cap,
   // could overflow).
@@ -313,7 +341,8 @@ int run_check(const CheckArguments& a, std::ostream& out) {
   try {
     const Certificate V = bound_certificate(*e, *model, model_name);
     if (!a.along.empty()) return along_check_report(a, *model, V, out);
-    const Sampling s = sampling_of(a, *e, *model, V);
+    Sampling s = sampling_of(a, *e, *model, V);
+    apply_box_overrides(a.box, model->component_names(), s.box);
     const SurfaceVelocities on_surface =
         e->along_solutions_on_switching_surface ? SurfaceVelocities::solutions : SurfaceVelocities::all;
     if (a.prove) {

@@ -38,6 +38,9 @@ struct CheckArguments {
   // (check_prove.hpp), examining at most --prove-boxes cells per region.
   bool prove = false;
   long prove_boxes = 400000;
+  // --box NAME=LO,HI (repeatable): the box of one component, in place of
+  // the certificate's, for the samples and the proof.
+  std::vector<std::string> box;
   std::uint64_t memory_budget = kDefaultMemoryBudget;  // the samples of C and D, held at once
 };
 

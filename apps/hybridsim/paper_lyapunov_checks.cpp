@@ -5,6 +5,7 @@
 #include <set>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/models/registry.hpp"
 
 #include "hybridsim/certify_command.hpp"
 #include "hybridsim/check_command.hpp"
@@ -93,13 +94,34 @@ json synthesis_of(const CertificateClaim& c) {
   if (r.contains("proved")) s["proved"] = r["proved"];
   if (r["sdp"].contains("farkas_residual")) s["farkas_residual"] = r["sdp"]["farkas_residual"];
   if (r["sdp"].contains("relaxation")) s["relaxation"] = r["sdp"]["relaxation"];
+  // The first slip piece's (σ, φ, v) block times c against P of (25b): the
+  // least certificate with decay v² is P (25b) / c there (the Lyapunov
+  // equation's solution).
+  if (r.contains("certificate")) {
+    std::map<std::string, double> p;
+    for (const auto& info : hybrid::models::make_model(c.model)->parameters()) p[info.name] = info.value;
+    const double kp = p.at("kp"), ki = p.at("ki"), kd = p.at("kd"), rate = 2.0 * (kp * kd - ki);
+    const double P25[3][3] = {{kd / ki, 0.0, -1.0}, {0.0, 1.0, 0.0}, {-1.0, 0.0, kp}};
+    const json& H = r["certificate"][0]["H"];
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) worst = std::max(worst, std::abs(rate * H[i][j].get<double>() - P25[i][j]));
+    }
+    s["slip_region"] = r["certificate"][0]["region"];
+    s["c_times_P_minus_P25"] = worst;
+  }
   return s;
 }
 
 std::string synthesis_cell(const json& s) {
   const std::string result = s.at("result").get<std::string>();
   if (result == "not available") return "not available (no certificate search declared)";
-  if (result == "found") return "**found**, " + std::string(s.value("proved", false) ? "proved" : "not proved");
+  if (result == "found") {
+    return "**found**, " + std::string(s.value("proved", false) ? "proved" : "not proved") +
+           (s.contains("c_times_P_minus_P25") ? "; max |c P - P(25b)| = " + fmt3_or_dash(s["c_times_P_minus_P25"]) +
+                                                    " on " + s["slip_region"].get<std::string>()
+                                              : std::string());
+  }
   if (result == "infeasible") return "**infeasible** (Farkas residual " + fmt3_or_dash(s["farkas_residual"]) + ")";
   return "**" + result + "**";
 }

@@ -142,11 +142,7 @@ std::optional<PiecewiseAffine> HdeltaCoulomb::piecewise_affine() const {
   const double F = slip_friction();
   const auto xi = [&] { return Region(n).at_least(tau, 0.0); };
   for (double qv : {1.0, -1.0}) {
-    Region slip = xi().equal(q, qv);
-    if (qv > 0)
-      slip.at_least(v, 0.0);
-    else
-      slip.at_most(v, 0.0);
+    const Region slip = xi().equal(q, qv).with_sign(v, qv);
     add_with_timer(out.flows, flow_piece("slip " + signed_name("q", qv), slip, loop_matrix(p, n, 1.0), -qv * F), tau,
                    dwell());
   }
@@ -187,46 +183,26 @@ std::optional<PiecewiseAffine> HdeltaResetCoulombShifted::piecewise_affine() con
   constexpr int n = dim;
   PiecewiseAffine out{n, {}, {}, {}};
   for (double av : {1.0, -1.0}) {
-    const auto xi = [&] {
-      Region r = Region(n).at_least(tau, 0.0).equal(a, av);
-      if (av > 0)
-        r.at_least(v, 0.0);
-      else
-        r.at_most(v, 0.0);
-      return r;
-    };
+    const auto xi = [&] { return Region(n).at_least(tau, 0.0).equal(a, av).with_sign(v, av); };
     const std::string mode = ", " + signed_name("a", av);
     for (double qv : {1.0, -1.0}) {
-      Region slip = xi().equal(q, qv);
-      if (qv > 0)
-        slip.at_least(v, 0.0);
-      else
-        slip.at_most(v, 0.0);
+      const Region slip = xi().equal(q, qv).with_sign(v, qv);
       add_with_timer(out.flows, flow_piece("slip " + signed_name("q", qv) + mode, slip, loop_matrix(p, n, 1.0), 0.0),
                      tau, dwell());
     }
     Region stick = xi().equal(q, 0.0).equal(v, 0.0);
-    if (av > 0)
-      stick.at_most(phihat, 0.0);  // a φ̂ ≤ 0 (33e)
-    else
-      stick.at_least(phihat, 0.0);
+    stick.with_sign(phihat, -av);  // a φ̂ ≤ 0 (33e)
     add_with_timer(out.flows, flow_piece("stick" + mode, stick, loop_matrix(p, n, 0.0), 0.0), tau, dwell());
 
     Region to_slip = xi().equal(q, 0.0).equal(v, 0.0).at_least(tau, dwell());  // (33f): a φ̂ ≥ 0
-    if (av > 0)
-      to_slip.at_least(phihat, 0.0);
-    else
-      to_slip.at_most(phihat, 0.0);
+    to_slip.with_sign(phihat, av);
     for (double new_q : literal() ? std::vector<double>{1.0, -1.0} : std::vector<double>{av}) {
       out.jumps.push_back(
           jump_piece("stick to slip, q+ " + signed_name("", new_q) + mode, to_slip, n, {{q, new_q}, {tau, 0.0}}));
     }
     for (double qv : {1.0, -1.0}) {  // (33g): φ̂⁺ = (1 − α) a F_s − α φ̂, q⁺ = 0, a⁺ = −a
       Region d0 = xi().equal(q, qv).equal(v, 0.0);
-      if (av > 0)
-        d0.at_most(phihat, 0.0);
-      else
-        d0.at_least(phihat, 0.0);
+      d0.with_sign(phihat, -av);
       AffineJumpPiece j = jump_piece("D0 " + signed_name("q", qv) + mode, d0, n, {{q, 0.0}});
       j.R(phihat, phihat) = -p.alpha;
       j.s(phihat) = (1.0 - p.alpha) * av * p.Fs;
@@ -254,14 +230,7 @@ std::optional<PiecewiseAffine> HdeltaResetStribeck::piecewise_affine() const {
   const auto xi = [&](double bv, double qv, int side) {
     Region r = Region(n).at_least(tau, 0.0).equal(b, bv).equal(q, qv);
     if (qv != 0.0) {
-      if (qv > 0)
-        r.at_least(v, 0.0);  // q v ≥ 0
-      else
-        r.at_most(v, 0.0);
-      if (bv * qv > 0)
-        r.at_least(sigma, 0.0).at_least(phi, 0.0);  // b q σ ≥ 0, b q φ ≥ 0
-      else
-        r.at_most(sigma, 0.0).at_most(phi, 0.0);
+      r.with_sign(v, qv).with_sign(sigma, bv * qv).with_sign(phi, bv * qv);  // q v, b q σ, b q φ ≥ 0
     }
     std::vector<double> a(n, 0.0);  // φ − (k_p/k_i) σ
     a[phi] = 1.0;

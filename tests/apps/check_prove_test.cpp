@@ -113,6 +113,23 @@ TEST(CheckProve, TheBudgetLeavesItUndecidedWithTheCellsLeft) {
   EXPECT_FALSE(r.json["jump"]["undecided"][0]["examples"].empty());
 }
 
+TEST(CheckProve, ABoxOfTheUsersOwn) {
+  // V̂ (35) on C_stick fails wherever σ φ̂ > 0: with σ kept ≥ 0.5 and φ̂ in
+  // a's half-line the counterexample is in the smaller box; with σ = 0 the
+  // stick condition is 2 σ φ̂ = 0 and the flow condition is proved.
+  const auto r = prove({"hdelta-reset-coulomb-shifted", "--lyapunov", "Vhat35", "--box", "sigma=0.5,2"});
+  ASSERT_EQ(r.status, 1) << r.err;
+  const auto x = r.json["flow"]["counterexample"]["state"].get<std::vector<double>>();
+  EXPECT_GE(x[0], 0.5);
+  EXPECT_LE(x[0], 2.0);
+  EXPECT_EQ(r.json["box"]["lo"][0], 0.5);
+  const auto zero = prove({"hdelta-reset-coulomb-shifted", "--lyapunov", "Vhat35", "--box", "sigma=0,0"});
+  ASSERT_EQ(zero.status, 0) << zero.err << zero.json.dump(1);
+  for (const char* bad : {"sigma=2,1", "sigma=0", "omega=0,1", "sigma=nan,1"}) {
+    EXPECT_EQ(prove({"hdelta-reset-coulomb-shifted", "--lyapunov", "Vhat35", "--box", bad}).status, 2) << bad;
+  }
+}
+
 TEST(CheckProve, ModelsWithoutDeclaredStructureAreRefused) {
   // ψ of (15) in the loop's flow is not declared: no proof, a clear refusal.
   const auto r = prove({"pid-stribeck", "--lyapunov", "V25"});

@@ -237,6 +237,19 @@ double declared_V(const PiecewiseQuadratic& V, std::span<const double> x, const 
   return 0.0;
 }
 
+// One sample's declared condition against the model's: the mismatch
+// relative to the terms' size, recorded; false (and `problem`) beyond 1e-7.
+bool compared(DeclarationCheck& out, const char* condition, std::span<const double> x, double declared, double model,
+              double scale) {
+  const double mismatch = std::abs(declared - model) / scale;
+  ++out.samples;
+  out.worst_mismatch = std::max(out.worst_mismatch, mismatch);
+  if (mismatch <= 1e-7) return true;
+  out.problem = "at " + point_text(x) + " the declared " + condition + " condition is " + std::to_string(declared) +
+                ", the model's " + std::to_string(model);
+  return false;
+}
+
 }  // namespace
 
 Certificate certificate_of_pieces(const PiecewiseQuadratic& V, std::string name) {
@@ -365,7 +378,7 @@ DeclarationCheck check_flow_declaration(const PiecewiseAffine& model, const Piec
     const std::span<const double> xs = samples[k];
     for (int i = 0; i < n; ++i) x(i) = xs[i];
     const QuadraticPiece* any = nullptr;
-    const double v_declared = declared_V(V, xs, any);
+    declared_V(V, xs, any);
     if (!any) {
       out.problem = "the state " + point_text(xs) + " of C is in no piece of V";
       return out;
@@ -393,20 +406,11 @@ DeclarationCheck check_flow_declaration(const PiecewiseAffine& model, const Piec
         scale = std::max(scale, 1.0 + grad.cwiseAbs().dot(f.cwiseAbs()) + std::abs(W));
       }
     }
-    (void)v_declared;
     if (!covered) {
       out.problem = "the state " + point_text(xs) + " of C is in no declared flow piece";
       return out;
     }
-    const double model_value = violation(xs);
-    const double mismatch = std::abs(worst - model_value) / scale;
-    ++out.samples;
-    out.worst_mismatch = std::max(out.worst_mismatch, mismatch);
-    if (!(mismatch <= 1e-7)) {
-      out.problem = "at " + point_text(xs) + " the declared flow condition is " + std::to_string(worst) +
-                    ", the model's " + std::to_string(model_value);
-      return out;
-    }
+    if (!compared(out, "flow", xs, worst, violation(xs), scale)) return out;
   }
   return out;
 }
@@ -446,15 +450,7 @@ DeclarationCheck check_jump_declaration(const PiecewiseAffine& model, const Piec
       out.problem = "at " + point_text(xs) + " of D a state or its declared successor is in no piece of V";
       return out;
     }
-    const double model_value = violation(xs);
-    const double mismatch = std::abs(worst - model_value) / scale;
-    ++out.samples;
-    out.worst_mismatch = std::max(out.worst_mismatch, mismatch);
-    if (!(mismatch <= 1e-7)) {
-      out.problem = "at " + point_text(xs) + " the declared jump condition is " + std::to_string(worst) +
-                    ", the model's " + std::to_string(model_value);
-      return out;
-    }
+    if (!compared(out, "jump", xs, worst, violation(xs), scale)) return out;
   }
   return out;
 }

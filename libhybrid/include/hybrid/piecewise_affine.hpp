@@ -56,6 +56,9 @@ struct Region {
   Region& below(int i, double c) { return add(unit(i, 1.0), c, LinearConstraint::Kind::below); }
   Region& above(int i, double c) { return add(unit(i, -1.0), -c, LinearConstraint::Kind::below); }
   Region& equal(int i, double c) { return add(unit(i, 1.0), c, LinearConstraint::Kind::equal); }
+  // s x_i ≥ 0: x_i ≥ 0 for s > 0, x_i ≤ 0 for s < 0, x_i = 0 for s = 0
+  // (q v ≥ 0 with the mode q fixed).
+  Region& with_sign(int i, double s) { return s > 0 ? at_least(i, 0.0) : s < 0 ? at_most(i, 0.0) : equal(i, 0.0); }
   // a·x ≤ β (a·x ≥ β as (−a)·x ≤ −β).
   Region& linear_at_most(std::vector<double> a, double beta) {
     return add(std::move(a), beta, LinearConstraint::Kind::at_most);

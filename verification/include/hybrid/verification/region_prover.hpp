@@ -12,7 +12,12 @@
 //
 // each one-dimensional part g_i y + H_ii y² maximised exactly on [−r_i, r_i]
 // (so −c v² is bounded by 0 on a cell that touches v = 0, where a plain
-// centred form leaves c r² > 0), and the cross terms by |H_ij| r_i r_j.
+// centred form leaves c r² > 0), and the cross terms by |H_ij| r_i r_j; or,
+// whichever is smaller, Q(c) + Σ |g_i| r_i + max(0, λ_max(H)) |r|² (for
+// −(x − y)², zero along a diagonal, where the cross terms dominate).
+// Where a constraint ℓ ≤ 0 of the region cuts the cell, Q − λℓ (λ ≥ 0,
+// cancelling ∇Q's component along ℓ's normal) bounds Q on the region: a
+// cell on a slanted face where Q vanishes is then bounded by O(r²).
 // Q is affine in w, so its maximum over the w-box is at one of its corners:
 // the bound is the largest over the corners of the enclosures on the cell.
 // Coefficients that cancel exactly in the condition (the identity
