@@ -118,9 +118,10 @@ std::string synthesis_cell(const json& s) {
   if (result == "not available") return "not available (no certificate search declared)";
   if (result == "found") {
     return "**found**, " + std::string(s.value("proved", false) ? "proved" : "not proved") +
-           (s.contains("c_times_P_minus_P25") ? "; max |c P - P(25b)| = " + fmt3_or_dash(s["c_times_P_minus_P25"]) +
-                                                    " on " + s["slip_region"].get<std::string>()
-                                              : std::string());
+           (s.contains("c_times_P_minus_P25")
+                ? "; largest entry of c P - P(25b): " + fmt3_or_dash(s["c_times_P_minus_P25"]) + " on " +
+                      s["slip_region"].get<std::string>()
+                : std::string());
   }
   if (result == "infeasible") return "**infeasible** (Farkas residual " + fmt3_or_dash(s["farkas_residual"]) + ")";
   return "**" + result + "**";
