@@ -152,8 +152,8 @@ int run_certify(const CertifyArguments& a, std::ostream& out) {
     const PiecewiseQuadratic pieces = certificate_from_solution(sdp, sol.y);
     nlohmann::json cert = nlohmann::json::array();
     for (const auto& p : pieces.pieces) {
-      cert.push_back(
-          {{"region", p.name}, {"H", matrix_json(p.form.H)}, {"h", matrix_json(p.form.h)}, {"h0", p.form.h0}});
+      const std::vector<double> h(p.form.h.data(), p.form.h.data() + p.form.h.size());
+      cert.push_back({{"region", p.name}, {"H", matrix_json(p.form.H)}, {"h", h}, {"h0", p.form.h0}});
     }
     j["certificate"] = cert;
     const Certificate V = certificate_of_pieces(pieces, "found by certify");

@@ -58,14 +58,14 @@ TEST(Certify, FindsTheLyapunovFunctionOfTheCoulombAutomatonAndItIsPTwentyFiveOve
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(c * entry(slip, "H", i, j), P25[i][j], 1e-6) << i << "," << j;
   }
-  EXPECT_NEAR(c * slip["h"][1][0].get<double>(), -2.0 * Fs, 1e-6);
+  EXPECT_NEAR(c * slip["h"][1].get<double>(), -2.0 * Fs, 1e-6);
   EXPECT_NEAR(c * slip["h0"].get<double>(), Fs * Fs, 1e-6);
   // Stick, on the band |φ| ≤ F_s: (k_d/k_i) σ² / c alone (flat in φ).
   const auto& band = r.json["certificate"][3];
   ASSERT_EQ(band["region"].get<std::string>().find("q = 0, phi >= -1"), 0u) << band["region"];
   EXPECT_NEAR(c * entry(band, "H", 0, 0), kd / ki, 1e-6);
   EXPECT_NEAR(c * entry(band, "H", 1, 1), 0.0, 1e-6);
-  EXPECT_NEAR(c * band["h"][1][0].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(c * band["h"][1].get<double>(), 0.0, 1e-6);
 }
 
 TEST(Certify, FindsOneForTheResetStribeckAutomaton) {
