@@ -26,6 +26,10 @@ int describe_model(const std::string& name, std::ostream& out) {
     out << "C = " << e.flow_set.describe(names) << "\nD = " << e.jump_set.describe(names) << "\n";
   }
   if (m->default_priority()) out << "priority on C and D: the model's own rule (--priority model)\n";
+  if (const auto pa = m->piecewise_affine()) {
+    out << "piecewise-affine data: " << pa->flows.size() << " flow pieces, " << pa->jumps.size()
+        << " jump pieces (check --prove)" << (pa->search ? "; a certificate search (certify)" : "") << "\n";
+  }
   return 0;
 }
 
