@@ -63,8 +63,16 @@ std::function<Projector(const StateSet&)> search_projection(const CertificateSea
 }
 
 // t of the relaxed problem below which what it found is taken to the
-// proof: the solver's accuracy (its tolerances are 1e-9, relative).
-constexpr double kFoundRelaxation = 1e-7;
+// proof: near the solver's accuracy (its tolerances are 1e-9, relative),
+// and small enough that t |ŷ|² (|ŷ|² ≤ 28 on the paper's box) stays under
+// the proof's default tolerance 1e-6.
+constexpr double kFoundRelaxation = 1e-8;
+// The prices of t tried in turn (Σ trace Z is of order 0.01 to 10 on the
+// paper's models).
+constexpr double kRelaxationPrices[] = {1e4, 1e6, 1e8};
+// t above which the family is taken to hold no certificate, and the exact
+// problem is asked to prove it.
+constexpr double kClearlyInfeasible = 1e-4;
 
 CertificateFamily family_of(const std::string& name) {
   if (name == "quadratic") return CertificateFamily::quadratic;
@@ -110,20 +118,32 @@ int run_certify(const CertifyArguments& a, std::ostream& out) {
   if (!data->search) {
     throw InvalidArgument("certify: model " + model_name + " declares no certificate search (CertificateSearch)");
   }
-  // The relaxed problem first (it has an interior: certificate_synthesis.hpp);
-  // where its t is not at the solver's accuracy no certificate was found,
-  // and the exact problem is solved for CSDP's proof of infeasibility.
-  CertificateSdp sdp = certificate_sdp(*data, family, /*relaxed=*/true);
-  SdpSolution sol = solve_with_csdp(sdp.sdp);
-  double relaxation = NAN;
-  if (sol.status == SdpSolution::Status::solved) {
-    relaxation = sol.y[static_cast<std::size_t>(sdp.relaxation_variable - 1)];
+  // The relaxed problem first (it has an interior: certificate_synthesis.hpp),
+  // its price raised while t is above the solver's accuracy (and the solver
+  // still succeeds: the best t so far is kept). What it found with t at
+  // most kClearlyInfeasible goes to the proof, which decides: found or
+  // undecided. A t clearly positive (the hunting loop's 3e-3) means no
+  // certificate of the family, and the exact problem is solved for CSDP's
+  // proof of that.
+  CertificateSdp sdp;
+  SdpSolution sol;
+  double relaxation = NAN, price = 0.0;
+  for (const double p : kRelaxationPrices) {
+    CertificateSdp trial = certificate_sdp(*data, family, p);
+    SdpSolution s = solve_with_csdp(trial.sdp);
+    if (s.status != SdpSolution::Status::solved) break;
+    const double t = s.y[static_cast<std::size_t>(trial.relaxation_variable - 1)];
+    if (std::isfinite(relaxation) && !(t < relaxation)) break;  // no better than the last price
+    sdp = std::move(trial);
+    sol = std::move(s);
+    relaxation = t;
+    price = p;
+    if (t <= kFoundRelaxation || t > kClearlyInfeasible) break;
   }
-  if (sol.status != SdpSolution::Status::solved || !(relaxation <= kFoundRelaxation)) {
-    sdp = certificate_sdp(*data, family, /*relaxed=*/false);
+  if (!(relaxation <= kClearlyInfeasible)) {
+    sdp = certificate_sdp(*data, family);
     sol = solve_with_csdp(sdp.sdp);
   }
-
   nlohmann::json j;
   j["model"] = model->name();
   j["family"] = a.family;
@@ -138,6 +158,7 @@ int run_certify(const CertifyArguments& a, std::ostream& out) {
               {"attractor_conditions", sdp.attractor_conditions},
               {"csdp_status", sol.code},
               {"relaxed", sdp.relaxation_variable != 0}};
+  if (sdp.relaxation_variable != 0) j["sdp"]["relaxation_price"] = price;
   if (std::isfinite(relaxation)) j["sdp"]["relaxation"] = relaxation;
   if (!sol.message.empty()) j["sdp"]["message"] = sol.message;
   int status = 3;

@@ -62,11 +62,6 @@ struct AffineMatrix {
   }
 };
 
-// The price of the relaxation t against the certificate's size (Σ trace
-// Z_P, of order 1 to 100 on the paper's models): large enough that t is
-// driven to the solver's accuracy when a certificate exists.
-constexpr double kRelaxationWeight = 1e4;
-
 Matrix sym(const Vector& a, const Vector& b) { return 0.5 * (a * b.transpose() + b * a.transpose()); }
 
 // A region's constraints as homogeneous forms ℓ(x̂) ≥ 0, x̂ = (x, 1):
@@ -267,7 +262,7 @@ std::string mode_key(const Region& r) {
 
 }  // namespace
 
-CertificateSdp certificate_sdp(const PiecewiseAffine& model, CertificateFamily family, bool relaxed) {
+CertificateSdp certificate_sdp(const PiecewiseAffine& model, CertificateFamily family, double relaxation_price) {
   if (!model.search) throw InvalidArgument("certify: the model declares no certificate search (CertificateSearch)");
   const CertificateSearch& search = *model.search;
   validate_search(model, search);
@@ -344,12 +339,12 @@ CertificateSdp certificate_sdp(const PiecewiseAffine& model, CertificateFamily f
       }
     }
   }
-  // Objective: Σ_P trace Z_P (+ kRelaxationWeight t, t ≥ 0, when relaxed).
+  // Objective: Σ_P trace Z_P (+ relaxation_price t, t ≥ 0, when relaxed).
   for (const auto& Zp : b.Z) {
     for (const auto& [v, m] : Zp.terms) out.sdp.objective[static_cast<std::size_t>(v - 1)] += m.trace();
   }
-  if (relaxed) {
-    b.relaxation = out.sdp.add_variable(kRelaxationWeight);
+  if (relaxation_price > 0.0) {
+    b.relaxation = out.sdp.add_variable(relaxation_price);
     out.sdp.add(b.relaxation, out.sdp.add_block(-1), 0, 0, 1.0);
     out.relaxation_variable = b.relaxation;
   }

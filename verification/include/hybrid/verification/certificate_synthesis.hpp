@@ -54,18 +54,20 @@ struct CertificateSdp {
   int relaxation_variable = 0;  // t of the relaxed problem (0: not relaxed)
 };
 
-// `relaxed`: every condition's S + t I ⪰ 0 with t ≥ 0 priced in the
-// objective. The conditions of the paper's automata have no strictly
-// feasible point (the identities of (28a), and ⟨∇V, f⟩ = σ ∂_φV in stick,
-// which asks ∂_φV = 0 on the stick band), where interior-point solvers stall
-// (CSDP: "lack of progress"); with t the problem has an interior, and a
-// certificate found with t ≈ 0 is proved like any other. An infeasibility
-// is only reported from the problem without t.
+// `relaxation_price` > 0: every condition's S + t I ⪰ 0 with t ≥ 0, and
+// relaxation_price · t added to the objective. The conditions of the
+// paper's automata have no strictly feasible point (the identities of
+// (28a), and ⟨∇V, f⟩ = σ ∂_φV in stick, which asks ∂_φV = 0 on the stick
+// band), where interior-point solvers stall (CSDP: "lack of progress");
+// with t the problem has an interior. The price is a penalty, not exact: a
+// V smaller in trace can be bought with t > 0, the more so the smaller V's
+// scale (1/c), so certify raises it until t is at the solver's accuracy. An
+// infeasibility is only reported from the problem without t (price 0).
 //
 // Throws InvalidArgument when the model has no CertificateSearch, a region
 // of the partition straddles a breakpoint of its mode, or the search's
 // components, box or decay do not fit the model.
-CertificateSdp certificate_sdp(const PiecewiseAffine& model, CertificateFamily family, bool relaxed = false);
+CertificateSdp certificate_sdp(const PiecewiseAffine& model, CertificateFamily family, double relaxation_price = 0.0);
 
 // V from the solver's y.
 PiecewiseQuadratic certificate_from_solution(const CertificateSdp& s, const std::vector<double>& y);
