@@ -142,6 +142,10 @@ void EveryCertificateOfCheckIsReported(const json& numbers_, [[maybe_unused]] co
     EXPECT_EQ(c["synthesis"]["result"], synthesised.count(model) ? synthesised.at(model) : "not available")
         << c["synthesis"].dump();
     if (c["synthesis"]["result"] == "found") EXPECT_TRUE(c["synthesis"]["proved"].get<bool>());
+    // On (23) the least certificate's slip block is P (25b) / c: the
+    // Lyapunov equation's unique solution (to the SDP's accuracy, 1e-9
+    // relative; 1e-6 allowed).
+    if (model == "hdelta-coulomb") EXPECT_LT(c["synthesis"]["c_times_P_minus_P25"].get<double>(), 1e-6);
   }
   // Along the figures' solutions, beyond the data's own error: the same
   // statements, and the negative control V (25) along the hunting PID (17)
