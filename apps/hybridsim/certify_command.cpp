@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "hybrid/errors.hpp"
+#include "hybrid/model_error.hpp"
 #include "hybrid/models/registry.hpp"
 #include "hybrid/verification/certificate_proof.hpp"
 #include "hybrid/verification/certificate_synthesis.hpp"
@@ -190,8 +191,15 @@ int run_certify(const CertifyArguments& a, std::ostream& out) {
     ca.seed = a.seed;
     ca.prove_boxes = a.prove_boxes;
     int proof_status = 3;
-    const nlohmann::json proof = prove_subject(
-        ca, {*model, *data, pieces, V, ProofRate{decay}, box, search_projection(search, box), fo}, proof_status);
+    nlohmann::json proof;
+    try {
+      proof = prove_subject(ca, {*model, *data, pieces, V, ProofRate{decay}, box, search_projection(search, box), fo},
+                            proof_status);
+    } catch (const InvalidArgument&) {
+      throw;
+    } catch (...) {  // the model's own code (a plugin's) threw while it was compared or confirmed
+      throw InvalidArgument("certify: the code of model " + model_name + " threw: " + current_exception_message());
+    }
     j["proof"] = proof;
     j["proved"] = proof_status == 0;
     j["verdict"] = proof_status == 0 ? "found" : "undecided";
