@@ -81,13 +81,23 @@ class Bounder {
   }
 
   // The corners of the inputs' enclosures on [lo, hi].
-  std::vector<std::vector<double>> corners(const std::vector<double>& lo, const std::vector<double>& hi) const {
-    std::vector<std::vector<double>> out{{}};
+  // The inputs' enclosures on [lo, hi], checked.
+  std::vector<std::pair<double, double>> enclosures(const std::vector<double>& lo,
+                                                    const std::vector<double>& hi) const {
+    std::vector<std::pair<double, double>> out;
     for (const BoundedInput* in : c_.inputs) {
       const auto [wl, wh] = in->enclosure(lo, hi);
       if (!(wl <= wh) || !std::isfinite(wl) || !std::isfinite(wh)) {
         throw InvalidArgument("input " + in->name + ": its enclosure is not a finite interval");
       }
+      out.emplace_back(wl, wh);
+    }
+    return out;
+  }
+  // Their corners.
+  static std::vector<std::vector<double>> corners(const std::vector<std::pair<double, double>>& ranges) {
+    std::vector<std::vector<double>> out{{}};
+    for (const auto& [wl, wh] : ranges) {
       std::vector<std::vector<double>> next;
       for (const auto& w : out) {
         for (double v : wl == wh ? std::vector<double>{wl} : std::vector<double>{wl, wh}) {
@@ -199,7 +209,8 @@ class Bounder {
       if (cell.lo[i] == cell.hi[i]) r[i] = 0.0;
     }
     score.assign(static_cast<std::size_t>(n_), 0.0);
-    const auto ws = corners(cell.lo, cell.hi);
+    const auto ranges = enclosures(cell.lo, cell.hi);
+    const auto ws = corners(ranges);
     double best = -std::numeric_limits<double>::infinity();
     std::vector<Interval> g, g_shifted;
     std::vector<double> unused(static_cast<std::size_t>(n_), 0.0);
@@ -239,7 +250,7 @@ class Bounder {
     // An input's width counts for the coordinates it reads.
     if (ws.size() > 1) {
       for (std::size_t k = 0; k < c_.inputs.size(); ++k) {
-        const auto [wl, wh] = c_.inputs[k]->enclosure(cell.lo, cell.hi);
+        const auto [wl, wh] = ranges[k];
         Interval coef = iv(c_.input_coefficients[k].a0);
         for (int i = 0; i < n_; ++i) coef += iv(c_.input_coefficients[k].a[i]) * Interval(mid[i]);
         const double spread = std::max(std::abs(coef.lower()), std::abs(coef.upper())) * (wh - wl);
@@ -254,7 +265,7 @@ class Bounder {
   // Rigorous bounds of Q at a point.
   Bounds point(const std::vector<double>& x) const {
     Bounds b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-    for (const auto& w : corners(x, x)) {
+    for (const auto& w : corners(enclosures(x, x))) {
       const Interval q = at(x, w, nullptr, nullptr);
       b.lo = std::min(b.lo, q.lower());
       b.hi = std::max(b.hi, q.upper());
